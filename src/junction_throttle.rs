@@ -46,7 +46,8 @@ pub fn throttle_samples(
         y_g,
         TruthSettings::default(),
     )
-    .map_err(|e| JunctionError::Model(e.to_string()))?;
+    .map_err(|e| JunctionError::Model(e.to_string()))?
+    .with_aero_frame(mission.aero_frame);
     let sc = plan.model.scales();
     let hist = plan.model.history();
     let h = plan.boundary.h();

@@ -4,6 +4,7 @@
 
 use ascent::aero::AeroModel;
 use ascent::atmosphere::Atmosphere;
+use ascent::frames::AeroFrame;
 use ascent::mission::{
     load_mission, load_vehicle, CoastMethod, EndoSolver, GravityReference, Mission, Start,
     TargetKind,
@@ -193,6 +194,7 @@ fn defaults_are_applied() {
         (1e-10, 1e-12, true)
     );
     assert_eq!(m.guidance_cycle_s, 1.0);
+    assert_eq!(m.aero_frame, AeroFrame::HeadsUp);
     assert!(!m.target.descending);
     assert!(m.file.ends_with("missions/ch6-m3.toml"));
 }
@@ -283,4 +285,24 @@ fn the_example_in_the_docs_is_valid() {
     let m = m.unwrap();
     assert_eq!(m.target.insertion_altitude_km, 185.2);
     assert_eq!(m.guess.unwrap().r1_km, 60.0);
+}
+
+/// `[model] aero_frame` selects the convention for alpha and 1_n; other values are errors
+/// that list the accepted ones.
+#[test]
+fn aero_frame_is_read_from_the_model_table() {
+    let m = mission("ch6-m3.toml", &["model.aero_frame=zero_sideslip"]);
+    assert_eq!(m.aero_frame, AeroFrame::ZeroSideslip);
+    let m = mission("ch6-m3.toml", &["model.aero_frame=heads_up"]);
+    assert_eq!(m.aero_frame, AeroFrame::HeadsUp);
+    let e = load_mission(
+        &shipped("ch6-m3.toml"),
+        &["model.aero_frame=rolled".to_string()],
+    )
+    .expect_err("unknown frame");
+    let text = e.to_string();
+    assert!(
+        text.contains("rolled") && text.contains("heads_up") && text.contains("zero_sideslip"),
+        "{text}"
+    );
 }

@@ -114,11 +114,12 @@ fn q_limited_ascent_stays_below_q_max() {
     }
     // Regression pin (STYLE.md practice 9) of the integrator work at the default
     // tolerances: 3 phases x 2 start-up evaluations + 6 per attempted step + 1 at the
-    // located burnout. The kinks of the throttle law cost the rejections.
+    // located burnout. The kinks of the throttle law cost the rejections. Heads-up frame
+    // (the default); MODEL.md's zero-sideslip frame gives (325, 52, 2269) here.
     let st = limited.stats;
     assert_eq!(
         (st.accepted, st.rejected, st.evaluations),
-        (325, 52, 2269),
+        (323, 46, 2221),
         "{st:?}"
     );
 }

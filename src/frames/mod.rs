@@ -1,6 +1,7 @@
 //! Reference frames of Sec. 3.3: launch azimuth (Eqs. 3.9-3.10), ECI -> guidance frame
 //! (Eq. 3.17), body -> guidance frame and Euler angles (Eqs. 3.18-3.22), and the
-//! aerodynamic geometry of the zero-sideslip formulation (Eqs. 3.11-3.16) in [`aero`].
+//! aerodynamic geometry (Eqs. 3.11-3.16; heads-up by default, zero sideslip on request) in
+//! [`aero`].
 //!
 //! Frames (Sec. 3.3.1-3.3.2, MODEL.md "Frames and launch site"):
 //! - ECI: X_I through the Greenwich meridian at lift-off, Z_I to the north pole.
@@ -12,7 +13,10 @@
 
 mod aero;
 
-pub use aero::{aero_geometry, AeroGeometry, ALPHA_ZERO_RAD, PAD_SPEED_THRESHOLD};
+pub use aero::{
+    aero_geometry, aero_geometry_with, heads_up_normal, side_force_coefficient, AeroFrame,
+    AeroGeometry, ALPHA_ZERO_RAD, CROSS_RANGE_AXIS_SIN, PAD_SPEED_THRESHOLD,
+};
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;

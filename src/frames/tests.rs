@@ -192,7 +192,7 @@ fn alpha_positive_when_body_axis_above_velocity_in_launch_plane() {
     for a_deg in [-30.0, -5.0, -1e-6, 1e-6, 3.0, 10.0, 45.0] {
         let a = f64::to_radians(a_deg);
         let ub = (g + a).cos() * zg + (g + a).sin() * xg;
-        let geo = aero_geometry(&ub, &vrel, &yg);
+        let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &ub, &vrel, &yg);
         assert!((geo.up - up_expected).norm() < 1e-14);
         assert!((geo.uvr - uvr).norm() < 1e-15);
         assert!(
@@ -233,7 +233,7 @@ fn body_normal_is_eqs_3_13_and_3_15_in_general() {
     let (xg, yg, zg) = ksc_axes();
     let vrel = 1500.0 * zg + 600.0 * xg + 40.0 * yg;
     for ub in pseudo_random_units(400) {
-        let geo = aero_geometry(&ub, &vrel, &yg);
+        let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &ub, &vrel, &yg);
         let cross = ub.cross(&vrel);
         assert!((geo.un.norm() - 1.0).abs() < 1e-14);
         assert!(geo.un.dot(&ub).abs() < 1e-14, "1_n not normal to 1_b");
@@ -269,7 +269,7 @@ fn body_normal_smooth_through_zero_alpha_in_plane() {
     for k in -200..=200 {
         let a = k as f64 * 1e-9;
         let ub = a.cos() * uvr + a.sin() * up;
-        let geo = aero_geometry(&ub, &vrel, &yg);
+        let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &ub, &vrel, &yg);
         assert!((geo.alpha_rad - a).abs() < 1e-15);
         if let Some(p) = prev {
             assert!((geo.un - p).norm() < 2e-9, "jump at alpha {a}");
@@ -283,17 +283,17 @@ fn degenerate_cases() {
     let (xg, yg, zg) = ksc_axes();
     // 1_b parallel to V_r: alpha = 0, 1_n = u.
     let vrel = 250.0 * xg + 5.0 * zg;
-    let geo = aero_geometry(&vrel.normalize(), &vrel, &yg);
+    let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &vrel.normalize(), &vrel, &yg);
     assert!(geo.alpha_rad.abs() < 1e-15);
     assert_eq!(geo.un, geo.up);
     // Antiparallel: |alpha| = pi, 1_n = -u (the in-plane limit).
-    let geo = aero_geometry(&(-vrel.normalize()), &vrel, &yg);
+    let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &(-vrel.normalize()), &vrel, &yg);
     assert!((geo.alpha_rad - PI).abs() < 1e-15);
     assert!((geo.un + geo.up).norm() < 1e-15);
     // On the pad: 1_Vr := 1_b, alpha = 0, 1_n = u = unit(Y_G x 1_b).
     let ub = xg;
     for v in [Vector3::zeros(), Vector3::new(1e-12, -3e-13, 2e-13)] {
-        let geo = aero_geometry(&ub, &v, &yg);
+        let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &ub, &v, &yg);
         assert_eq!(geo.alpha_rad, 0.0);
         assert_eq!(geo.uvr, ub);
         assert!((geo.up - (-zg)).norm() < 1e-15, "u = Y_G x X_G = -Z_G");
@@ -301,11 +301,11 @@ fn degenerate_cases() {
     }
     // Relative velocity along Y_G: u falls back to the normal part of 1_b, alpha >= 0.
     let ub = (yg + 0.2 * xg).normalize();
-    let geo = aero_geometry(&ub, &(7.0 * yg), &yg);
+    let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &ub, &(7.0 * yg), &yg);
     assert!((geo.up - xg).norm() < 1e-14);
     assert!((geo.alpha_rad - 0.2f64.atan()).abs() < 1e-14);
     assert!(geo.un.dot(&ub).abs() < 1e-15);
-    let geo = aero_geometry(&yg, &(7.0 * yg), &yg);
+    let geo = aero_geometry_with(AeroFrame::ZeroSideslip, &yg, &(7.0 * yg), &yg);
     assert!(geo.alpha_rad.abs() < 1e-15);
     assert!(geo.up.dot(&yg).abs() < 1e-15 && (geo.up.norm() - 1.0).abs() < 1e-15);
 }

@@ -15,6 +15,7 @@ pub use derived::{inclination_reachable, launch_azimuth_deg};
 pub use load::{load_mission, load_vehicle};
 
 use crate::atmosphere::Atmosphere;
+use crate::frames::AeroFrame;
 use crate::planet::{LaunchSite, Planet};
 use crate::vehicle::Vehicle;
 use nalgebra::Vector3;
@@ -250,4 +251,7 @@ pub struct Mission {
     pub truth: TruthOptions,
     /// Closed-loop guidance cycle (s).
     pub guidance_cycle_s: f64,
+    /// Convention for alpha and 1_n (`[model] aero_frame`), used by the planner and the
+    /// truth model alike; see [`crate::frames`] ("aero").
+    pub aero_frame: AeroFrame,
 }

@@ -128,6 +128,8 @@ pub struct RawMission {
     pub truth: RawTruth,
     #[serde(default)]
     pub guidance: RawGuidance,
+    #[serde(default)]
+    pub model: RawModel,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -313,6 +315,21 @@ pub struct RawTruth {
 #[serde(deny_unknown_fields)]
 pub struct RawGuidance {
     pub cycle_s: Option<f64>,
+}
+
+/// `aero_frame = "heads_up" | "zero_sideslip"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RawAeroFrame {
+    HeadsUp,
+    ZeroSideslip,
+}
+
+/// `[model]`: physical-model choices shared by the planner and the truth model.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawModel {
+    pub aero_frame: Option<RawAeroFrame>,
 }
 
 impl<'de> Deserialize<'de> for RawGravityReference {

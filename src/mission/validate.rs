@@ -7,6 +7,7 @@ use super::derived::inclination_reachable;
 use super::raw::*;
 use super::vehicle_file::mass_budget;
 use super::*;
+use crate::frames::AeroFrame;
 use crate::planet::{LaunchSite, Planet};
 use std::path::Path;
 
@@ -66,6 +67,10 @@ pub(crate) fn validate_mission(
             raw.guidance.cycle_s.unwrap_or(DEFAULT_GUIDANCE_CYCLE_S),
             "s",
         )?,
+        aero_frame: match raw.model.aero_frame {
+            None | Some(RawAeroFrame::HeadsUp) => AeroFrame::HeadsUp,
+            Some(RawAeroFrame::ZeroSideslip) => AeroFrame::ZeroSideslip,
+        },
     })
 }
 

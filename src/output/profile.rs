@@ -87,7 +87,7 @@ impl RowContext {
         let vrel = v - planet.omega_vec().cross(r);
         let atm = self.mission.atmosphere.sample(altitude_m);
         let y_g = self.t_eg.row(1).transpose();
-        let geo = frames::aero_geometry(ub, &vrel, &y_g);
+        let geo = frames::aero_geometry_with(self.mission.aero_frame, ub, &vrel, &y_g);
         let (pitch, yaw) = frames::pitch_yaw_from_body_axis(&(self.t_eg * ub));
         ProfileRow {
             t_s,

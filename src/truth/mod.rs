@@ -19,7 +19,9 @@
 //! axial law (all burns), and the mass flow follows the throttle flown; in a coast the
 //! reported body axis is the inertial-velocity direction. Off-nominal scales: thrust
 //! (including DeltaT) times `thrust_scale`, mass flow times `mass_flow_scale`, density
-//! (and its slope) times `density_scale`, C_A and C_N times `aero_scale`.
+//! (and its slope) times `density_scale`, C_A, C_N (and the heads-up side force C_Y)
+//! times `aero_scale`. alpha, 1_n and the side force follow the mission's
+//! `model.aero_frame` ([`crate::frames`], "aero").
 //!
 //! Integration: [`crate::integrate::Dopri5`] with `truth.rel_tol` / `truth.abs_tol`
 //! (mission defaults 1e-10 / 1e-12) on the state (r/R0, V/sqrt(R0 g0), m/m_start), time in
@@ -37,3 +39,6 @@ pub use model::{guidance_y_axis, Flow, TruthModel, TruthSettings};
 pub use sim::{start_state, EVENT_TOL_S};
 pub use state::{EventKind, Phase, Sample, Trajectory, TruthEvent, TruthState};
 pub use steering::{Command, Steering, SteeringTable};
+
+#[cfg(test)]
+mod frame_tests;

@@ -5,7 +5,9 @@ use super::error::TruthError;
 use super::state::TruthState;
 use super::steering::Command;
 use crate::atmosphere::Atmosphere;
-use crate::frames::{aero_geometry, launch_azimuth_rad, t_eg};
+use crate::frames::{
+    aero_geometry_with, launch_azimuth_rad, side_force_coefficient, t_eg, AeroFrame,
+};
 use crate::mission::{Mission, TruthOptions, WindProfile};
 use crate::planet::Planet;
 use crate::propulsion::{
@@ -99,6 +101,9 @@ pub struct TruthModel {
     pub truth: TruthOptions,
     /// Guidance-frame Y axis in ECI (row 2 of T_EG, Eq. 3.17): fixes the sign of alpha.
     pub y_g: Vector3<f64>,
+    /// Convention for alpha and 1_n ([`crate::frames`], "aero"); the mission's
+    /// `model.aero_frame` in [`TruthModel::from_mission`], heads-up from [`TruthModel::new`].
+    pub aero_frame: AeroFrame,
     pub settings: TruthSettings,
     /// One engine per segment with the truth thrust and flow scales applied.
     engines: Vec<Engine>,
@@ -118,20 +123,27 @@ pub fn guidance_y_axis(mission: &Mission) -> Result<Vector3<f64>, TruthError> {
 }
 
 impl TruthModel {
-    /// The model of a mission (vehicle, planet, atmosphere, `mission.truth`).
+    /// The model of a mission (vehicle, planet, atmosphere, `mission.truth`,
+    /// `mission.aero_frame`).
     pub fn from_mission(mission: &Mission, settings: TruthSettings) -> Result<Self, TruthError> {
         let y_g = guidance_y_axis(mission)?;
-        Self::new(
+        Ok(Self::new(
             mission.planet,
             mission.atmosphere,
             mission.vehicle.clone(),
             mission.truth.clone(),
             y_g,
             settings,
-        )
+        )?
+        .with_aero_frame(mission.aero_frame))
     }
 
-    /// The model from its parts. Thrust (with its DeltaT table) is multiplied by
+    /// The same model with another convention for alpha and 1_n.
+    pub fn with_aero_frame(self, aero_frame: AeroFrame) -> Self {
+        Self { aero_frame, ..self }
+    }
+
+    /// The model from its parts, in the default (heads-up) aerodynamic frame. Thrust (with its DeltaT table) is multiplied by
     /// `truth.thrust_scale` and the mass flow by `truth.mass_flow_scale`.
     pub fn new(
         planet: Planet,
@@ -190,6 +202,7 @@ impl TruthModel {
             vehicle,
             truth,
             y_g: y_g / norm,
+            aero_frame: AeroFrame::default(),
             settings,
             engines,
         })
@@ -227,7 +240,8 @@ impl TruthModel {
         let (Some(k), Some(cmd)) = (segment, command) else {
             let vn = v.norm();
             let body_axis = if vn > 0.0 { v / vn } else { r / rn };
-            let alpha_rad = aero_geometry(&body_axis, &vrel, &self.y_g).alpha_rad;
+            let alpha_rad =
+                aero_geometry_with(self.aero_frame, &body_axis, &vrel, &self.y_g).alpha_rad;
             return Ok(Flow {
                 accel_mps2: gravity,
                 mass_flow_kg_s: 0.0,
@@ -256,12 +270,19 @@ impl TruthModel {
         let ub = cmd.body_axis_eci / axis_norm;
         let seg = &self.vehicle.segments[k];
         let engine = &self.engines[k];
-        let geo = aero_geometry(&ub, &vrel, &self.y_g);
-        // Eqs. 3.3-3.4: A = -q S C_A 1_b, N = q S C_N 1_n, only in the atmospheric portion.
+        let geo = aero_geometry_with(self.aero_frame, &ub, &vrel, &self.y_g);
+        // Eqs. 3.3-3.4: A = -q S C_A 1_b, N = q S C_N 1_n, only in the atmospheric portion;
+        // heads-up adds the side force q S C_Y 1_y of the sideslip (frames, "aero").
         let aero_accel = if seg.atmospheric {
-            let c = self.vehicle.aero.coefficients(mach, geo.alpha_rad);
+            let aero = &self.vehicle.aero;
+            let c = aero.coefficients(mach, geo.alpha_rad);
             let qs = q_pa * self.vehicle.reference_area_m2 * self.truth.aero_scale / m;
-            ub * (-qs * c.ca) + geo.un * (qs * c.cn)
+            let cy = if geo.sideslip_rad == 0.0 {
+                0.0
+            } else {
+                side_force_coefficient(aero.coefficients(mach, 0.0).cn_alpha, geo.sideslip_rad)
+            };
+            ub * (-qs * c.ca) + geo.un * (qs * c.cn) + geo.uy * (qs * cy)
         } else {
             Vector3::zeros()
         };

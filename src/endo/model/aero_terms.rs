@@ -4,10 +4,13 @@
 //! With K = R0 rho(r) S_ref / (2 m(tau)) (dimensionless) and v = |V_r|,
 //! A = K v^2 C_A(Ma, alpha), N = K v^2 C_N(Ma, alpha) (Eqs. 3.3-3.4), Ma = v * V_unit / a(r),
 //! T = (eta T_vac + DeltaT(h)) / (m g0) (Eq. 3.5), V_r = V - omega_E x r (Eq. 3.6; no wind
-//! in the planner).
+//! in the planner). alpha and 1_n in either convention of [`crate::frames`] ("aero").
 
 use crate::aero::{AeroCoefficients, AeroModel};
-use crate::frames::{aero_geometry, AeroGeometry, ALPHA_ZERO_RAD, PAD_SPEED_THRESHOLD};
+use crate::frames::{
+    aero_geometry_with, side_force_coefficient, AeroFrame, AeroGeometry, ALPHA_ZERO_RAD,
+    PAD_SPEED_THRESHOLD,
+};
 use nalgebra::Vector3;
 
 /// What depends on (tau, r, V) but not on the body axis.
@@ -36,39 +39,65 @@ pub(crate) struct Local {
     pub throttle: f64,
     pub mass_kg: f64,
     pub q_pa: f64,
+    /// Heads-up: C_N,alpha(Ma, 0) and d/dMa of it (the side-force slope); 0 otherwise.
+    pub cn_alpha0: f64,
+    pub cn_alpha0_mach: f64,
 }
 
 /// The aerodynamic part of the model at one body axis.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Forces {
+    pub frame: AeroFrame,
     pub ub: Vector3<f64>,
     pub geo: AeroGeometry,
     pub c: AeroCoefficients,
     /// A and N (g0).
     pub axial: f64,
     pub normal: f64,
+    /// Heads-up: C_N,alpha(Ma, 0) and its Mach slope, and the side force
+    /// Y = K v^2 C_Y (g0) along 1_y (C_Y = -C_N,alpha(Ma, 0) beta); all 0 with zero sideslip.
+    pub cn_alpha0: f64,
+    pub cn_alpha0_mach: f64,
+    pub side: f64,
 }
 
 impl Forces {
-    /// 1_b normalised, alpha and 1_n of MODEL.md, the coefficients and A, N.
-    pub fn new(local: &Local, ub: &Vector3<f64>, y_g: &Vector3<f64>, aero: &AeroModel) -> Self {
+    /// 1_b normalised, alpha and 1_n in convention `frame`, the coefficients and A, N.
+    pub fn new(
+        local: &Local,
+        ub: &Vector3<f64>,
+        y_g: &Vector3<f64>,
+        aero: &AeroModel,
+        frame: AeroFrame,
+    ) -> Self {
         let ub = ub.normalize();
-        let geo = aero_geometry(&ub, &local.vr, y_g);
+        let geo = aero_geometry_with(frame, &ub, &local.vr, y_g);
         let c = aero.coefficients(local.mach, geo.alpha_rad);
         let kv2 = local.k * local.speed * local.speed;
+        let (cn_alpha0, cn_alpha0_mach) = match frame {
+            AeroFrame::HeadsUp => (local.cn_alpha0, local.cn_alpha0_mach),
+            AeroFrame::ZeroSideslip => (0.0, 0.0),
+        };
         Self {
+            frame,
             ub,
             geo,
             c,
             axial: kv2 * c.ca,
             normal: kv2 * c.cn,
+            cn_alpha0,
+            cn_alpha0_mach,
+            side: kv2 * side_force_coefficient(cn_alpha0, geo.sideslip_rad),
         }
     }
 
-    /// V' of Eq. 3.2: -r/r^3 + (T - A) 1_b + N 1_n.
+    /// V' of Eq. 3.2: -r/r^3 + (T - A) 1_b + N 1_n (+ Y 1_y, heads-up).
     pub fn acceleration(&self, local: &Local) -> Vector3<f64> {
         let r3 = local.rn * local.rn * local.rn;
-        -local.r / r3 + self.ub * (local.thrust - self.axial) + self.geo.un * self.normal
+        -local.r / r3
+            + self.ub * (local.thrust - self.axial)
+            + self.geo.un * self.normal
+            + self.geo.uy * self.side
     }
 
     /// The part of Eq. 3.24 that depends on x and p: p_r.V + p_V.V' (the constraint term
@@ -89,15 +118,38 @@ impl Forces {
         let (r, rn) = (&local.r, local.rn);
         let r3 = rn * rn * rn;
         let gravity_r = -pv / r3 + r * (3.0 * pv.dot(r) / (r3 * rn * rn));
-        let (pb, pn) = (pv.dot(&self.ub), pv.dot(&self.geo.un));
+        let (pb, pn, py) = (pv.dot(&self.ub), pv.dot(&self.geo.un), pv.dot(&self.geo.uy));
         let c = &self.c;
         let v = local.speed;
-        // Phi_a = K v^2 (-pb C_A + pn C_N): the aerodynamic part of p_V.V'.
-        let bracket = -pb * c.ca + pn * c.cn;
-        let bracket_mach = -pb * c.ca_mach + pn * c.cn_mach;
+        let beta = self.geo.sideslip_rad;
+        // Phi_a = K v^2 (-pb C_A + pn C_N + py C_Y): the aerodynamic part of p_V.V'
+        // (C_Y = -C_N,alpha(Ma, 0) beta, heads-up only).
+        let bracket = -pb * c.ca + pn * c.cn - py * self.cn_alpha0 * beta;
+        let bracket_mach = -pb * c.ca_mach + pn * c.cn_mach - py * self.cn_alpha0_mach * beta;
         let bracket_alpha = -pb * c.ca_alpha + pn * c.cn_alpha;
         let g = if v <= PAD_SPEED_THRESHOLD {
             Vector3::zeros()
+        } else if self.frame == AeroFrame::HeadsUp {
+            // 1_n = unit(Y_G x 1_b) does not depend on V_r; alpha = atan2(c, a) with
+            // a = V_r.1_b, c = -V_r.1_n: d alpha / d V_r = -(a 1_n + c 1_b) / (a^2 + c^2).
+            // a = c = 0 (V_r along the body y axis, never flown): taken as 0.
+            let (a, cc) = (local.vr.dot(&self.ub), -local.vr.dot(&self.geo.un));
+            let rho2 = a * a + cc * cc;
+            let d_alpha = if rho2 > PAD_SPEED_THRESHOLD * PAD_SPEED_THRESHOLD {
+                -(self.geo.un * a + self.ub * cc) / rho2
+            } else {
+                Vector3::zeros()
+            };
+            // beta = asin(V_r.1_y / v): d beta / d V_r = (1_y - sin(beta) 1_Vr) / (v cos(beta)).
+            let cb = beta.cos();
+            let d_beta = if cb > ALPHA_ZERO_RAD {
+                (self.geo.uy - self.geo.uvr * beta.sin()) / (v * cb)
+            } else {
+                Vector3::zeros()
+            };
+            let radial = 2.0 * v * bracket + v * v * local.mach_per_speed * bracket_mach;
+            let angles = d_alpha * bracket_alpha - d_beta * (py * self.cn_alpha0);
+            (self.geo.uvr * radial + angles * (v * v)) * local.k
         } else {
             let e = self.geo.uvr;
             let (sa, ca) = self.geo.alpha_rad.sin_cos();

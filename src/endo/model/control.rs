@@ -7,6 +7,16 @@
 //! 1_b(beta) = cos(beta) 1_Vr + sin(beta) w, which is Eq. 3.32
 //! (sin(beta)/sin(Phi) 1_pV + sin(Phi - beta)/sin(Phi) 1_Vr) without the division by sin(Phi).
 //!
+//! Two conventions for alpha and 1_n ([`crate::frames`], "aero"):
+//!
+//! - Heads-up (default): the scan below over beta (comparing H itself, sampled every
+//!   <= `GRID_STEP_RAD`) only seeds the search; each interior local maximum of the samples
+//!   is refined to the local maximum of H over the whole sphere of 1_b
+//!   (module `heads_up`), since 1_n is tied to Y_G and the maximiser leaves the plane of
+//!   p_V and V_r when that plane is tilted against the launch plane. In launch-plane flight
+//!   both conventions coincide.
+//! - Zero sideslip (MODEL.md as written): the rest of these docs.
+//!
 //! Sign of alpha (MODEL.md): alpha has the sign of 1_b.u, u = unit(Y_G x 1_Vr), and
 //! 1_b.u = sin(beta) (w.u), so alpha = s beta with s = sign(w.u) (+1 when w.u = 0). The
 //! normal is then 1_n = s (-sin(beta) 1_Vr + cos(beta) w), so with P = |p_V|
@@ -36,7 +46,8 @@
 //! where 1_b.u changes sign; when the plane of p_V and V_r is far from the launch plane
 //! (|w.u| small: p_V off V_r mostly cross-range) a body axis tilted out of the plane just
 //! across 1_b.u = 0 can give a larger H. The search stays in the plane (the dissertation's
-//! method); in launch-plane flight w = +-u and the case cannot arise.
+//! method); in launch-plane flight w = +-u and the case cannot arise. The heads-up
+//! convention has no such jump.
 //!
 //! Limits (documented choices; no division by zero, no NaN from these cases):
 //! - V_r = 0 (|V_r| <= `PAD_SPEED_THRESHOLD`, at the pad): q = 0, so 1_b = 1_pV.
@@ -49,7 +60,8 @@
 //!   1_pV itself is not stationary there).
 
 use super::aero_terms::AlphaSlice;
-use crate::frames::PAD_SPEED_THRESHOLD;
+use super::heads_up::HeadsUpH;
+use crate::frames::{AeroFrame, PAD_SPEED_THRESHOLD};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -77,6 +89,9 @@ pub enum ControlCase {
     Stationary,
     /// An end of the bracket (no interior maximum beat it).
     BracketEnd,
+    /// Heads-up only: the refinement off the plane stopped at its iteration cap (or could
+    /// not increase H); the best body axis it reached.
+    Unconverged,
 }
 
 /// The optimal body axis and where it sits in the plane of p_V and V_r.
@@ -86,7 +101,8 @@ pub struct Control {
     pub body_axis: Vector3<f64>,
     /// Phi = angle(p_V, V_r) (rad), Eq. 3.29; 0 at the pad or without a primer.
     pub phi_rad: f64,
-    /// beta = angle from V_r towards p_V in their plane (rad); alpha = +-beta.
+    /// beta = angle from V_r towards p_V in their plane (rad); alpha = +-beta with zero
+    /// sideslip. Heads-up: the angle of the projection of 1_b on that plane.
     pub beta_rad: f64,
     pub case: ControlCase,
 }
@@ -123,11 +139,13 @@ impl Plane<'_> {
     }
 }
 
-/// The optimal body axis at relative velocity `vr` and primer `pv` (ECI), guidance axis
-/// `y_g`, radius direction `rhat` (used only when both V_r and p_V vanish). `plane` maps
-/// (phi, s) to the in-plane search data; `full_h` is the Hamiltonian at a body axis, on
-/// which the candidates are compared.
+/// The optimal body axis in convention `frame` at relative velocity `vr` and primer `pv`
+/// (ECI), guidance axis `y_g`, radius direction `rhat` (used only when both V_r and p_V
+/// vanish). `plane` maps (phi, s) to the in-plane search data (heads-up uses its T, K v^2
+/// and coefficients); `full_h` is the Hamiltonian at a body axis, on which the candidates
+/// are compared.
 pub(crate) fn optimal_axis<'a>(
+    frame: AeroFrame,
     vr: &Vector3<f64>,
     pv: &Vector3<f64>,
     y_g: &Vector3<f64>,
@@ -178,6 +196,11 @@ pub(crate) fn optimal_axis<'a>(
     let axis = |beta: f64| e * beta.cos() + w * beta.sin();
     let (lo, hi) = (-BRACKET_MARGIN_RAD, (phi + BRACKET_MARGIN_RAD).min(PI));
     let n = (((hi - lo) / GRID_STEP_RAD).ceil() as usize).max(2);
+    if frame == AeroFrame::HeadsUp {
+        let hu = HeadsUpH::new(pl.thrust, pl.kv2, pl.slice, &e, pv, &y_g.normalize());
+        let (b, case) = heads_up_search(&hu, &axis, lo, hi, n, &full_h);
+        return fixed(b, phi, b.dot(&w).atan2(b.dot(&e)), case);
+    }
     let grid = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
     let mut best = (lo, full_h(&axis(lo)), ControlCase::BracketEnd);
     let mut consider = |beta: f64, case: ControlCase| {
@@ -202,6 +225,41 @@ pub(crate) fn optimal_axis<'a>(
         prev = (b, g);
     }
     fixed(axis(best.0), phi, best.0, best.2)
+}
+
+/// Heads-up search: H sampled at n + 1 points of [lo, hi] along `axis(beta)`; every
+/// interior local maximum of the samples refined off the plane ([`HeadsUpH::refine`]);
+/// those and both ends compared on `full_h`.
+fn heads_up_search(
+    hu: &HeadsUpH,
+    axis: &impl Fn(f64) -> Vector3<f64>,
+    lo: f64,
+    hi: f64,
+    n: usize,
+    full_h: &impl Fn(&Vector3<f64>) -> f64,
+) -> (Vector3<f64>, ControlCase) {
+    let beta = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
+    let samples: Vec<f64> = (0..=n).map(|i| hu.value(&axis(beta(i)))).collect();
+    let mut best = (axis(lo), full_h(&axis(lo)), ControlCase::BracketEnd);
+    let mut consider = |b: Vector3<f64>, case: ControlCase| {
+        let h = full_h(&b);
+        if h > best.1 || (best.1.is_nan() && !h.is_nan()) {
+            best = (b, h, case);
+        }
+    };
+    consider(axis(hi), ControlCase::BracketEnd);
+    for i in 1..n {
+        if samples[i] >= samples[i - 1] && samples[i] > samples[i + 1] {
+            let (b, converged) = hu.refine(&axis(beta(i)));
+            let case = if converged {
+                ControlCase::Stationary
+            } else {
+                ControlCase::Unconverged
+            };
+            consider(b, case);
+        }
+    }
+    (best.0, best.2)
 }
 
 /// A zero of f in [a, b] with f(a) > 0 > f(b), given `fd` = (f, f'): Newton steps while

@@ -13,10 +13,13 @@
 //!   so the optimal 1_b does not depend on the scale of p.
 //! - V_r = V - omega_E x r (Eq. 3.6) with omega_E nondimensional. No wind in the planner:
 //!   a mission's wind profile belongs to the truth model only (MODEL.md "Winds").
-//! - alpha and 1_n follow MODEL.md ("Aerodynamics") through [`crate::frames::aero_geometry`]:
-//!   u = unit(Y_G x 1_Vr), alpha has the sign of 1_b.u, |alpha| = acos(1_b.1_Vr), 1_n is
-//!   normal to 1_b in the plane of (1_b, V_r) on the side of u; A acts along -1_b, N along
-//!   +1_n.
+//! - alpha and 1_n follow the mission's `aero_frame` through
+//!   [`crate::frames::aero_geometry_with`]: heads-up (default) 1_n = unit(Y_G x 1_b),
+//!   alpha = atan2(-1_Vr.1_n, 1_Vr.1_b), sideslip beta = asin(1_Vr.1_y) with the side
+//!   force Y = K v^2 C_Y along 1_y = 1_b x 1_n, C_Y = -C_N,alpha(Ma, 0) beta; or MODEL.md's
+//!   zero-sideslip construction (u = unit(Y_G x 1_Vr), alpha has the sign of 1_b.u,
+//!   |alpha| = acos(1_b.1_Vr), 1_n normal to 1_b in the plane of (1_b, V_r) on the side of
+//!   u; no side force). A acts along -1_b, N along +1_n.
 //! - The aerodynamic force acts over all of [0, tau_1] (every segment here is atmospheric).
 //!
 //! Costate equations (Eq. 3.25 at fixed 1_b). At the optimal 1_b the partial of H in the
@@ -36,7 +39,14 @@
 //!           - v C_N (p_V.1_y) / sin(alpha) 1_y ],
 //!
 //! with B = -Pb C_A + Pn C_N and B_Ma, B_alpha the same with the Mach and alpha partials.
-//! (The last term vanishes at the optimal 1_b, which is coplanar with p_V and V_r.) Since
+//! (The last term vanishes at the optimal 1_b, which is coplanar with p_V and V_r.) In the
+//! heads-up convention 1_n and 1_y do not depend on V_r, alpha = atan2(c, a) with
+//! a = V_r.1_b, c = -V_r.1_n, so d alpha = -(a 1_n + c 1_b)/(a^2 + c^2), and
+//! beta = asin(V_r.1_y / v), so d beta = (1_y - sin(beta) e)/(v cos(beta)). With
+//! Py = p_V.1_y, B = -Pb C_A + Pn C_N - Py C_N,alpha(Ma, 0) beta (and B_Ma likewise),
+//! G = K [(2 v B + v^2 c B_Ma) e + v^2 (B_alpha d alpha - Py C_N,alpha(Ma, 0) d beta)].
+//! The optimal heads-up 1_b is a stationary point of H on the whole sphere
+//! (module `heads_up`), so the envelope argument holds there too. Since
 //! V_r = V - omega x r, a function of V_r has r-gradient omega x (its V_r-gradient). So
 //!
 //!   dH/dV = p_r + G,
@@ -48,6 +58,7 @@
 
 mod aero_terms;
 pub mod control;
+mod heads_up;
 mod thrust;
 
 #[cfg(test)]
@@ -61,7 +72,7 @@ use self::control::{optimal_axis, Plane};
 use crate::aero::AeroModel;
 use crate::atmosphere::Atmosphere;
 use crate::endo::bvp::{Half, Rhs, Y};
-use crate::frames::FrameError;
+use crate::frames::{AeroFrame, FrameError};
 use crate::mission::Mission;
 use crate::propulsion::Engine;
 use crate::truth::{guidance_y_axis, TruthError};
@@ -152,6 +163,8 @@ pub struct EndoModel {
     reference_area_m2: f64,
     /// Guidance-frame Y axis in ECI (Eq. 3.17), unit: fixes the sign of alpha.
     y_g: Vector3<f64>,
+    /// Convention for alpha and 1_n (`mission.aero_frame`).
+    aero_frame: AeroFrame,
     /// Engines of the atmospheric segments, by segment index.
     engines: Vec<Engine>,
     history: ThrustHistory,
@@ -196,6 +209,7 @@ impl EndoModel {
             aero: v.aero.clone(),
             reference_area_m2: area,
             y_g: guidance_y_axis(mission)?.normalize(),
+            aero_frame: mission.aero_frame,
             engines,
             history,
         })
@@ -229,6 +243,10 @@ impl EndoModel {
     pub fn omega(&self) -> Vector3<f64> {
         self.omega
     }
+    /// Convention for alpha and 1_n.
+    pub fn aero_frame(&self) -> AeroFrame {
+        self.aero_frame
+    }
 
     fn local(&self, tau: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Local {
         let rn = r.norm();
@@ -246,6 +264,14 @@ impl EndoModel {
         let mach = speed * mach_per_speed;
         let weight_n = mass_kg * self.scales.accel_mps2;
         let speed_mps = speed * self.scales.speed_mps;
+        // Heads-up side-force slope C_N,alpha(Ma, 0) and its Mach derivative.
+        let (cn_alpha0, cn_alpha0_mach) = match self.aero_frame {
+            AeroFrame::HeadsUp => {
+                let c0 = self.aero.coefficients(mach, 0.0);
+                (c0.cn_alpha, c0.cn_mach_alpha)
+            }
+            AeroFrame::ZeroSideslip => (0.0, 0.0),
+        };
         Local {
             r: *r,
             rn,
@@ -263,16 +289,19 @@ impl EndoModel {
             throttle,
             mass_kg,
             q_pa: 0.5 * air.density_kg_m3 * speed_mps * speed_mps,
+            cn_alpha0,
+            cn_alpha0_mach,
         }
     }
 
     fn forces(&self, local: &Local, ub: &Vector3<f64>) -> Forces {
-        Forces::new(local, ub, &self.y_g, &self.aero)
+        Forces::new(local, ub, &self.y_g, &self.aero, self.aero_frame)
     }
 
     fn control_at(&self, local: &Local, pr: &Vector3<f64>, pv: &Vector3<f64>) -> Control {
         let kv2 = local.k * local.speed * local.speed;
         optimal_axis(
+            self.aero_frame,
             &local.vr,
             pv,
             &self.y_g,

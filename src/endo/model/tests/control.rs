@@ -5,6 +5,7 @@ use crate::aero::AeroModel;
 use crate::endo::model::aero_terms::AlphaSlice;
 use crate::endo::model::control::{Plane, BRACKET_MARGIN_RAD};
 use crate::endo::model::ControlCase;
+use crate::frames::AeroFrame;
 
 /// h'(beta) and h''(beta) of the in-plane search against central differences of h and h'
 /// (step 1e-5 rad: truncation (1e-5)^2 h'''/6 ~ 1e-10 for |h'''| ~ 10; rounding
@@ -62,14 +63,21 @@ fn random_state(model: &EndoModel, rng: &mut Rng) -> (f64, Y) {
 
 /// The returned 1_b maximises H (Eq. 3.24) over a scan of 4001 directions of the bracket
 /// in the plane of p_V and V_r and is not beaten by tilts of +-1e-5 ... +-1e-2 rad out of
-/// that plane, on 300 random states. Tolerance 1e-12 (1 + |H|): the optimum is found to
-/// ~1e-15 rad and H is flat there.
+/// that plane, on 300 random states, in both conventions. Tolerance 1e-12 (1 + |H|): the
+/// optimum is found to ~1e-15 rad and H is flat there.
 ///
-/// Tilts that would carry 1_b across 1_b.u = 0 (|tilt| >= |1_b.u| / 2) are skipped: there
-/// MODEL.md's alpha changes sign and, C_N not being odd, H jumps (see `control` docs).
+/// Zero sideslip: tilts that would carry 1_b across 1_b.u = 0 (|tilt| >= |1_b.u| / 2) are
+/// skipped: there MODEL.md's alpha changes sign and, C_N not being odd, H jumps (see
+/// `control` docs). Heads-up: every tilt is tried, and also tilts within the plane.
 #[test]
 fn optimal_axis_maximises_the_hamiltonian() {
-    let model = model();
+    for frame in FRAMES {
+        optimal_axis_maximises_in(frame);
+    }
+}
+
+fn optimal_axis_maximises_in(frame: AeroFrame) {
+    let model = model_in(frame);
     let mut rng = Rng::new(2024);
     let (mut interior, mut tilts) = (0, 0);
     for i in 0..300 {
@@ -87,24 +95,27 @@ fn optimal_axis_maximises_the_hamiltonian() {
             let h = model.hamiltonian_xp(tau, &y, &(e * b.cos() + w * b.sin()));
             assert!(
                 h <= h_opt + tol,
-                "state {i}: beta {b} gives H {h} > {h_opt} at beta {} ({:?})",
+                "{frame:?} state {i}: beta {b} gives H {h} > {h_opt} at beta {} ({:?})",
                 c.beta_rad,
                 c.case
             );
         }
         let out = e.cross(&w);
+        let inplane = out.cross(&c.body_axis);
         let bu = c.body_axis.dot(&model.y_g().cross(&e).normalize()).abs();
         for eps in [1e-5f64, 1e-4, 1e-3, 1e-2, -1e-5, -1e-4, -1e-3, -1e-2] {
-            if eps.abs() >= 0.5 * bu {
+            if frame == AeroFrame::ZeroSideslip && eps.abs() >= 0.5 * bu {
                 continue;
             }
             tilts += 1;
             let h = model.hamiltonian_xp(tau, &y, &(c.body_axis + out * eps));
             assert!(
                 h <= h_opt + tol,
-                "state {i}: out-of-plane tilt {eps} gives H {h} > {h_opt} (beta {})",
+                "{frame:?} state {i}: out-of-plane tilt {eps} gives H {h} > {h_opt} (beta {})",
                 c.beta_rad
             );
+            let h = model.hamiltonian_xp(tau, &y, &(c.body_axis + inplane * eps));
+            assert!(h <= h_opt + tol, "{frame:?} state {i}: in-plane tilt {eps}");
         }
         if c.case == ControlCase::Stationary {
             interior += 1;
@@ -116,10 +127,17 @@ fn optimal_axis_maximises_the_hamiltonian() {
 }
 
 /// The root satisfies Eq. 3.31 as printed (s = +1: p_V on the side of u):
-/// tan(Phi - alpha) (T - A + N_alpha) - (A_alpha + N) = 0, with the model's coefficients.
+/// tan(Phi - alpha) (T - A + N_alpha) - (A_alpha + N) = 0, with the model's coefficients,
+/// in both conventions (the states are in the launch plane, where they coincide).
 #[test]
 fn optimum_satisfies_eq_3_31() {
-    let model = model();
+    for frame in FRAMES {
+        optimum_satisfies_eq_3_31_in(frame);
+    }
+}
+
+fn optimum_satisfies_eq_3_31_in(frame: AeroFrame) {
+    let model = model_in(frame);
     let ax = axes(&model);
     for &(t_s, alt, speed, gamma, tilt) in &[
         (20.0, 1_500.0, 100.0, 85.0, 0.3),
@@ -230,4 +248,87 @@ fn limits_of_the_optimality_condition() {
         let (ub, _) = model.body_axis(tau, &y);
         assert!(ub.angle(&(ax.up + ax.down * 0.2)) < 1e-6);
     }
+}
+
+/// In the launch plane (V_r and p_V normal to Y_G) both conventions give the same body
+/// axis, to 1e-12 (|difference| of the unit vectors; the two searches converge to ~1e-15
+/// rad on equal functions), on 200 random planar states.
+#[test]
+fn conventions_agree_in_the_launch_plane() {
+    let (hu, zs) = (
+        model_in(AeroFrame::HeadsUp),
+        model_in(AeroFrame::ZeroSideslip),
+    );
+    let ax = axes(&hu);
+    let mut rng = Rng::new(77);
+    for i in 0..200 {
+        let tau = hu.scales().time_nd(rng.range(0.0, 150.0));
+        let gamma = rng.range(10.0, 89.0);
+        let g = gamma.to_radians() + rng.range(-0.8, 0.8);
+        let pv = (ax.up * g.sin() + ax.down * g.cos()) * rng.range(0.5, 2.0);
+        let pr = ax.up * rng.range(-1.0, 1.0) + ax.down * rng.range(-1.0, 1.0);
+        let (alt, speed) = (rng.range(200.0, 60_000.0), rng.range(5.0, 2_500.0));
+        // No Earth rotation in the test state: V_r = V - omega x r is put in the plane.
+        let y = state(&hu, alt, speed, gamma, 0.0, pr, pv);
+        assert!(vrel(&hu, &y).dot(&ax.y_g).abs() < 1e-12);
+        let (a, b) = (hu.control(tau, &y), zs.control(tau, &y));
+        let diff = (a.body_axis - b.body_axis).norm();
+        assert!(
+            diff < 1e-12,
+            "state {i}: {diff:e} ({:?} / {:?})",
+            a.case,
+            b.case
+        );
+    }
+}
+
+/// Heads-up off the launch plane: the optimum leaves the plane of p_V and V_r by at most
+/// 0.1 sin(tilt of that plane against the launch plane) (measured: 0.079; the shift comes
+/// from the asymmetric terms C_N(0), C_A,alpha(0), C_N,alpha2 of the fits) and beats the
+/// best in-plane axis of a 4001-point scan (tolerance 1e-12 (1 + |H|)), on 100 states with
+/// up to 80 m/s of cross-range V_r and p_V up to 0.2 out of the launch plane.
+#[test]
+fn heads_up_optimum_leaves_the_plane_by_little() {
+    let model = model_in(AeroFrame::HeadsUp);
+    let ax = axes(&model);
+    let mut rng = Rng::new(91);
+    let mut largest = 0.0f64;
+    for _ in 0..100 {
+        let tau = model.scales().time_nd(rng.range(20.0, 120.0));
+        let gamma = rng.range(20.0, 80.0);
+        let g = gamma.to_radians() + rng.range(-0.3, 0.3);
+        let pv = ax.up * g.sin() + ax.down * g.cos() + ax.y_g * rng.range(-0.2, 0.2);
+        let y = state(
+            &model,
+            rng.range(2_000.0, 40_000.0),
+            rng.range(150.0, 1_500.0),
+            gamma,
+            rng.range(-80.0, 80.0),
+            rng.vector(1.0),
+            pv,
+        );
+        let c = model.control(tau, &y);
+        assert_eq!(c.case, ControlCase::Stationary);
+        let e = vrel(&model, &y).normalize();
+        let w = (pv - e * pv.dot(&e)).normalize();
+        let normal = e.cross(&w);
+        let off = c.body_axis.dot(&normal).asin().abs();
+        // sin of the angle between the plane and the launch plane (normals Y_G and `normal`).
+        let tilt = normal.cross(&ax.y_g).norm();
+        assert!(
+            off <= 0.1 * tilt,
+            "off the plane by {off} at a tilt of {tilt}"
+        );
+        largest = largest.max(off);
+        let h_opt = model.hamiltonian_xp(tau, &y, &c.body_axis);
+        let best_in_plane = (0..=4000)
+            .map(|j| -0.25 + (c.phi_rad + 0.5) * j as f64 / 4000.0)
+            .map(|b| model.hamiltonian_xp(tau, &y, &(e * b.cos() + w * b.sin())))
+            .fold(f64::MIN, f64::max);
+        assert!(best_in_plane <= h_opt + 1e-12 * (1.0 + h_opt.abs()));
+    }
+    assert!(
+        largest > 0.01,
+        "the optimum should leave the plane: at most {largest}"
+    );
 }

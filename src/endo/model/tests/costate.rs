@@ -41,7 +41,7 @@ const fn case(
 /// Pad to 60 km; US76 layer boundaries (11.02, 20.06, 32.16, 47.35, 51.41 km geometric)
 /// are kept clear of the 13 mm position step. Mach numbers at 8 km (a = 308.1 m/s):
 /// 0.90, 0.95, 1.00, 1.05, 1.10.
-const CASES: [Case; 16] = [
+const CASES: [Case; 18] = [
     case("near pad, 2 m/s", 0.5, 2.0, 2.0, 89.0, 0.05, 0.0),
     case("near pad, 2 m/s, alpha < 0", 0.5, 2.0, 2.0, 89.0, -0.2, 0.0),
     case("low speed", 10.0, 300.0, 60.0, 88.0, 0.1, 0.0),
@@ -65,6 +65,26 @@ const CASES: [Case; 16] = [
         -1.0,
     ),
     case("Mach 5", 120.0, 30_000.0, 1_500.0, 30.0, 0.02, 0.0),
+    Case {
+        name: "cross-range V_r",
+        t_s: 60.0,
+        altitude_m: 9_000.0,
+        speed_mps: 350.0,
+        gamma_deg: 55.0,
+        lateral_mps: 40.0,
+        alpha: 0.08,
+        roll: 0.3,
+    },
+    Case {
+        name: "cross-range V_r, alpha < 0",
+        t_s: 90.0,
+        altitude_m: 20_000.0,
+        speed_mps: 900.0,
+        gamma_deg: 40.0,
+        lateral_mps: -150.0,
+        alpha: -0.05,
+        roll: -0.4,
+    },
     case(
         "Mach 7, thin air",
         150.0,
@@ -85,10 +105,18 @@ const CASES: [Case; 16] = [
 /// the altitude |r| - 1 carries the ulp of |r| (1.4e-9 m against a 0.13 m difference,
 /// 1e-8 relative), and |H| <= ~30 gives eps 30 / (2h) ~ 3e-7 absolute in V, 3e-6 at the
 /// 1e-10 steps. Observed: <= 5e-8 relative. Tolerance: 1e-6 (1 + |dH/dx|) per component,
-/// with |dH/dx| the norm of the half (r or V) being compared.
+/// with |dH/dx| the norm of the half (r or V) being compared. Both conventions; the fixed
+/// 1_b has MODEL.md's alpha (zero sideslip; heads-up in the launch plane, otherwise the
+/// pitch-plane angle of 1_Vr, computed here from its definition).
 #[test]
 fn costate_rates_match_central_differences_of_h() {
-    let model = model();
+    for frame in FRAMES {
+        costate_rates_match_in(frame);
+    }
+}
+
+fn costate_rates_match_in(frame: AeroFrame) {
+    let model = model_in(frame);
     let mut rng = Rng::new(7);
     for c in &CASES {
         let tau = model.scales().time_nd(c.t_s);
@@ -104,12 +132,19 @@ fn costate_rates_match_central_differences_of_h() {
         );
         let ub = axis_at(&model, &y, c.alpha, c.roll);
         let a = model.aero_state_at(tau, &y, &ub);
+        let expected = if frame == AeroFrame::HeadsUp && (c.roll != 0.0 || c.lateral_mps != 0.0) {
+            let e = vrel(&model, &y).normalize();
+            let n = model.y_g().cross(&ub).normalize();
+            (-e.dot(&n)).atan2(e.dot(&ub))
+        } else {
+            c.alpha
+        };
         assert!(
-            (a.alpha_rad - c.alpha).abs() < 1e-9,
-            "{}: alpha {} != {}",
+            (a.alpha_rad - expected).abs() < 1e-9,
+            "{:?} {}: alpha {} != {expected}",
+            frame,
             c.name,
             a.alpha_rad,
-            c.alpha
         );
         let analytic = model.costate_rates(tau, &y, &ub);
         let steps = [1e-8, 1e-8, 1e-8, 1e-9, 1e-9, 1e-9].map(|h| {
@@ -137,8 +172,8 @@ fn costate_rates_match_central_differences_of_h() {
             let tol = 1e-6 * (1.0 + a3.norm());
             assert!(
                 err < tol,
-                "{} (Mach {:.3}, q {:.0} Pa, alpha {:.3}): {} part analytic {:?} fd {:?} \
-                 err {err:e} >= {tol:e}",
+                "{frame:?} {} (Mach {:.3}, q {:.0} Pa, alpha {:.3}): {} part analytic {:?} \
+                 fd {:?} err {err:e} >= {tol:e}",
                 c.name,
                 a.mach,
                 a.q_pa,
@@ -184,10 +219,16 @@ fn rhs_is_state_and_costate_rates_at_the_optimal_axis() {
 /// dH/dx at fixed 1_b*, so the costate rates of the rhs equal -d/dx of the maximised H.
 /// Same steps as above; the optimum is re-solved at every perturbed state (root tolerance
 /// ~1e-15 rad, and H is stationary there, so the re-solve adds O(1e-30)). Tolerance
-/// 1e-6 (1 + |dH/dx|) as above.
+/// 1e-6 (1 + |dH/dx|) as above. Both conventions (heads-up: the maximum over the sphere).
 #[test]
 fn costate_rates_are_the_gradient_of_the_maximised_hamiltonian() {
-    let model = model();
+    for frame in FRAMES {
+        envelope_in(frame);
+    }
+}
+
+fn envelope_in(frame: AeroFrame) {
+    let model = model_in(frame);
     let ax = axes(&model);
     let mut rng = Rng::new(11);
     for &(t_s, alt, speed, gamma) in &[
@@ -212,7 +253,7 @@ fn costate_rates_are_the_gradient_of_the_maximised_hamiltonian() {
             let scale = 1.0 + f.fixed_rows::<3>(6 + 3 * (k / 3)).norm();
             assert!(
                 (f[6 + k] - fd).abs() < 1e-6 * scale,
-                "t {t_s} s, component {k}: rhs {} fd {fd}",
+                "{frame:?} t {t_s} s, component {k}: rhs {} fd {fd}",
                 f[6 + k]
             );
         }

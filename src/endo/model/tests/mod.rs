@@ -3,13 +3,16 @@
 mod control;
 mod costate;
 mod flight;
+mod heads_up;
+mod plans;
 mod thrust;
 
 use super::{EndoModel, ThrustHistory};
 use crate::aero::AeroModel;
 use crate::endo::bvp::{join, Half, Y};
+use crate::frames::AeroFrame;
 use crate::mission::{load_mission, Mission};
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 use std::path::Path;
 
 /// Mission 3 of Ch. 6 (generic vehicle, Appendix B aerodynamics, US76).
@@ -26,6 +29,16 @@ pub(super) fn model() -> EndoModel {
 pub(super) fn model_of(m: &Mission) -> EndoModel {
     let (h, _) = ThrustHistory::full_throttle(m).unwrap();
     EndoModel::new(m, h).unwrap()
+}
+
+/// Both conventions for alpha and 1_n.
+pub(super) const FRAMES: [AeroFrame; 2] = [AeroFrame::HeadsUp, AeroFrame::ZeroSideslip];
+
+/// The model of Mission 3 at full throttle in convention `frame`.
+pub(super) fn model_in(frame: AeroFrame) -> EndoModel {
+    let mut m = mission();
+    m.aero_frame = frame;
+    model_of(&m)
 }
 
 /// Mission 3 with the drag-only aerodynamics (C_D = `cd`): symmetric in alpha.
