@@ -142,8 +142,8 @@ impl Plane<'_> {
 /// The optimal body axis in convention `frame` at relative velocity `vr` and primer `pv`
 /// (ECI), guidance axis `y_g`, radius direction `rhat` (used only when both V_r and p_V
 /// vanish). `plane` maps (phi, s) to the in-plane search data (heads-up uses its T, K v^2
-/// and coefficients); `full_h` is the Hamiltonian at a body axis, on which the candidates
-/// are compared.
+/// and coefficients); `full_h` is the Hamiltonian at a body axis, on which the
+/// zero-sideslip candidates are compared.
 pub(crate) fn optimal_axis<'a>(
     frame: AeroFrame,
     vr: &Vector3<f64>,
@@ -198,7 +198,7 @@ pub(crate) fn optimal_axis<'a>(
     let n = (((hi - lo) / GRID_STEP_RAD).ceil() as usize).max(2);
     if frame == AeroFrame::HeadsUp {
         let hu = HeadsUpH::new(pl.thrust, pl.kv2, pl.slice, &e, pv, &y_g.normalize());
-        let (b, case) = heads_up_search(&hu, &axis, lo, hi, n, &full_h);
+        let (b, case) = heads_up_search(&hu, &axis, lo, hi, n);
         return fixed(b, phi, b.dot(&w).atan2(b.dot(&e)), case);
     }
     let grid = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
@@ -229,25 +229,24 @@ pub(crate) fn optimal_axis<'a>(
 
 /// Heads-up search: H sampled at n + 1 points of [lo, hi] along `axis(beta)`; every
 /// interior local maximum of the samples refined off the plane ([`HeadsUpH::refine`]);
-/// those and both ends compared on `full_h`.
+/// those and both ends compared on H (its 1_b-dependent part [`HeadsUpH::value`], which
+/// differs from the full H by terms free of 1_b).
 fn heads_up_search(
     hu: &HeadsUpH,
     axis: &impl Fn(f64) -> Vector3<f64>,
     lo: f64,
     hi: f64,
     n: usize,
-    full_h: &impl Fn(&Vector3<f64>) -> f64,
 ) -> (Vector3<f64>, ControlCase) {
     let beta = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
     let samples: Vec<f64> = (0..=n).map(|i| hu.value(&axis(beta(i)))).collect();
-    let mut best = (axis(lo), full_h(&axis(lo)), ControlCase::BracketEnd);
-    let mut consider = |b: Vector3<f64>, case: ControlCase| {
-        let h = full_h(&b);
+    let mut best = (axis(lo), samples[0], ControlCase::BracketEnd);
+    let mut consider = |b: Vector3<f64>, h: f64, case: ControlCase| {
         if h > best.1 || (best.1.is_nan() && !h.is_nan()) {
             best = (b, h, case);
         }
     };
-    consider(axis(hi), ControlCase::BracketEnd);
+    consider(axis(hi), samples[n], ControlCase::BracketEnd);
     for i in 1..n {
         if samples[i] >= samples[i - 1] && samples[i] > samples[i + 1] {
             let (b, converged) = hu.refine(&axis(beta(i)));
@@ -256,7 +255,7 @@ fn heads_up_search(
             } else {
                 ControlCase::Unconverged
             };
-            consider(b, case);
+            consider(b, hu.value(&b), case);
         }
     }
     (best.0, best.2)
