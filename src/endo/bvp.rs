@@ -18,16 +18,21 @@ pub trait Rhs {
     /// df/dy at (tau, y). The default is central differences of [`Rhs::rhs`] with a
     /// relative step of 1e-7 (override with an analytic one where available).
     fn jacobian(&self, tau: f64, y: &Y) -> Jac {
-        let mut j = Jac::zeros();
-        for k in 0..12 {
-            let h = 1e-7 * (1.0 + y[k].abs());
-            let (mut a, mut b) = (*y, *y);
-            a[k] += h;
-            b[k] -= h;
-            j.set_column(k, &((self.rhs(tau, &a) - self.rhs(tau, &b)) / (2.0 * h)));
-        }
-        j
+        central_difference_jacobian(|y| self.rhs(tau, y), y)
     }
+}
+
+/// df/dy by central differences of `f` with a relative step of 1e-7.
+pub fn central_difference_jacobian(f: impl Fn(&Y) -> Y, y: &Y) -> Jac {
+    let mut j = Jac::zeros();
+    for k in 0..12 {
+        let h = 1e-7 * (1.0 + y[k].abs());
+        let (mut a, mut b) = (*y, *y);
+        a[k] += h;
+        b[k] -= h;
+        j.set_column(k, &((f(&a) - f(&b)) / (2.0 * h)));
+    }
+    j
 }
 
 /// Boundary data of the atmospheric problem (Eqs. 5.3-5.4) on a uniform grid of `n`

@@ -368,6 +368,8 @@ impl EndoModel {
             ControlCase::Pad | ControlCase::Antiparallel => unit(pv),
             ControlCase::NoPrimer if moving => unit(&l.vr),
             ControlCase::NoPrimer => unit(&l.r),
+            // Heads-up only (that frame is differenced, not here): hold the axis.
+            ControlCase::Unconverged => lift(&control.body_axis),
             ControlCase::Stationary | ControlCase::BracketEnd => {
                 let e = unit(&l.vr);
                 let upv = unit(pv);

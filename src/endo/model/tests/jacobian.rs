@@ -2,12 +2,30 @@
 //! the rhs, entry by entry, and FD (Sec. 5.2.1) with it against FD with the default
 //! (central-difference) Jacobian.
 
-use super::*;
+use super::{mission as mission_in_frame, model_of, *};
 use crate::endo::bvp::{Boundary, Jac, Rhs};
 use crate::endo::fd::{solve_fd, FdOptions};
 use crate::endo::model::{Control, ControlCase};
+use crate::frames::AeroFrame;
 use std::hint::black_box;
 use std::time::Instant;
+
+/// The analytic Jacobian is the zero-sideslip frame's (the heads-up one is differenced).
+fn mission() -> Mission {
+    let mut m = mission_in_frame();
+    m.aero_frame = AeroFrame::ZeroSideslip;
+    m
+}
+
+fn model() -> EndoModel {
+    model_of(&mission())
+}
+
+fn drag_model(cd: f64) -> EndoModel {
+    let mut m = mission();
+    m.vehicle.aero = crate::aero::AeroModel::DragOnly { cd };
+    model_of(&m)
+}
 
 /// The model with the trait's default Jacobian (central differences of the same rhs).
 struct DefaultJacobian<'a>(&'a EndoModel);
@@ -374,7 +392,8 @@ fn generic_rhs_reproduces_the_rhs() {
 #[test]
 fn fd_converges_as_with_the_default_jacobian() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/ch6-m4.toml");
-    let mission = crate::mission::load_mission(&path, &[]).expect("shipped mission loads");
+    let mut mission = crate::mission::load_mission(&path, &[]).expect("shipped mission loads");
+    mission.aero_frame = AeroFrame::ZeroSideslip;
     let (history, _) = ThrustHistory::full_throttle(&mission).unwrap();
     let model = EndoModel::new(&mission, history).unwrap();
     let x0 = EndoModel::x0_from_mission(&mission);
