@@ -173,6 +173,27 @@ fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
         .collect()
 }
 
+/// One run of the mission's atmospheric solver on `model`.
+fn run_solver(
+    mission: &Mission,
+    model: &EndoModel,
+    solver: EndoSolver,
+    bc: &Boundary,
+    guess: &[Y],
+) -> crate::junction_homotopy::SolveResult {
+    match solver {
+        EndoSolver::Fd => solve_fd(model, bc, guess, &FdOptions::default())
+            .map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
+            .map_err(|e| e.to_string()),
+        EndoSolver::Fpi => solve_fpi(model, bc, guess, &fpi_options(mission))
+            .map(|(y, r)| (y, r.outer_iterations, r.outer_residual, r.wall_ms))
+            .map_err(|e| e.to_string()),
+    }
+}
+
+/// The atmospheric solve of one junction iteration: directly from `guess`, and where that
+/// fails and `endo.aero_continuation` is on, by the continuation of
+/// [`crate::junction_homotopy`] from the same guess.
 fn solve_endo(
     mission: &Mission,
     model: &EndoModel,
@@ -181,21 +202,42 @@ fn solve_endo(
     guess: &[Y],
     iteration: usize,
 ) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
-    match solver {
-        EndoSolver::Fd => solve_fd(model, bc, guess, &FdOptions::default())
-            .map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
-            .map_err(|e| JunctionError::Endo {
-                solver: "fd",
-                iteration,
-                message: e.to_string(),
-            }),
-        EndoSolver::Fpi => solve_fpi(model, bc, guess, &fpi_options(mission))
-            .map(|(y, r)| (y, r.outer_iterations, r.outer_residual, r.wall_ms))
-            .map_err(|e| JunctionError::Endo {
-                solver: "fpi",
-                iteration,
-                message: e.to_string(),
-            }),
+    let name = match solver {
+        EndoSolver::Fd => "fd",
+        EndoSolver::Fpi => "fpi",
+    };
+    let fail = |message| JunctionError::Endo {
+        solver: name,
+        iteration,
+        message,
+    };
+    match run_solver(mission, model, solver, bc, guess) {
+        Ok(done) => Ok(done),
+        Err(direct) if mission.endo.aero_continuation => {
+            let mesh = crate::junction_homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
+                run_solver(mission, m, solver, b, g)
+            });
+            let mesh_error = match mesh {
+                Ok(done) => return Ok(done),
+                Err(e) => e,
+            };
+            if std::env::var("ASCENT_DEBUG").is_ok() {
+                eprintln!("mesh continuation after \"{direct}\": {mesh_error}");
+            }
+            let (result, record) =
+                crate::junction_homotopy::continue_in_air(model, bc, guess, |m, b, g| {
+                    run_solver(mission, m, solver, b, g)
+                });
+            if std::env::var("ASCENT_DEBUG").is_ok() {
+                eprintln!("continuation after \"{direct}\": {:?}", record.path);
+            }
+            result.map_err(|e| {
+                fail(format!(
+                    "{direct}; mesh continuation: {mesh_error}; aerodynamic continuation: {e}"
+                ))
+            })
+        }
+        Err(direct) => Err(fail(direct)),
     }
 }
 
@@ -364,19 +406,4 @@ pub fn plan_with_history(
     })
 }
 
-/// Resample a nodal profile onto `n` intervals (linear in the node index).
-pub fn regrid(nodes: &[Y], n: usize) -> Vec<Y> {
-    let m = nodes.len() - 1;
-    (0..=n)
-        .map(|i| {
-            let s = i as f64 / n as f64 * m as f64;
-            let j = (s.floor() as usize).min(m.saturating_sub(1));
-            let w = s - j as f64;
-            if m == 0 {
-                nodes[0]
-            } else {
-                nodes[j] * (1.0 - w) + nodes[j + 1] * w
-            }
-        })
-        .collect()
-}
+pub use crate::junction_homotopy::regrid;

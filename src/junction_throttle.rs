@@ -7,13 +7,15 @@
 //! The law is evaluated by the truth model's own throttle code with nominal settings
 //! (no off-nominal scales, no wind), so the plan and the flight use one implementation.
 
-use crate::endo::bvp::split;
 use crate::endo::model::ThrustHistory;
 use crate::junction::{
     plan_from_liftoff, plan_with_history, AscentPlan, JunctionError, JunctionOptions,
 };
 use crate::mission::{Mission, TruthOptions};
-use crate::truth::{guidance_y_axis, Command, TruthModel, TruthSettings, TruthState};
+use crate::truth::{
+    guidance_y_axis, start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings,
+    TruthState,
+};
 use nalgebra::Vector3;
 
 /// Largest change of the throttle samples at convergence.
@@ -22,13 +24,23 @@ pub const THROTTLE_TOLERANCE: f64 = 1e-7;
 pub const MAX_THROTTLE_UPDATES: usize = 60;
 /// Largest change of any throttle sample in one update: the history moves towards what
 /// the laws give in steps (a continuation), so each re-plan starts near the last one.
+/// A re-plan that fails is retried from the last plan with half the step, down to
+/// [`MIN_THROTTLE_STEP`]; a success doubles it again, up to this.
 pub const MAX_THROTTLE_STEP: f64 = 0.1;
+/// Smallest throttle step before the continuation gives up.
+pub const MIN_THROTTLE_STEP: f64 = 0.1 / 64.0;
 
-/// Throttle samples (tau_i, eta_i) the laws give along a plan's atmospheric nodes.
+/// Throttle samples (tau_i, eta_i) the laws give when the plan's atmospheric steering is
+/// flown: the truth model with nominal settings (no off-nominal scales, no wind) flies the
+/// plan's body axis from lift-off to the end of the atmospheric segments with the q and
+/// axial laws acting, and the throttle it flies is sampled every second and at the events.
+/// (Evaluating the laws at the plan's own nodes instead does not settle: the q law's gain
+/// 1/delta turns a small q error of the plan into a full throttle swing.)
 pub fn throttle_samples(
     mission: &Mission,
     plan: &AscentPlan,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
+    let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
     let nominal = TruthOptions {
         thrust_scale: 1.0,
         mass_flow_scale: 1.0,
@@ -37,7 +49,7 @@ pub fn throttle_samples(
         wind: None,
         ..mission.truth.clone()
     };
-    let y_g = guidance_y_axis(mission).map_err(|e| JunctionError::Model(e.to_string()))?;
+    let y_g = guidance_y_axis(mission).map_err(fail)?;
     let law = TruthModel::new(
         mission.planet,
         mission.atmosphere,
@@ -46,39 +58,53 @@ pub fn throttle_samples(
         y_g,
         TruthSettings::default(),
     )
-    .map_err(|e| JunctionError::Model(e.to_string()))?
+    .map_err(fail)?
     .with_aero_frame(mission.aero_frame);
     let sc = plan.model.scales();
-    let hist = plan.model.history();
     let h = plan.boundary.h();
+    let rows: Vec<(f64, Vector3<f64>, f64)> = plan
+        .nodes
+        .iter()
+        .enumerate()
+        .map(|(i, y)| {
+            let tau = i as f64 * h;
+            (sc.time_s(tau), plan.model.body_axis(tau, y).0, 1.0)
+        })
+        .collect();
+    if std::env::var("ASCENT_DEBUG").is_ok() {
+        for (i, y) in plan.nodes.iter().take(4).enumerate() {
+            let r = Vector3::new(y[0], y[1], y[2]).normalize();
+            eprintln!(
+                "node {i}: t {:.3} s, 1_b.up {:.4}",
+                rows[i].0,
+                rows[i].1.dot(&r)
+            );
+        }
+    }
+    let table = SteeringTable::new(&rows).map_err(fail)?;
     let eta0 = mission.vehicle.limits.nominal;
-    let mut taus = Vec::with_capacity(plan.nodes.len());
-    let mut etas = Vec::with_capacity(plan.nodes.len());
-    for (i, y) in plan.nodes.iter().enumerate() {
-        let tau = i as f64 * h;
-        let (x, _) = split(y);
-        let (ub, _) = plan.model.body_axis(tau, y);
-        let seg = hist.segment(tau);
-        let state = TruthState {
-            t_s: sc.time_s(tau),
-            position_m: sc.pos_m(&Vector3::new(x[0], x[1], x[2])),
-            velocity_mps: sc.vel_mps(&Vector3::new(x[3], x[4], x[5])),
-            mass_kg: hist.mass_kg(tau),
-            segment: seg,
-            segment_propellant_used_kg: 0.0,
-        };
-        let flow = law
-            .flow(
-                Some(seg),
-                Some(&Command {
-                    body_axis_eci: ub,
-                    throttle: eta0,
-                }),
-                &state,
-            )
-            .map_err(|e| JunctionError::Model(e.to_string()))?;
+    let mut steer = |t: f64, _s: &TruthState| Command {
+        throttle: eta0,
+        ..table.at(t)
+    };
+    let phases: Vec<Phase> = (0..mission.vehicle.first_vacuum_segment())
+        .map(|segment| Phase::Burn {
+            segment,
+            cutoff_t_s: None,
+        })
+        .collect();
+    let flight = law
+        .fly(&start_state(mission), &phases, &mut steer)
+        .map_err(fail)?;
+    let mut taus: Vec<f64> = Vec::with_capacity(flight.samples.len());
+    let mut etas: Vec<f64> = Vec::with_capacity(flight.samples.len());
+    for s in &flight.samples {
+        let tau = sc.time_nd(s.t_s);
+        if taus.last().is_some_and(|&t| tau <= t + 1e-12) || s.segment.is_none() {
+            continue;
+        }
         taus.push(tau);
-        etas.push(flow.throttle.clamp(1e-6, 1.0));
+        etas.push(s.throttle.clamp(1e-6, 1.0));
     }
     Ok((taus, etas))
 }
@@ -95,12 +121,15 @@ pub fn plan_with_path_constraints(
         return Ok((plan, 0));
     }
     let mut last: Option<Vec<f64>> = None;
-    for k in 0..MAX_THROTTLE_UPDATES {
+    let mut max_step = MAX_THROTTLE_STEP;
+    let mut k = 0;
+    while k < MAX_THROTTLE_UPDATES {
         let (taus, etas) = throttle_samples(mission, &plan)?;
-        let change = last.as_ref().map_or(f64::INFINITY, |l| {
-            l.iter()
+        // Change from the history the plan flew, at the new samples.
+        let change = last.as_ref().map_or(f64::INFINITY, |_: &Vec<f64>| {
+            taus.iter()
                 .zip(&etas)
-                .map(|(a, b)| (a - b).abs())
+                .map(|(&t, e)| (plan.model.history().throttle(t) - e).abs())
                 .fold(0.0, f64::max)
         });
         if change < THROTTLE_TOLERANCE
@@ -116,12 +145,27 @@ pub fn plan_with_path_constraints(
         let stepped: Vec<f64> = flown
             .iter()
             .zip(&etas)
-            .map(|(&f, &e)| f + (e - f).clamp(-MAX_THROTTLE_STEP, MAX_THROTTLE_STEP))
+            .map(|(&f, &e)| f + (e - f).clamp(-max_step, max_step))
             .collect();
         let (hist, _) = ThrustHistory::from_samples(mission, &taus, &stepped)
             .map_err(|e| JunctionError::Model(e.to_string()))?;
-        plan = plan_with_history(mission, hist, opts, Some(&plan))?;
-        last = Some(etas);
+        k += 1;
+        if std::env::var("ASCENT_DEBUG").is_ok() {
+            eprintln!("throttle update {k}: change {change:.3e}, step {max_step:.4}");
+        }
+        match plan_with_history(mission, hist, opts, Some(&plan)) {
+            Ok(next) => {
+                plan = next;
+                last = Some(etas);
+                max_step = (2.0 * max_step).min(MAX_THROTTLE_STEP);
+            }
+            Err(e) if max_step / 2.0 < MIN_THROTTLE_STEP => {
+                return Err(JunctionError::Model(format!(
+                    "throttle update {k} (step {max_step:.4}) failed: {e}"
+                )))
+            }
+            Err(_) => max_step /= 2.0,
+        }
     }
     Err(JunctionError::Model(format!(
         "the planned throttle history did not settle in {MAX_THROTTLE_UPDATES} updates"

@@ -25,6 +25,7 @@ pub mod frames;
 pub mod integrate;
 pub mod junction;
 pub mod junction_accel;
+pub mod junction_homotopy;
 pub mod junction_throttle;
 pub mod kepler;
 pub mod mission;

@@ -80,16 +80,53 @@ fn non_convergence_exits_1_names_residual_and_iterations_and_writes_nothing() {
     assert!(!out.exists(), "nothing written");
 }
 
+/// Mission 3 from lift-off with FD and the q-limit inside the plan (the issue's "done
+/// when"): converges from the default guess and its open-loop truth check reaches the
+/// target orbit (within the 100-node discretisation error: < 1 km, < 1 m/s, 0.01 deg).
 #[test]
-fn liftoff_missions_say_the_atmospheric_solver_is_needed() {
+fn mission_3_plans_from_liftoff_with_fd() {
+    let out = tmpdir("liftoff-m3-fd");
     let st = ascent()
         .arg("plan")
         .arg(mission("ch6-m3.toml"))
-        .arg("-o")
-        .arg(tmpdir("liftoff"))
+        .args(["--set", "endo.solver=fd", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let tc = &s["truth_check"]["errors"];
+    let get = |k: &str| tc[k].as_f64().unwrap_or_else(|| panic!("{k} in {tc}"));
+    assert!(get("dr_m").abs() < 1000.0, "{tc}");
+    assert!(get("dv_mps").abs() < 1.0, "{tc}");
+    assert!(get("dgamma_deg").abs() < 0.01, "{tc}");
+    assert!(get("di_deg").abs() < 1e-3, "{tc}");
+}
+
+/// A lift-off plan whose vacuum solver cannot converge says where and exits 1.
+#[test]
+fn liftoff_non_convergence_says_where() {
+    let st = ascent()
+        .arg("plan")
+        .arg(mission("ch6-m3.toml"))
+        .args([
+            "--set",
+            "endo.solver=fd",
+            "--set",
+            "vacuum.max_iterations=1",
+            "-o",
+        ])
+        .arg(tmpdir("liftoff-fail"))
         .output()
         .unwrap();
     assert_eq!(st.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&st.stderr);
+    assert!(err.contains("vacuum") && err.contains("iteration"), "{err}");
 }
 
 #[test]

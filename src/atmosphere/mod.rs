@@ -6,7 +6,13 @@
 //! h = |r| - R0 (so d/dh = d/dr, the `rho_r` of Eq. 3.40).
 
 mod exponential;
+mod smooth;
 mod us76;
+
+pub use smooth::{
+    HIGH_M as SMOOTH_HIGH_M, KNOT_SPACING_M as SMOOTH_KNOT_SPACING_M,
+    MAX_DENSITY_REL_ERR as SMOOTH_MAX_DENSITY_REL_ERR,
+};
 
 use serde::Serialize;
 
@@ -21,6 +27,8 @@ pub const GAMMA_AIR: f64 = 1.4;
 pub enum Atmosphere {
     /// U.S. Standard Atmosphere 1976, 0-86 km, exponential above (scale height 5630 m).
     Us76,
+    /// The planner's C1 interpolant of [`Atmosphere::Us76`] (module `smooth`).
+    Us76Smooth,
     /// rho = rho0 * exp(-h / H); temperature and sound speed constant at `temperature_k`.
     Exponential {
         rho0_kg_m3: f64,
@@ -55,6 +63,7 @@ impl Atmosphere {
     pub fn sample(&self, altitude_m: f64) -> AtmosphereSample {
         match *self {
             Atmosphere::Us76 => us76::sample(altitude_m),
+            Atmosphere::Us76Smooth => smooth::sample(altitude_m),
             Atmosphere::Exponential {
                 rho0_kg_m3,
                 scale_height_m,
@@ -64,9 +73,18 @@ impl Atmosphere {
     }
 
     /// Checks the parameters of the model; the message quotes the valid range.
+    /// The planner's form of this atmosphere: [`Atmosphere::Us76Smooth`] for the 1976
+    /// standard (its slopes are continuous), the model itself otherwise.
+    pub fn smoothed(self) -> Self {
+        match self {
+            Atmosphere::Us76 | Atmosphere::Us76Smooth => Atmosphere::Us76Smooth,
+            other => other,
+        }
+    }
+
     pub fn validate(&self) -> Result<(), String> {
         match *self {
-            Atmosphere::Us76 => Ok(()),
+            Atmosphere::Us76 | Atmosphere::Us76Smooth => Ok(()),
             Atmosphere::Exponential {
                 rho0_kg_m3,
                 scale_height_m,

@@ -75,7 +75,7 @@ fn write_all(s: &mut String, m: &Mission) -> std::fmt::Result {
         None => writeln!(s, "no launch azimuth reaches the target inclination")?,
     }
     match m.atmosphere {
-        Atmosphere::Us76 => writeln!(
+        Atmosphere::Us76 | Atmosphere::Us76Smooth => writeln!(
             s,
             "atmosphere: U.S. Standard Atmosphere 1976, exponential above 86 km"
         )?,

@@ -22,15 +22,34 @@ pub trait Rhs {
     }
 }
 
-/// df/dy by central differences of `f` with a relative step of 1e-7.
+/// df/dy by central differences of `f` with a relative step of 1e-7, jump-aware: where the
+/// forward and backward differences of an entry disagree by more than a curvature can
+/// explain (|fwd - bwd| > 1e-2 (|fwd| + |bwd|) + 1e-4), f jumps inside the step (the
+/// density slope at a US76 layer boundary, Eqs. 3.26-3.27) and the entry takes the
+/// one-sided difference of smaller magnitude: the derivative of the formula on that side,
+/// instead of jump / 2h.
 pub fn central_difference_jacobian(f: impl Fn(&Y) -> Y, y: &Y) -> Jac {
     let mut j = Jac::zeros();
+    let f0 = f(y);
     for k in 0..12 {
         let h = 1e-7 * (1.0 + y[k].abs());
         let (mut a, mut b) = (*y, *y);
         a[k] += h;
         b[k] -= h;
-        j.set_column(k, &((f(&a) - f(&b)) / (2.0 * h)));
+        let (fa, fb) = (f(&a), f(&b));
+        for row in 0..12 {
+            let fwd = (fa[row] - f0[row]) / h;
+            let bwd = (f0[row] - fb[row]) / h;
+            j[(row, k)] = if (fwd - bwd).abs() > 1e-2 * (fwd.abs() + bwd.abs()) + 1e-4 {
+                if fwd.abs() < bwd.abs() {
+                    fwd
+                } else {
+                    bwd
+                }
+            } else {
+                (fa[row] - fb[row]) / (2.0 * h)
+            };
+        }
     }
     j
 }

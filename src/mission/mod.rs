@@ -176,6 +176,13 @@ pub struct EndoOptions {
     pub junction_tolerance: f64,
     /// Anderson depth accelerating Eq. 5.1 (0 = plain).
     pub junction_anderson_depth: usize,
+    /// Where an atmospheric solve fails, retry it by continuation in the aerodynamic
+    /// forces from 0 to 1 ([`crate::junction_homotopy`]).
+    pub aero_continuation: bool,
+    /// Vertical rise (s) after lift-off: the body axis is the pad's vertical, fixed in
+    /// ECI, before guidance steers (MODEL.md open point). Default 10 s; 0 gives the
+    /// unconstrained optimum, which pitches over on the pad and skims the ground.
+    pub vertical_rise_s: f64,
 }
 
 /// Initial guess of Sec. 7.3: a vacuum solution from lift-off to (r1, v1, gamma1, i).
@@ -254,4 +261,8 @@ pub struct Mission {
     /// Convention for alpha and 1_n (`[model] aero_frame`), used by the planner and the
     /// truth model alike; see [`crate::frames`] ("aero").
     pub aero_frame: AeroFrame,
+    /// The atmosphere the planner's atmospheric model uses (`[model] planner_atmosphere`):
+    /// [`Atmosphere::smoothed`] of `atmosphere` by default ("smooth"), or `atmosphere`
+    /// itself ("exact"). The truth model always flies `atmosphere`.
+    pub planner_atmosphere: Atmosphere,
 }

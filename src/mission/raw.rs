@@ -262,6 +262,8 @@ pub struct RawEndo {
     pub junction_relaxation: Option<f64>,
     pub junction_tolerance: Option<f64>,
     pub junction_anderson_depth: Option<usize>,
+    pub aero_continuation: Option<bool>,
+    pub vertical_rise_s: Option<f64>,
 }
 
 /// `algorithm = "f1" | "f2"`.
@@ -330,6 +332,15 @@ pub enum RawAeroFrame {
 #[serde(deny_unknown_fields)]
 pub struct RawModel {
     pub aero_frame: Option<RawAeroFrame>,
+    pub planner_atmosphere: Option<RawPlannerAtmosphere>,
+}
+
+/// `planner_atmosphere = "smooth" | "exact"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RawPlannerAtmosphere {
+    Smooth,
+    Exact,
 }
 
 impl<'de> Deserialize<'de> for RawGravityReference {

@@ -71,6 +71,10 @@ pub(crate) fn validate_mission(
             None | Some(RawAeroFrame::HeadsUp) => AeroFrame::HeadsUp,
             Some(RawAeroFrame::ZeroSideslip) => AeroFrame::ZeroSideslip,
         },
+        planner_atmosphere: match raw.model.planner_atmosphere {
+            None | Some(RawPlannerAtmosphere::Smooth) => atmosphere.smoothed(),
+            Some(RawPlannerAtmosphere::Exact) => atmosphere,
+        },
     })
 }
 
@@ -513,6 +517,14 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         },
         junction_tolerance: positive("endo.junction_tolerance", raw.junction_tolerance.unwrap_or(1e-9), "")?,
         junction_anderson_depth: count("endo.junction_anderson_depth", raw.junction_anderson_depth.unwrap_or(4), 0, 20)?,
+        aero_continuation: raw.aero_continuation.unwrap_or(true),
+        vertical_rise_s: {
+            let t = raw.vertical_rise_s.unwrap_or(10.0);
+            if !(t.is_finite() && (0.0..=60.0).contains(&t)) {
+                return Err(issue("endo.vertical_rise_s", format!("expected a time in [0, 60] s, got {t}")));
+            }
+            t
+        },
     })
 }
 

@@ -89,6 +89,9 @@ pub enum ControlCase {
     Stationary,
     /// An end of the bracket (no interior maximum beat it).
     BracketEnd,
+    /// Before the end of the vertical rise (`endo.vertical_rise_s`): 1_b is the pad's
+    /// vertical, fixed in ECI; H is not maximised there.
+    VerticalRise,
     /// Heads-up only: the refinement off the plane stopped at its iteration cap (or could
     /// not increase H); the best body axis it reached.
     Unconverged,

@@ -350,8 +350,8 @@ impl EndoModel {
             vr,
             speed,
             speed2,
-            k: rho.value(dh) * (r0 * area_per_2m),
-            k_r: rho.slope(dh) * (r0 * r0 * area_per_2m),
+            k: rho.value(dh) * (self.aero_scale * r0 * area_per_2m),
+            k_r: rho.slope(dh) * (self.aero_scale * r0 * r0 * area_per_2m),
             mach,
             mach_r: -mach * sound.slope(dh) * r0 / a,
             mach_per_speed,
@@ -369,7 +369,7 @@ impl EndoModel {
             ControlCase::NoPrimer if moving => unit(&l.vr),
             ControlCase::NoPrimer => unit(&l.r),
             // Heads-up only (that frame is differenced, not here): hold the axis.
-            ControlCase::Unconverged => lift(&control.body_axis),
+            ControlCase::Unconverged | ControlCase::VerticalRise => lift(&control.body_axis),
             ControlCase::Stationary | ControlCase::BracketEnd => {
                 let e = unit(&l.vr);
                 let upv = unit(pv);

@@ -172,6 +172,12 @@ pub struct EndoModel {
     /// Engines of the atmospheric segments, by segment index.
     engines: Vec<Engine>,
     history: ThrustHistory,
+    /// Factor on the aerodynamic forces (1 for the mission's model): the homotopy
+    /// parameter of the aerodynamic continuation ([`EndoModel::with_aero_scale`]).
+    aero_scale: f64,
+    /// (tau at the end of the vertical rise, the pad's unit vertical in ECI): before it
+    /// the body axis is that vertical (`endo.vertical_rise_s`, MODEL.md open point).
+    vertical_rise: (f64, Vector3<f64>),
 }
 
 /// (r, V, p_r, p_V) of y.
@@ -206,17 +212,43 @@ impl EndoModel {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let scales = Scales::new(&mission.planet);
+        let tau1 = history.tau1();
         Ok(Self {
             scales,
             omega: mission.planet.omega_vec() * scales.time_s,
-            atmosphere: mission.atmosphere,
+            atmosphere: mission.planner_atmosphere,
             aero: v.aero.clone(),
             reference_area_m2: area,
             y_g: guidance_y_axis(mission)?.normalize(),
             aero_frame: mission.aero_frame,
             engines,
             history,
+            aero_scale: 1.0,
+            vertical_rise: {
+                let x0 = Self::x0_from_mission(mission);
+                let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
+                // The rise ends on the grid node nearest to vertical_rise_s, so that the
+                // corner of the control sits on a node of Eq. 5.5.
+                let h = tau1 / mission.endo.nodes.max(1) as f64;
+                let t = scales.time_nd(mission.endo.vertical_rise_s);
+                ((t / h).round() * h, up)
+            },
         })
+    }
+
+    /// The same model with the aerodynamic forces (and their slopes) scaled by `s`: s = 0 is
+    /// flight without air, s = 1 the mission's model. The cold start continues in s from 0
+    /// to 1 where the full problem does not converge directly ([`crate::junction`]).
+    pub fn with_aero_scale(&self, s: f64) -> Self {
+        Self {
+            aero_scale: s,
+            ..self.clone()
+        }
+    }
+
+    /// The factor on the aerodynamic forces ([`EndoModel::with_aero_scale`]).
+    pub fn aero_scale(&self) -> f64 {
+        self.aero_scale
     }
 
     /// The pad state x(0) (Eq. 5.3), nondimensional: the launch site on the sphere of radius
@@ -283,8 +315,8 @@ impl EndoModel {
             vr,
             speed,
             altitude_m,
-            k: r0 * air.density_kg_m3 * area_per_2m,
-            k_r: r0 * r0 * air.density_slope_kg_m4 * area_per_2m,
+            k: self.aero_scale * r0 * air.density_kg_m3 * area_per_2m,
+            k_r: self.aero_scale * r0 * r0 * air.density_slope_kg_m4 * area_per_2m,
             mach,
             mach_r: -mach * air.sound_speed_slope_per_s * r0 / air.sound_speed_mps,
             mach_per_speed,
@@ -302,7 +334,15 @@ impl EndoModel {
         Forces::new(local, ub, &self.y_g, &self.aero, self.aero_frame)
     }
 
-    fn control_at(&self, local: &Local, pr: &Vector3<f64>, pv: &Vector3<f64>) -> Control {
+    fn control_at(&self, tau: f64, local: &Local, pr: &Vector3<f64>, pv: &Vector3<f64>) -> Control {
+        if tau < self.vertical_rise.0 {
+            return Control {
+                body_axis: self.vertical_rise.1,
+                phi_rad: 0.0,
+                beta_rad: 0.0,
+                case: ControlCase::VerticalRise,
+            };
+        }
         let kv2 = local.k * local.speed * local.speed;
         optimal_axis(
             self.aero_frame,
@@ -325,14 +365,14 @@ impl EndoModel {
     /// (Eqs. 3.28-3.33; see [`control`]).
     pub fn control(&self, tau: f64, y: &Y) -> Control {
         let [r, v, pr, pv] = parts(y);
-        self.control_at(&self.local(tau, &r, &v), &pr, &pv)
+        self.control_at(tau, &self.local(tau, &r, &v), &pr, &pv)
     }
 
     /// The optimal unit body axis 1_b (ECI) and its angle of attack (rad, MODEL.md sign).
     pub fn body_axis(&self, tau: f64, y: &Y) -> (Vector3<f64>, f64) {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);
-        let ub = self.control_at(&local, &pr, &pv).body_axis;
+        let ub = self.control_at(tau, &local, &pr, &pv).body_axis;
         let f = self.forces(&local, &ub);
         (f.ub, f.geo.alpha_rad)
     }
@@ -403,7 +443,7 @@ impl Rhs for EndoModel {
     fn rhs(&self, tau: f64, y: &Y) -> Y {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);
-        let ub = self.control_at(&local, &pr, &pv).body_axis;
+        let ub = self.control_at(tau, &local, &pr, &pv).body_axis;
         let f = self.forces(&local, &ub);
         let a = f.acceleration(&local);
         let (hr, hv) = f.hamiltonian_gradient(&local, &pr, &pv, &self.omega);

@@ -332,3 +332,36 @@ fn heads_up_optimum_leaves_the_plane_by_little() {
         "the optimum should leave the plane: at most {largest}"
     );
 }
+
+/// The vertical rise (`endo.vertical_rise_s`): before its end the body axis is the pad's
+/// vertical whatever the costate, after it the optimum; the shipped default is 10 s.
+#[test]
+fn vertical_rise_holds_the_pad_vertical() {
+    let mut m = mission();
+    assert_eq!(super::mission().endo.vertical_rise_s, 0.0);
+    m.endo.vertical_rise_s = 10.0;
+    let model = model_of(&m);
+    let x0 = EndoModel::x0_from_mission(&m);
+    let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
+    let mut y = Y::zeros();
+    for k in 0..6 {
+        y[k] = x0[k];
+    }
+    // A primer pointing 60 deg away from the vertical, and some speed.
+    let side = up.cross(&Vector3::z()).normalize();
+    let pv = up * 0.5 + side * 0.866;
+    for k in 0..3 {
+        y[9 + k] = pv[k];
+        y[3 + k] += up[k] * 0.01;
+    }
+    let t_rise = model.scales().time_nd(10.0);
+    let before = model.control(0.9 * t_rise, &y);
+    assert_eq!(before.case, ControlCase::VerticalRise);
+    assert!((before.body_axis - up).norm() < 1e-15);
+    let after = model.control(1.1 * t_rise, &y);
+    assert_ne!(after.case, ControlCase::VerticalRise);
+    assert!(after.body_axis.dot(&up) < 0.9, "{:?}", after);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/ch6-m3.toml");
+    let shipped = crate::mission::load_mission(&path, &[]).unwrap();
+    assert_eq!(shipped.endo.vertical_rise_s, 10.0);
+}

@@ -173,6 +173,7 @@ fn jacobian_matches_central_differences_with_back_pressure_and_exponential_air()
         scale_height_m: 7_200.0,
         temperature_k: 250.0,
     };
+    m.planner_atmosphere = m.atmosphere;
     for model in [us76, model_of(&m)] {
         let ax = axes(&model);
         let mut rng = Rng::new(21);
@@ -394,6 +395,7 @@ fn fd_converges_as_with_the_default_jacobian() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/ch6-m4.toml");
     let mut mission = crate::mission::load_mission(&path, &[]).expect("shipped mission loads");
     mission.aero_frame = AeroFrame::ZeroSideslip;
+    mission.endo.vertical_rise_s = 0.0;
     let (history, _) = ThrustHistory::full_throttle(&mission).unwrap();
     let model = EndoModel::new(&mission, history).unwrap();
     let x0 = EndoModel::x0_from_mission(&mission);

@@ -17,9 +17,13 @@ use nalgebra::{Vector2, Vector3};
 use std::path::Path;
 
 /// Mission 3 of Ch. 6 (generic vehicle, Appendix B aerodynamics, US76).
+/// Mission 3 without the vertical rise, so that the optimality condition acts from the pad
+/// (the rise is tested on its own in `control`).
 pub(super) fn mission() -> Mission {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/ch6-m3.toml");
-    load_mission(&path, &[]).expect("shipped mission loads")
+    let mut m = load_mission(&path, &[]).expect("shipped mission loads");
+    m.endo.vertical_rise_s = 0.0;
+    m
 }
 
 /// The model of Mission 3 at full throttle.
