@@ -12,7 +12,7 @@
 //! - Eq. 3.1 truth simulation: [`truth`]
 //! - vehicle and mission files: [`vehicle`], [`mission`]
 //! - Ch. 4, Sec. 5.3, Appendix A vacuum guidance (AMS): [`vacuum`]
-//! - outputs: [`output`]
+//! - outputs: [`output`]; figures (`ascent plot`): [`plot`]; progress bars: [`progress`]
 //! - the command line (`ascent check`, ...): [`cli`]
 
 pub mod aero;
@@ -30,6 +30,8 @@ pub mod kepler;
 pub mod mission;
 pub mod output;
 pub mod planet;
+pub mod plot;
+pub mod progress;
 pub mod propulsion;
 pub mod run;
 pub mod truth;

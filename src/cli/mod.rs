@@ -4,6 +4,7 @@
 
 pub mod check;
 pub mod plan;
+pub mod plot;
 pub mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -36,5 +37,7 @@ pub enum Command {
     Plan(plan::PlanArgs),
     /// Plan once per value of a mission key, in parallel; one row per case.
     Sweep(sweep::SweepArgs),
+    /// Draw the outputs of `plan` as one SVG sheet of profiles (several runs overlaid).
+    Plot(plot::PlotArgs),
     // Later: Fly(fly::FlyArgs), closed-loop flight against the truth model.
 }

@@ -1,8 +1,11 @@
-//! `ascent sweep MISSION --over KEY=START:STOP:STEP [--format csv|jsonl] [-o FILE]`.
+//! `ascent sweep MISSION --over KEY=START:STOP:STEP [--format csv|jsonl] [-o FILE]
+//! [--plot FILE.svg] [--quiet]`.
 
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
 use crate::output::write_atomic;
+use crate::plot::render_sweep;
+use crate::progress::progress;
 use crate::run::sweep::{parse_over, render, sweep};
 use clap::{Args, ValueEnum};
 use std::io::Write;
@@ -32,6 +35,12 @@ pub struct SweepArgs {
     /// Further overrides applied to every case.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Also draw final mass, coast time and stage-3 burn against the swept value (SVG).
+    #[arg(long = "plot", value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// No progress bar (it is shown on standard error only when that is a terminal).
+    #[arg(short = 'q', long = "quiet")]
+    pub quiet: bool,
 }
 
 pub fn run(args: &SweepArgs) -> Result<(), Error> {
@@ -45,8 +54,17 @@ pub fn run(args: &SweepArgs) -> Result<(), Error> {
         ov.push(format!("{key}={v}"));
         load_mission(&args.mission, &ov).map_err(Error::from)
     };
-    let rows = sweep(&key, &values, load, &|| {});
+    let bar = progress(values.len() as u64, args.quiet);
+    let rows = sweep(&key, &values, load, &|| bar.inc());
+    bar.finish();
     let bytes = render(&rows, args.format == Format::Jsonl)?;
+    if let Some(p) = &args.plot {
+        let name = args.mission.file_stem().map_or_else(
+            || args.mission.display().to_string(),
+            |s| s.to_string_lossy().into_owned(),
+        );
+        write_atomic(p, render_sweep(&name, &rows)?.as_bytes())?;
+    }
     match &args.out {
         Some(p) => write_atomic(p, &bytes),
         None => std::io::stdout()
