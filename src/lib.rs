@@ -12,6 +12,7 @@
 //! - Eq. 3.1 truth simulation: [`truth`]
 //! - vehicle and mission files: [`vehicle`], [`mission`]
 //! - Ch. 4, Sec. 5.3, Appendix A vacuum guidance (AMS): [`vacuum`]
+//! - Sec. 6.3.3-6.3.4 closed-loop guidance (`ascent fly`): [`fly`]
 //! - outputs: [`output`]
 //! - the command line (`ascent check`, ...): [`cli`]
 
@@ -21,6 +22,7 @@ pub mod cli;
 pub mod elements;
 pub mod endo;
 pub mod error;
+pub mod fly;
 pub mod frames;
 pub mod integrate;
 pub mod junction;

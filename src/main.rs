@@ -1,7 +1,7 @@
 //! `ascent` binary: parse the command line, dispatch, map errors to exit codes
 //! (see [`ascent::error::Error::exit_code`]: 2 bad input, 1 failure).
 
-use ascent::cli::{check, plan, sweep, Cli, Command};
+use ascent::cli::{check, fly, plan, sweep, Cli, Command};
 use clap::Parser;
 
 fn main() {
@@ -10,6 +10,7 @@ fn main() {
         Command::Check(args) => check::run(args),
         Command::Plan(args) => plan::run(args),
         Command::Sweep(args) => sweep::run(args),
+        Command::Fly(args) => fly::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

@@ -193,7 +193,7 @@ fn defaults_are_applied() {
         (t.rel_tol, t.abs_tol, t.wind.is_none()),
         (1e-10, 1e-12, true)
     );
-    assert_eq!(m.guidance_cycle_s, 1.0);
+    assert_eq!(m.guidance.cycle_s, 1.0);
     assert_eq!(m.aero_frame, AeroFrame::HeadsUp);
     assert!(!m.target.descending);
     assert!(m.file.ends_with("missions/ch6-m3.toml"));

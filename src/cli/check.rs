@@ -269,5 +269,17 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
         tr.rel_tol,
         tr.abs_tol
     )?;
-    writeln!(s, "guidance cycle: {} s", m.guidance_cycle_s)
+    let g = &m.guidance;
+    let cutoff = match g.cutoff {
+        crate::mission::CutoffRule::Energy => "the target energy",
+        crate::mission::CutoffRule::Time => "the planned tau_f",
+    };
+    let first = match g.first_stage {
+        crate::mission::FirstStageGuidance::OpenLoop => "open loop (planned on the pad)",
+    };
+    writeln!(
+        s,
+        "guidance cycle: {} s; end game {} s before tau_f; cut-off at {cutoff}; first stage {first}",
+        g.cycle_s, g.endgame_s
+    )
 }

@@ -3,6 +3,7 @@
 //! parses, dispatches and maps errors to exit codes (0 ok, 1 failure, 2 bad input).
 
 pub mod check;
+pub mod fly;
 pub mod plan;
 pub mod sweep;
 
@@ -36,5 +37,7 @@ pub enum Command {
     Plan(plan::PlanArgs),
     /// Plan once per value of a mission key, in parallel; one row per case.
     Sweep(sweep::SweepArgs),
-    // Later: Fly(fly::FlyArgs), closed-loop flight against the truth model.
+    /// Fly the mission in closed loop against the truth model; write summary.json,
+    /// cycles.csv and profile.csv.
+    Fly(fly::FlyArgs),
 }

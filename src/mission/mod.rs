@@ -233,6 +233,38 @@ pub struct TruthOptions {
     pub abs_tol: f64,
 }
 
+/// How the final burn of a closed-loop flight is cut off (`[guidance] cutoff`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CutoffRule {
+    /// When the orbital energy V^2/2 - mu/r reaches the target's -mu/(2 a*), located
+    /// exactly; targets that do not fix a* fall back to `Time`.
+    Energy,
+    /// At the final time of the newest plan.
+    Time,
+}
+
+/// How the atmospheric (first) stage is guided in a closed-loop flight.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FirstStageGuidance {
+    /// Planned once at lift-off (atmospheric solver + AMS + junction) and flown open loop
+    /// to tau_1; the vacuum solver re-plans from then on.
+    OpenLoop,
+}
+
+/// Closed-loop guidance settings (`[guidance]`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GuidanceOptions {
+    /// Re-planning cycle (s).
+    pub cycle_s: f64,
+    /// Re-planning stops at the first cycle whose planned time to go is at most this
+    /// (s); the last plan is flown to cut-off.
+    pub endgame_s: f64,
+    pub cutoff: CutoffRule,
+    pub first_stage: FirstStageGuidance,
+}
+
 /// A validated mission.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mission {
@@ -249,8 +281,8 @@ pub struct Mission {
     pub endo: EndoOptions,
     pub guess: Option<JunctionGuess>,
     pub truth: TruthOptions,
-    /// Closed-loop guidance cycle (s).
-    pub guidance_cycle_s: f64,
+    /// Closed-loop guidance (`[guidance]`, `ascent fly`).
+    pub guidance: GuidanceOptions,
     /// Convention for alpha and 1_n (`[model] aero_frame`), used by the planner and the
     /// truth model alike; see [`crate::frames`] ("aero").
     pub aero_frame: AeroFrame,

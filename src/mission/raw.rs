@@ -315,6 +315,24 @@ pub struct RawTruth {
 #[serde(deny_unknown_fields)]
 pub struct RawGuidance {
     pub cycle_s: Option<f64>,
+    pub endgame_s: Option<f64>,
+    pub cutoff: Option<RawCutoff>,
+    pub first_stage: Option<RawFirstStage>,
+}
+
+/// `cutoff = "energy" | "time"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RawCutoff {
+    Energy,
+    Time,
+}
+
+/// `first_stage = "open_loop"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RawFirstStage {
+    OpenLoop,
 }
 
 /// `aero_frame = "heads_up" | "zero_sideslip"`.

@@ -2,7 +2,9 @@
 //! and build the domain [`Mission`]. Every default is named here and documented in
 //! `docs/mission-format.md`.
 
-use super::checks::{closed, count, finite, issue, join, positive, table, tolerance, Checked};
+use super::checks::{
+    closed, count, finite, issue, join, non_negative, positive, table, tolerance, Checked,
+};
 use super::derived::inclination_reachable;
 use super::raw::*;
 use super::vehicle_file::mass_budget;
@@ -26,6 +28,9 @@ pub const DEFAULT_REL_TOL: f64 = 1e-10;
 pub const DEFAULT_ABS_TOL: f64 = 1e-12;
 /// Default guidance cycle (Sec. 6.3: "in 1 HZ cycle").
 pub const DEFAULT_GUIDANCE_CYCLE_S: f64 = 1.0;
+
+/// Default end-game threshold (s): see `crate::fly` ("End game").
+pub const DEFAULT_GUIDANCE_ENDGAME_S: f64 = 2.0;
 
 /// Check a raw mission against its vehicle and build the domain type.
 pub(crate) fn validate_mission(
@@ -62,11 +67,7 @@ pub(crate) fn validate_mission(
         endo: validate_endo(&raw.endo)?,
         guess,
         truth: validate_truth(&raw.truth)?,
-        guidance_cycle_s: positive(
-            "guidance.cycle_s",
-            raw.guidance.cycle_s.unwrap_or(DEFAULT_GUIDANCE_CYCLE_S),
-            "s",
-        )?,
+        guidance: validate_guidance(&raw.guidance)?,
         aero_frame: match raw.model.aero_frame {
             None | Some(RawAeroFrame::HeadsUp) => AeroFrame::HeadsUp,
             Some(RawAeroFrame::ZeroSideslip) => AeroFrame::ZeroSideslip,
@@ -524,6 +525,28 @@ fn relaxation(raw: Option<RawRelaxation>, default: RelaxationChoice) -> Relaxati
         Some(RawRelaxation::SpectralRadius) => RelaxationChoice::SpectralRadius,
         Some(RawRelaxation::MatrixNorm) => RelaxationChoice::MatrixNorm,
     }
+}
+
+fn validate_guidance(raw: &RawGuidance) -> Checked<GuidanceOptions> {
+    Ok(GuidanceOptions {
+        cycle_s: positive(
+            "guidance.cycle_s",
+            raw.cycle_s.unwrap_or(DEFAULT_GUIDANCE_CYCLE_S),
+            "s",
+        )?,
+        endgame_s: non_negative(
+            "guidance.endgame_s",
+            raw.endgame_s.unwrap_or(DEFAULT_GUIDANCE_ENDGAME_S),
+            "s",
+        )?,
+        cutoff: match raw.cutoff {
+            None | Some(RawCutoff::Energy) => CutoffRule::Energy,
+            Some(RawCutoff::Time) => CutoffRule::Time,
+        },
+        first_stage: match raw.first_stage {
+            None | Some(RawFirstStage::OpenLoop) => FirstStageGuidance::OpenLoop,
+        },
+    })
 }
 
 fn validate_truth(raw: &RawTruth) -> Checked<TruthOptions> {

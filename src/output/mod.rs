@@ -1,7 +1,8 @@
-//! Output files of `plan` and `sweep` (contract: docs/output-format.md). Every file is
+//! Output files of `plan`, `sweep` and `fly` (contract: docs/output-format.md). Every file is
 //! written to a temporary sibling and renamed into place, so a reader never sees a
 //! half-written file.
 
+pub mod flight;
 pub mod profile;
 pub mod summary;
 

@@ -2,6 +2,7 @@
 //! errors to exit codes).
 
 pub mod endo_profile;
+pub mod fly;
 pub mod plan;
 pub mod sweep;
 pub mod truth_check;

@@ -5,7 +5,7 @@ use super::error::TruthError;
 use super::model::TruthModel;
 use super::state::{EventKind, Phase, Sample, Trajectory, TruthEvent, TruthState};
 use super::steering::Steering;
-use super::system::{PhaseSystem, StateScale, EVENT_DEPLETION, EVENT_IMPACT};
+use super::system::{PhaseSystem, StateScale, EVENT_CUTOFF, EVENT_DEPLETION, EVENT_IMPACT};
 use crate::integrate::{Dopri5, IntegrateError, Options, Stats, StopReason};
 use crate::mission::{Mission, Start};
 use crate::units::Scales;
@@ -40,6 +40,8 @@ pub fn start_state(mission: &Mission) -> TruthState {
 enum End {
     Depleted,
     Stopped,
+    /// The steering's cut-off condition.
+    Condition,
 }
 
 struct Recorder {
@@ -128,6 +130,11 @@ impl TruthModel {
                             t_s: st.t_s,
                             phase: p,
                             kind: EventKind::Cutoff { segment },
+                        }),
+                        End::Condition => rec.events.push(TruthEvent {
+                            t_s: st.t_s,
+                            phase: p,
+                            kind: EventKind::CutoffCondition { segment },
                         }),
                     }
                 }
@@ -275,6 +282,10 @@ impl TruthModel {
                     index: EVENT_DEPLETION,
                     ..
                 } => break End::Depleted,
+                StopReason::Event {
+                    index: EVENT_CUTOFF,
+                    ..
+                } => break End::Condition,
                 StopReason::Event {
                     index: EVENT_IMPACT,
                     t,

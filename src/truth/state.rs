@@ -37,7 +37,8 @@ impl TruthState {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Phase {
-    /// Burn `segment` until its propellant is gone or until `cutoff_t_s`, whichever comes
+    /// Burn `segment` until its propellant is gone, until `cutoff_t_s` or until the
+    /// steering's cut-off condition ([`super::Steering::cutoff_value`]), whichever comes
     /// first. Segments burn in order: `segment` is the current one or, after a cut-off,
     /// the next one (the cut-off segment's jettison mass then drops at the start of this
     /// phase; its unburned propellant stays on board).
@@ -59,6 +60,8 @@ pub enum EventKind {
     Jettison { segment: usize, mass_kg: f64 },
     /// The burn reached its cut-off time.
     Cutoff { segment: usize },
+    /// The steering's cut-off condition ([`super::Steering::cutoff_value`]) was met.
+    CutoffCondition { segment: usize },
     /// A coast reached its end time.
     CoastEnd,
 }

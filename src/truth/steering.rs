@@ -35,6 +35,13 @@ pub trait Steering {
     fn step_accepted(&mut self, _t_s: f64, _state: &TruthState) {}
     /// Called when schedule phase `index` starts from `state`.
     fn phase_started(&mut self, _index: usize, _phase: &Phase, _state: &TruthState) {}
+    /// A commanded cut-off condition for burns: the burn ends (event
+    /// [`super::EventKind::CutoffCondition`]) where this value rises through zero, located
+    /// on the dense output to [`super::EVENT_TOL_S`]. None (the default): no condition.
+    /// Like [`Steering::command`], a pure function of its arguments.
+    fn cutoff_value(&mut self, _t_s: f64, _state: &TruthState) -> Option<f64> {
+        None
+    }
 }
 
 impl<F> Steering for F

@@ -21,6 +21,8 @@ pub type Y = SVector<f64, DIM>;
 pub const EVENT_DEPLETION: usize = 0;
 /// Index of the ground-impact event (altitude falls below -1 m).
 pub const EVENT_IMPACT: usize = 1;
+/// Index of the steering's cut-off condition ([`Steering::cutoff_value`]; burns only).
+pub const EVENT_CUTOFF: usize = 2;
 
 /// Units of the integrated state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -144,12 +146,12 @@ impl OdeSystem<DIM> for PhaseSystem<'_> {
     }
 
     fn event_count(&self) -> usize {
-        2
+        3
     }
 
     fn event_spec(&self, index: usize) -> EventSpec {
         match index {
-            EVENT_DEPLETION => EventSpec::new(Direction::Rising, true),
+            EVENT_DEPLETION | EVENT_CUTOFF => EventSpec::new(Direction::Rising, true),
             _ => EventSpec::new(Direction::Falling, true),
         }
     }
@@ -161,7 +163,11 @@ impl OdeSystem<DIM> for PhaseSystem<'_> {
                 (s.segment_propellant_used_kg - self.model.vehicle.segments[k].propellant_kg)
                     / self.scale.mass_kg
             }
-            (EVENT_DEPLETION, None) => -1.0,
+            (EVENT_DEPLETION, None) | (EVENT_CUTOFF, None) => -1.0,
+            (EVENT_CUTOFF, Some(_)) => {
+                let s = self.state(t_s, y);
+                self.steering.cutoff_value(t_s, &s).unwrap_or(-1.0)
+            }
             _ => {
                 let r = Vector3::new(y[0], y[1], y[2]).norm() * self.scale.length_m;
                 (r - self.model.planet.radius_m + 1.0) / self.scale.length_m

@@ -1,0 +1,32 @@
+//! Benchmarks of closed-loop flights (`ascent fly`): Mission 1 from its vacuum start
+//! state (AMS every second, 602 re-plans, truth integration at 1e-10) and Mission 7 from
+//! lift-off with the open-loop first stage (FD lift-off plan, q-limit off, then AMS every
+//! second). Run with `cargo bench --bench fly`; README quotes the medians.
+
+use ascent::mission::load_mission;
+use ascent::run::fly::fly;
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::path::PathBuf;
+
+fn mission(name: &str, set: &[&str]) -> ascent::mission::Mission {
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("missions/{name}.toml"));
+    let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+    load_mission(&p, &set).expect("shipped mission loads")
+}
+
+fn bench(c: &mut Criterion) {
+    let m1 = mission("ch6-m1", &[]);
+    c.bench_function("fly_ch6_m1_vacuum_closed_loop", |b| {
+        b.iter(|| fly(&m1).expect("flies"))
+    });
+    let m7 = mission("ch6-m7", &["endo.q_limit=false", "endo.solver=fd"]);
+    let mut g = c.benchmark_group("liftoff");
+    g.sample_size(10);
+    g.bench_function("fly_ch6_m7_fd_open_loop_first_stage", |b| {
+        b.iter(|| fly(&m7).expect("flies"))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,62 @@
+//! `ascent fly MISSION [-o DIR] [--set K=V ...] [--quiet]`.
+
+use crate::error::Error;
+use crate::mission::load_mission;
+use crate::run::fly::{fly, write};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Fly the mission in closed loop against the truth model (re-planning every
+/// `guidance.cycle_s`) and write DIR/summary.json, DIR/cycles.csv and DIR/profile.csv
+/// (docs/output-format.md). Exits 1, writing nothing, when no plan could be made at the
+/// first cycle or the truth simulation fails; failed later cycles are counted in the
+/// summary and the flight goes on.
+#[derive(Debug, Args)]
+pub struct FlyArgs {
+    /// The mission file (TOML; see docs/mission-format.md).
+    pub mission: PathBuf,
+    /// Output directory (created if missing).
+    #[arg(short = 'o', long = "out", default_value = "out")]
+    pub out: PathBuf,
+    /// Override a mission key by its dotted path, e.g. `--set truth.thrust_scale=0.97`;
+    /// may be repeated.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Print nothing on success.
+    #[arg(short = 'q', long = "quiet")]
+    pub quiet: bool,
+}
+
+pub fn run(args: &FlyArgs) -> Result<(), Error> {
+    let mission = load_mission(&args.mission, &args.set)?;
+    let out = fly(&mission)?;
+    write(&out, &args.out)?;
+    if args.quiet {
+        return Ok(());
+    }
+    let s = &out.summary;
+    let (e, c) = (&s.errors, &s.cycles);
+    println!(
+        "{}: cut-off at {:.3} s ({:?}), m(tau_f) {:.3} kg; dr {:.3e} m, dV {:.3e} m/s, dgamma {:.3e} deg, di {:.3e} deg, de {:.3e}{}",
+        s.mission,
+        s.cutoff.t_s,
+        s.cutoff.reason,
+        s.final_mass_kg,
+        e.delta_r_m,
+        e.delta_v_mps,
+        e.delta_gamma_deg,
+        e.delta_i_deg,
+        e.delta_e,
+        e.delta_omega_deg
+            .map_or(String::new(), |o| format!(", dOmega {o:.3e} deg"))
+    );
+    println!(
+        "{} cycles, {} failed; solve median {:.3} ms, worst {:.3} ms",
+        c.count, c.failures, c.median_solve_ms, c.worst_solve_ms
+    );
+    println!(
+        "wrote {0}/summary.json, {0}/cycles.csv and {0}/profile.csv",
+        args.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,102 @@
+//! The open-loop first stage (mission `guidance.first_stage = "open_loop"`): the whole
+//! ascent planned once on the pad (atmospheric solver + AMS joined by Sec. 5.1, with the
+//! path constraints inside the plan, [`crate::junction_throttle`]), the atmospheric
+//! stage flown on that plan's steering, and the vacuum re-planner taking over at the
+//! first cycle after tau_1, warm-started from the plan's vacuum solution. This is the
+//! guidance scheme of the dissertation's Sec. 1 (open loop in the dense atmosphere,
+//! closed loop in vacuum).
+
+use super::plan::{GuidancePlan, PlannedPhase};
+use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
+use crate::junction::JunctionOptions;
+use crate::junction_throttle::plan_with_path_constraints;
+use crate::mission::{EndoSolver, Mission};
+use crate::truth::SteeringTable;
+
+/// Spacing of the atmospheric steering table (s): the body axis from the optimality
+/// condition at the plan's interpolated states, interpolated linearly in between.
+pub const TABLE_STEP_S: f64 = 0.25;
+
+/// Plans once, from the pad; hands over to the next re-planner of the list after.
+#[derive(Debug, Clone)]
+pub struct OpenLoopFirstStage {
+    mission: Mission,
+    name: String,
+}
+
+impl OpenLoopFirstStage {
+    pub fn new(mission: &Mission) -> Self {
+        let solver = match mission.endo.solver {
+            EndoSolver::Fd => "fd",
+            EndoSolver::Fpi => "fpi",
+        };
+        Self {
+            mission: mission.clone(),
+            name: format!("{solver}+ams (lift-off plan)"),
+        }
+    }
+}
+
+impl Replanner for OpenLoopFirstStage {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Only the first cycle on the pad.
+    fn handles(&self, now: &FlightState, has_plan: bool) -> bool {
+        !has_plan && now.state.segment < self.mission.vehicle.first_vacuum_segment()
+    }
+
+    fn replan(
+        &mut self,
+        now: &FlightState,
+        _last: Option<&GuidancePlan>,
+    ) -> Result<Replan, ReplanFailure> {
+        let m = &self.mission;
+        let fail = |message: String| ReplanFailure {
+            stats: SolveStats {
+                iterations: 0,
+                residual: f64::NAN,
+            },
+            message,
+        };
+        if now.state.t_s != 0.0 || now.state.segment_propellant_used_kg != 0.0 {
+            return Err(fail(format!(
+                "the open-loop first stage plans from lift-off only (t = {} s)",
+                now.state.t_s
+            )));
+        }
+        let opts = JunctionOptions::from_mission(m);
+        let (ap, _updates) =
+            plan_with_path_constraints(m, &opts).map_err(|e| fail(e.to_string()))?;
+        let (rows, points) = crate::run::endo_profile::sample(&ap, m, TABLE_STEP_S);
+        let table = SteeringTable::new(
+            &points
+                .iter()
+                .map(|p| (p.t_s, p.body_axis, p.throttle))
+                .collect::<Vec<_>>(),
+        )
+        .map_err(|e| fail(format!("atmospheric steering table: {e}")))?;
+        // Each atmospheric segment is planned to burn out at its last profile row.
+        let segs = &m.vehicle.segments;
+        let first_stage = (0..m.vehicle.first_vacuum_segment())
+            .map(|k| PlannedPhase::Burn {
+                segment: k,
+                end_t_s: rows
+                    .iter()
+                    .rev()
+                    .find(|r| r.phase == segs[k].name)
+                    .map_or(0.0, |r| r.t_s),
+                free: false,
+            })
+            .collect();
+        let stats = SolveStats {
+            iterations: ap.junction_work.iterations,
+            residual: ap.junction_work.residual_norm,
+        };
+        Ok(Replan {
+            plan: GuidancePlan::with_first_stage(0.0, first_stage, table, ap.vacuum, m),
+            stats,
+        })
+    }
+}
