@@ -3,6 +3,7 @@
 //! parses, dispatches and maps errors to exit codes (0 ok, 1 failure, 2 bad input).
 
 pub mod check;
+pub mod fly;
 pub mod plan;
 pub mod plot;
 pub mod sweep;
@@ -39,5 +40,7 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Draw the outputs of `plan` as one SVG sheet of profiles (several runs overlaid).
     Plot(plot::PlotArgs),
-    // Later: Fly(fly::FlyArgs), closed-loop flight against the truth model.
+    /// Fly the mission in closed loop against the truth model; write summary.json,
+    /// cycles.csv and profile.csv.
+    Fly(fly::FlyArgs),
 }
