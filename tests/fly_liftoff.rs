@@ -47,9 +47,10 @@ fn check(name: &str) -> ascent::run::fly::FlyOutput {
 
 #[test]
 fn mission_4_from_lift_off() {
-    // Measured: dr -5e-7 m, m(tau_f) 40917.81 kg (the open-loop plan: 40917.18 kg).
+    // Measured: dr -5e-7 m, m(tau_f) 40833.62 kg (the open-loop plan: 40835.54 kg; 10 s
+    // vertical rise).
     let out = check("ch6-m4");
-    assert!((out.summary.final_mass_kg - 40917.8).abs() < 1.0);
+    assert!((out.summary.final_mass_kg - 40833.62).abs() < 1.0);
 }
 
 #[test]
