@@ -158,6 +158,22 @@ fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
     }
 }
 
+/// `plan`'s nodes interpolated linearly in time at the n + 1 nodes of [tau0, tau1]
+/// (clamped to its own grid where the new one reaches beyond it).
+fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y> {
+    let bc = &plan.boundary;
+    let m = bc.n;
+    (0..=n)
+        .map(|i| {
+            let tau = tau0 + (tau1 - tau0) * i as f64 / n as f64;
+            let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, m as f64);
+            let j = (s.floor() as usize).min(m - 1);
+            let w = s - j as f64;
+            plan.nodes[j] * (1.0 - w) + plan.nodes[j + 1] * w
+        })
+        .collect()
+}
+
 /// The initial atmospheric profile from the lift-off guess: states rescaled in time onto
 /// the grid, costates by Eq. 5.66 run back from p1 (Schuler frequency at the pad).
 fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
@@ -259,12 +275,63 @@ pub fn plan_with_history(
     opts: &JunctionOptions,
     warm: Option<&AscentPlan>,
 ) -> Result<AscentPlan, JunctionError> {
+    plan_leg(mission, history, opts, warm, None)
+}
+
+/// Where an in-flight re-plan starts (Sec. 6.3: guidance re-solves the rest of the ascent
+/// from the current state): nondimensional time tau0 in (0, tau_1) and state x(tau0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InFlightStart {
+    pub tau0: f64,
+    pub x0: Half,
+}
+
+/// Re-plan the rest of the ascent from an in-flight state with a given (re-based, see
+/// [`ThrustHistory::rebased`]) throttle history, warm-started from the plan being flown.
+pub fn plan_in_flight(
+    mission: &Mission,
+    history: ThrustHistory,
+    opts: &JunctionOptions,
+    flown: &AscentPlan,
+    start: &InFlightStart,
+) -> Result<AscentPlan, JunctionError> {
+    plan_leg(mission, history, opts, Some(flown), Some(start))
+}
+
+/// Fewest grid intervals of an in-flight re-plan.
+pub const MIN_INFLIGHT_NODES: usize = 10;
+
+/// The junction iteration of Sec. 5.1 on [tau0, tau_1]: from lift-off (`start` None,
+/// tau0 = 0, x0 the pad) or from an in-flight state, which needs `warm` (the plan being
+/// flown; its nodes, interpolated in time onto the new grid, start the solver). In flight
+/// the grid keeps the mission's step: n = max(N (tau_1 - tau0) / tau_1, 10).
+fn plan_leg(
+    mission: &Mission,
+    history: ThrustHistory,
+    opts: &JunctionOptions,
+    warm: Option<&AscentPlan>,
+    start: Option<&InFlightStart>,
+) -> Result<AscentPlan, JunctionError> {
     let t_start = Instant::now();
     let model =
         EndoModel::new(mission, history).map_err(|e| JunctionError::Model(e.to_string()))?;
-    let n = mission.endo.nodes;
     let tau1 = model.tau1();
-    let x0 = EndoModel::x0_from_mission(mission);
+    let (tau0, x0) = match start {
+        Some(s) => (s.tau0, s.x0),
+        None => (0.0, EndoModel::x0_from_mission(mission)),
+    };
+    if !(tau0 >= 0.0 && tau0 < tau1) {
+        return Err(JunctionError::Model(format!(
+            "re-plan time {:.3} s is not before the end of the atmospheric stage ({:.3} s)",
+            model.scales().time_s(tau0),
+            model.scales().time_s(tau1)
+        )));
+    }
+    let n = match start {
+        Some(_) => ((mission.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
+            .max(MIN_INFLIGHT_NODES),
+        None => mission.endo.nodes,
+    };
     let solver = mission.endo.solver;
     let solver_name = match solver {
         EndoSolver::Fd => "fd",
@@ -273,12 +340,25 @@ pub fn plan_with_history(
     // First x(tau_1) and profile.
     let (mut x1, mut profile, mut vac): (Half, Option<Vec<Y>>, Option<VacuumPlan>) = match warm {
         Some(w) => {
-            let prof = regrid(&w.nodes, n);
+            let prof = match start {
+                Some(_) => {
+                    let mut p = resample_in_time(w, tau0, tau1, n);
+                    let (_, p0) = split(&p[0]);
+                    p[0] = join(&x0, &p0);
+                    p
+                }
+                None => regrid(&w.nodes, n),
+            };
             (
                 split(prof.last().expect("nodes")).0,
                 Some(prof),
                 Some(w.vacuum.clone()),
             )
+        }
+        None if start.is_some() => {
+            return Err(JunctionError::Model(
+                "an in-flight re-plan needs the plan being flown as its start".into(),
+            ))
         }
         None => {
             let g = mission
@@ -289,6 +369,7 @@ pub fn plan_with_history(
             let x = sol.state_at_fraction(1.0);
             // Keep the guess for the first profile.
             let bc = Boundary {
+                tau0: 0.0,
                 tau1,
                 n,
                 x0,
@@ -345,8 +426,14 @@ pub fn plan_with_history(
         vac_work.residual_norm = plan.report.residual_norm;
         vac_work.wall_ms += plan.report.wall_ms;
         let (_, p1) = plan.setup.problem.arc_start(&plan.z, 0);
-        // Step 3: the atmospheric TPBVP with x(0) = x0, p(tau_1) = p1.
-        let bc = Boundary { tau1, n, x0, p1 };
+        // Step 3: the atmospheric TPBVP with x(tau0) = x0, p(tau_1) = p1.
+        let bc = Boundary {
+            tau0,
+            tau1,
+            n,
+            x0,
+            p1,
+        };
         let mut guess = profile.take().expect("profile");
         if first_profile_costate_pending {
             let w = x0.fixed_rows::<3>(0).norm().powf(-1.5);

@@ -7,9 +7,11 @@
 //! The law is evaluated by the truth model's own throttle code with nominal settings
 //! (no off-nominal scales, no wind), so the plan and the flight use one implementation.
 
+use crate::endo::bvp::Half;
 use crate::endo::model::ThrustHistory;
 use crate::junction::{
-    plan_from_liftoff, plan_with_history, AscentPlan, JunctionError, JunctionOptions,
+    plan_from_liftoff, plan_in_flight, plan_with_history, AscentPlan, InFlightStart, JunctionError,
+    JunctionOptions,
 };
 use crate::mission::{Mission, TruthOptions};
 use crate::truth::{
@@ -40,6 +42,16 @@ pub fn throttle_samples(
     mission: &Mission,
     plan: &AscentPlan,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
+    throttle_samples_from(mission, plan, &start_state(mission))
+}
+
+/// [`throttle_samples`] with the flight starting from `from` (an in-flight re-plan: the
+/// current state, on the plan's grid from its tau0).
+pub fn throttle_samples_from(
+    mission: &Mission,
+    plan: &AscentPlan,
+    from: &TruthState,
+) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
     let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
     let nominal = TruthOptions {
         thrust_scale: 1.0,
@@ -61,41 +73,28 @@ pub fn throttle_samples(
     .map_err(fail)?
     .with_aero_frame(mission.aero_frame);
     let sc = plan.model.scales();
-    let h = plan.boundary.h();
     let rows: Vec<(f64, Vector3<f64>, f64)> = plan
         .nodes
         .iter()
         .enumerate()
         .map(|(i, y)| {
-            let tau = i as f64 * h;
+            let tau = plan.boundary.tau(i);
             (sc.time_s(tau), plan.model.body_axis(tau, y).0, 1.0)
         })
         .collect();
-    if std::env::var("ASCENT_DEBUG").is_ok() {
-        for (i, y) in plan.nodes.iter().take(4).enumerate() {
-            let r = Vector3::new(y[0], y[1], y[2]).normalize();
-            eprintln!(
-                "node {i}: t {:.3} s, 1_b.up {:.4}",
-                rows[i].0,
-                rows[i].1.dot(&r)
-            );
-        }
-    }
     let table = SteeringTable::new(&rows).map_err(fail)?;
     let eta0 = mission.vehicle.limits.nominal;
     let mut steer = |t: f64, _s: &TruthState| Command {
         throttle: eta0,
         ..table.at(t)
     };
-    let phases: Vec<Phase> = (0..mission.vehicle.first_vacuum_segment())
+    let phases: Vec<Phase> = (from.segment..mission.vehicle.first_vacuum_segment())
         .map(|segment| Phase::Burn {
             segment,
             cutoff_t_s: None,
         })
         .collect();
-    let flight = law
-        .fly(&start_state(mission), &phases, &mut steer)
-        .map_err(fail)?;
+    let flight = law.fly(from, &phases, &mut steer).map_err(fail)?;
     let mut taus: Vec<f64> = Vec::with_capacity(flight.samples.len());
     let mut etas: Vec<f64> = Vec::with_capacity(flight.samples.len());
     for s in &flight.samples {
@@ -116,15 +115,77 @@ pub fn plan_with_path_constraints(
     mission: &Mission,
     opts: &JunctionOptions,
 ) -> Result<(AscentPlan, usize), JunctionError> {
-    let mut plan = plan_from_liftoff(mission, opts)?;
+    let plan = plan_from_liftoff(mission, opts)?;
     if !mission.endo.q_limit {
         return Ok((plan, 0));
     }
+    settle(mission, opts, plan, None)
+}
+
+/// Re-plan the rest of the ascent from the in-flight state `now` (Sec. 6.3), before tau_1,
+/// warm-started from `flown` (the plan being flown): the throttle history re-based on the
+/// flight ([`ThrustHistory::rebased`]: the masses are the flight's), and with the path
+/// constraints inside the plan, the throttle the laws give flying from `now`.
+pub fn replan_in_flight(
+    mission: &Mission,
+    opts: &JunctionOptions,
+    flown: &AscentPlan,
+    now: &TruthState,
+) -> Result<(AscentPlan, usize), JunctionError> {
+    let sc = flown.model.scales();
+    let tau0 = sc.time_nd(now.t_s);
+    let r = sc.pos_nd(&now.position_m);
+    let v = sc.vel_nd(&now.velocity_mps);
+    let start = InFlightStart {
+        tau0,
+        x0: Half::from_column_slice(&[r.x, r.y, r.z, v.x, v.y, v.z]),
+    };
+    let hist = flown.model.history();
+    let (t, e) = hist.samples();
+    let later: Vec<(f64, f64)> = t.iter().copied().zip(e.iter().copied()).collect();
+    let (history, _) = rebase(mission, now, tau0, hist.throttle(tau0), &later)?;
+    let plan = plan_in_flight(mission, history, opts, flown, &start)?;
+    if !mission.endo.q_limit {
+        return Ok((plan, 0));
+    }
+    settle(mission, opts, plan, Some((now, &start)))
+}
+
+fn rebase(
+    mission: &Mission,
+    now: &TruthState,
+    tau0: f64,
+    eta_now: f64,
+    later: &[(f64, f64)],
+) -> Result<(ThrustHistory, f64), JunctionError> {
+    ThrustHistory::rebased(
+        mission,
+        tau0,
+        now.segment,
+        now.segment_propellant_used_kg,
+        eta_now,
+        later,
+    )
+    .map_err(|e| JunctionError::Model(e.to_string()))
+}
+
+/// The throttle fixed point: fly `plan`'s steering under the laws (from lift-off, or from
+/// the in-flight state), step the prescribed throttle towards what they give, re-plan,
+/// until it settles.
+fn settle(
+    mission: &Mission,
+    opts: &JunctionOptions,
+    mut plan: AscentPlan,
+    in_flight: Option<(&TruthState, &InFlightStart)>,
+) -> Result<(AscentPlan, usize), JunctionError> {
     let mut last: Option<Vec<f64>> = None;
     let mut max_step = MAX_THROTTLE_STEP;
     let mut k = 0;
     while k < MAX_THROTTLE_UPDATES {
-        let (taus, etas) = throttle_samples(mission, &plan)?;
+        let (taus, etas) = match in_flight {
+            Some((now, _)) => throttle_samples_from(mission, &plan, now)?,
+            None => throttle_samples(mission, &plan)?,
+        };
         // Change from the history the plan flew, at the new samples.
         let change = last.as_ref().map_or(f64::INFINITY, |_: &Vec<f64>| {
             taus.iter()
@@ -133,27 +194,42 @@ pub fn plan_with_path_constraints(
                 .fold(0.0, f64::max)
         });
         if change < THROTTLE_TOLERANCE
-            || (last.is_none() && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal))
+            || (last.is_none()
+                && in_flight.is_none()
+                && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal))
         {
             return Ok((plan, k));
         }
-        // The throttle the current plan flies at its nodes, moved towards the laws' value.
-        let flown: Vec<f64> = taus
-            .iter()
-            .map(|&t| plan.model.history().throttle(t))
-            .collect();
-        let stepped: Vec<f64> = flown
+        // The throttle the current plan flies at the samples, moved towards the laws' value.
+        let stepped: Vec<f64> = taus
             .iter()
             .zip(&etas)
-            .map(|(&f, &e)| f + (e - f).clamp(-max_step, max_step))
+            .map(|(&t, &e)| {
+                let f = plan.model.history().throttle(t);
+                f + (e - f).clamp(-max_step, max_step)
+            })
             .collect();
-        let (hist, _) = ThrustHistory::from_samples(mission, &taus, &stepped)
-            .map_err(|e| JunctionError::Model(e.to_string()))?;
+        let hist = match in_flight {
+            Some((now, start)) => {
+                let later: Vec<(f64, f64)> =
+                    taus.iter().copied().zip(stepped.iter().copied()).collect();
+                rebase(mission, now, start.tau0, stepped[0], &later)?.0
+            }
+            None => {
+                ThrustHistory::from_samples(mission, &taus, &stepped)
+                    .map_err(|e| JunctionError::Model(e.to_string()))?
+                    .0
+            }
+        };
         k += 1;
         if std::env::var("ASCENT_DEBUG").is_ok() {
             eprintln!("throttle update {k}: change {change:.3e}, step {max_step:.4}");
         }
-        match plan_with_history(mission, hist, opts, Some(&plan)) {
+        let next = match in_flight {
+            Some((_, start)) => plan_in_flight(mission, hist, opts, &plan, start),
+            None => plan_with_history(mission, hist, opts, Some(&plan)),
+        };
+        match next {
             Ok(next) => {
                 plan = next;
                 last = Some(etas);

@@ -11,7 +11,14 @@ use ascent::fly::CutoffReason;
 use ascent::run::fly::fly;
 
 fn check(name: &str) -> ascent::run::fly::FlyOutput {
-    let m = common::mission(name, &["endo.q_limit=false", "endo.solver=fd"]);
+    let m = common::mission(
+        name,
+        &[
+            "endo.q_limit=false",
+            "endo.solver=fd",
+            "guidance.first_stage=open_loop",
+        ],
+    );
     let out = fly(&m).unwrap_or_else(|e| panic!("{name}: {e}"));
     let s = &out.summary;
     // Table 6.12 precision (issue 5 item 3).
@@ -69,7 +76,15 @@ fn mission_4_off_nominal_from_lift_off() {
     let jet = "truth.wind={altitude_m=[8000.0,12000.0,16000.0],\
                east_mps=[0.0,-35.355,0.0],north_mps=[0.0,35.355,0.0]}";
     for set in ["truth.density_scale=1.1", "truth.thrust_scale=0.97", jet] {
-        let m = common::mission("ch6-m4", &["endo.q_limit=false", "endo.solver=fd", set]);
+        let m = common::mission(
+            "ch6-m4",
+            &[
+                "endo.q_limit=false",
+                "endo.solver=fd",
+                "guidance.first_stage=open_loop",
+                set,
+            ],
+        );
         let out = fly(&m).unwrap_or_else(|e| panic!("{set}: {e}"));
         let e = &out.summary.errors;
         assert!(

@@ -50,7 +50,7 @@ fn defaults() {
     let g = &m.guidance;
     assert_eq!((g.cycle_s, g.endgame_s), (1.0, 2.0));
     assert_eq!(g.cutoff, CutoffRule::Energy);
-    assert_eq!(g.first_stage, FirstStageGuidance::OpenLoop);
+    assert_eq!(g.first_stage, FirstStageGuidance::ClosedLoop);
     let m = load(
         "set",
         "cycle_s = 0.5\nendgame_s = 0\ncutoff = \"time\"\nfirst_stage = \"open_loop\"\n",
@@ -84,7 +84,7 @@ fn bad_values_name_key_and_range() {
         "unknown variant `apogee`, expected `energy` or `time`",
     );
     let e = load("first", "first_stage = \"closed\"\n").unwrap_err();
-    check(&e, ":11:15", "guidance.first_stage", "expected `open_loop`");
+    check(&e, ":11:15", "guidance.first_stage", "expected `closed_loop` or `open_loop`");
     let e = load("unknown", "cycle = 1.0\n").unwrap_err();
     check(&e, ":11:1", "guidance.cycle", "unknown field `cycle`");
 }

@@ -276,6 +276,7 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
     };
     let first = match g.first_stage {
         crate::mission::FirstStageGuidance::OpenLoop => "open loop (planned on the pad)",
+        crate::mission::FirstStageGuidance::ClosedLoop => "closed loop (re-planned every cycle)",
     };
     writeln!(
         s,

@@ -55,9 +55,11 @@ pub fn central_difference_jacobian(f: impl Fn(&Y) -> Y, y: &Y) -> Jac {
 }
 
 /// Boundary data of the atmospheric problem (Eqs. 5.3-5.4) on a uniform grid of `n`
-/// intervals over [0, tau1].
+/// intervals over [tau0, tau1]: tau0 = 0 from lift-off, the current time when guidance
+/// re-plans in flight (Sec. 6.3), x0 the state there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Boundary {
+    pub tau0: f64,
     pub tau1: f64,
     pub n: usize,
     pub x0: Half,
@@ -65,8 +67,13 @@ pub struct Boundary {
 }
 
 impl Boundary {
+    /// The step (tau1 - tau0) / n.
     pub fn h(&self) -> f64 {
-        self.tau1 / self.n as f64
+        (self.tau1 - self.tau0) / self.n as f64
+    }
+    /// tau_i = tau0 + i h.
+    pub fn tau(&self, i: usize) -> f64 {
+        self.tau0 + i as f64 * self.h()
     }
 }
 

@@ -34,6 +34,13 @@ pub fn check(bc: &Boundary, guess: &[Y]) -> Result<(), SetupError> {
             expected: "range (0, inf)",
         });
     }
+    if !(bc.tau0 >= 0.0 && bc.tau0 < bc.tau1) {
+        return Err(SetupError::InvalidBoundary {
+            name: "tau0",
+            value: bc.tau0,
+            expected: "range [0, tau1)",
+        });
+    }
     if !(1..=1_000_000).contains(&bc.n) {
         return Err(SetupError::InvalidBoundary {
             name: "n",
@@ -66,7 +73,7 @@ pub fn check(bc: &Boundary, guess: &[Y]) -> Result<(), SetupError> {
 
 /// The midpoint tau_{i-1/2} = (i - 1/2) h of interval i = 1..N (Eq. 5.5).
 pub fn tau_mid(bc: &Boundary, i: usize) -> f64 {
-    (i as f64 - 0.5) * bc.h()
+    bc.tau0 + (i as f64 - 0.5) * bc.h()
 }
 
 /// The flat profile y_i = (x0, p1) at every node: a start for either solver when nothing
@@ -110,6 +117,7 @@ mod tests {
 
     fn bc(n: usize) -> Boundary {
         Boundary {
+            tau0: 0.0,
             tau1: 0.2,
             n,
             x0: Half::repeat(1.0),

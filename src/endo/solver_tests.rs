@@ -35,6 +35,7 @@ fn tight_fpi(algorithm: Algorithm) -> FpiOptions {
 
 fn linear_bc(n: usize) -> Boundary {
     Boundary {
+        tau0: 0.0,
         tau1: 1.0,
         n,
         x0: Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]),

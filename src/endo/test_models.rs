@@ -141,6 +141,7 @@ impl Burn {
     pub fn boundary(&self, tau1: f64, n: usize) -> Boundary {
         let (pr, pv) = self.costate(tau1);
         Boundary {
+            tau0: 0.0,
             tau1,
             n,
             x0: stack(&self.r0, &self.v0),
@@ -247,6 +248,7 @@ mod tests {
     fn reference_solutions_solve_their_problems() {
         let lin = Linear::mild();
         let bc = Boundary {
+            tau0: 0.0,
             tau1: 1.0,
             n: 1,
             x0: Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]),

@@ -45,6 +45,7 @@
 //!
 //! The last segment running dry first also ends the flight (reported as `depletion`).
 
+mod closed_loop;
 mod cutoff;
 mod driver;
 mod error;
@@ -54,10 +55,11 @@ mod record;
 mod replanner;
 mod vacuum;
 
+pub use closed_loop::{ClosedLoopFirstStage, HANDOVER_S};
 pub use cutoff::{CycleSteering, EnergyCutoff};
 pub use driver::{fly, Flight, MAX_CYCLES};
 pub use error::FlyError;
-pub use open_loop::{OpenLoopFirstStage, TABLE_STEP_S};
+pub use open_loop::{guidance_plan, OpenLoopFirstStage, TABLE_STEP_S};
 pub use plan::{GuidancePlan, PlanSteering, PlannedPhase, StagedSteering, VacuumSteering};
 pub use record::{cycles_csv, CutoffReason, CycleRecord, CycleStats, FlightEvent, FlightEventKind};
 pub use replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
@@ -69,6 +71,7 @@ use crate::mission::{FirstStageGuidance, Mission};
 pub fn replanners(mission: &Mission) -> Vec<Box<dyn Replanner>> {
     let first: Box<dyn Replanner> = match mission.guidance.first_stage {
         FirstStageGuidance::OpenLoop => Box::new(OpenLoopFirstStage::new(mission)),
+        FirstStageGuidance::ClosedLoop => Box::new(ClosedLoopFirstStage::new(mission)),
     };
     vec![first, Box::new(VacuumReplanner::new(mission))]
 }

@@ -8,7 +8,7 @@
 
 use super::plan::{GuidancePlan, PlannedPhase};
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
-use crate::junction::JunctionOptions;
+use crate::junction::{AscentPlan, JunctionOptions};
 use crate::junction_throttle::plan_with_path_constraints;
 use crate::mission::{EndoSolver, Mission};
 use crate::truth::SteeringTable;
@@ -69,34 +69,49 @@ impl Replanner for OpenLoopFirstStage {
         let opts = JunctionOptions::from_mission(m);
         let (ap, _updates) =
             plan_with_path_constraints(m, &opts).map_err(|e| fail(e.to_string()))?;
-        let (rows, points) = crate::run::endo_profile::sample(&ap, m, TABLE_STEP_S);
-        let table = SteeringTable::new(
-            &points
-                .iter()
-                .map(|p| (p.t_s, p.body_axis, p.throttle))
-                .collect::<Vec<_>>(),
-        )
-        .map_err(|e| fail(format!("atmospheric steering table: {e}")))?;
-        // Each atmospheric segment is planned to burn out at its last profile row.
-        let segs = &m.vehicle.segments;
-        let first_stage = (0..m.vehicle.first_vacuum_segment())
-            .map(|k| PlannedPhase::Burn {
-                segment: k,
-                end_t_s: rows
-                    .iter()
-                    .rev()
-                    .find(|r| r.phase == segs[k].name)
-                    .map_or(0.0, |r| r.t_s),
-                free: false,
-            })
-            .collect();
+        let plan = guidance_plan(&ap, m, 0.0, 0).map_err(fail)?;
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
             residual: ap.junction_work.residual_norm,
         };
-        Ok(Replan {
-            plan: GuidancePlan::with_first_stage(0.0, first_stage, table, ap.vacuum, m),
-            stats,
-        })
+        Ok(Replan { plan, stats })
     }
+}
+
+/// The guidance plan of an ascent plan from `start_t_s` on: the atmospheric steering table
+/// (every [`TABLE_STEP_S`]), the burns of the atmospheric segments from `from_segment`
+/// (each planned to burn out at its last profile row), then the vacuum solution.
+pub fn guidance_plan(
+    ap: &AscentPlan,
+    m: &Mission,
+    start_t_s: f64,
+    from_segment: usize,
+) -> Result<GuidancePlan, String> {
+    let (rows, points) = crate::run::endo_profile::sample(ap, m, TABLE_STEP_S);
+    let table = SteeringTable::new(
+        &points
+            .iter()
+            .map(|p| (p.t_s, p.body_axis, p.throttle))
+            .collect::<Vec<_>>(),
+    )
+    .map_err(|e| format!("atmospheric steering table: {e}"))?;
+    let segs = &m.vehicle.segments;
+    let first_stage = (from_segment..m.vehicle.first_vacuum_segment())
+        .map(|k| PlannedPhase::Burn {
+            segment: k,
+            end_t_s: rows
+                .iter()
+                .rev()
+                .find(|r| r.phase == segs[k].name)
+                .map_or(start_t_s, |r| r.t_s),
+            free: false,
+        })
+        .collect();
+    Ok(GuidancePlan::with_first_stage(
+        start_t_s,
+        first_stage,
+        table,
+        ap.vacuum.clone(),
+        m,
+    ))
 }

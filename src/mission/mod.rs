@@ -258,6 +258,10 @@ pub enum FirstStageGuidance {
     /// Planned once at lift-off (atmospheric solver + AMS + junction) and flown open loop
     /// to tau_1; the vacuum solver re-plans from then on.
     OpenLoop,
+    /// Re-planned every cycle from the current state (atmospheric solver + AMS + junction
+    /// on [t, tau_1], Sec. 6.3), until the last cycle at least
+    /// `crate::fly::HANDOVER_S` before the planned tau_1; the vacuum solver after tau_1.
+    ClosedLoop,
 }
 
 /// Closed-loop guidance settings (`[guidance]`).

@@ -330,10 +330,11 @@ pub enum RawCutoff {
     Time,
 }
 
-/// `first_stage = "open_loop"`.
+/// `first_stage = "closed_loop" | "open_loop"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RawFirstStage {
+    ClosedLoop,
     OpenLoop,
 }
 

@@ -556,7 +556,8 @@ fn validate_guidance(raw: &RawGuidance) -> Checked<GuidanceOptions> {
             Some(RawCutoff::Time) => CutoffRule::Time,
         },
         first_stage: match raw.first_stage {
-            None | Some(RawFirstStage::OpenLoop) => FirstStageGuidance::OpenLoop,
+            None | Some(RawFirstStage::ClosedLoop) => FirstStageGuidance::ClosedLoop,
+            Some(RawFirstStage::OpenLoop) => FirstStageGuidance::OpenLoop,
         },
     })
 }

@@ -9,7 +9,8 @@ use crate::output::profile::{ProfileRow, RowContext};
 use crate::vacuum::profile::SteeringPoint;
 use nalgebra::Vector3;
 
-/// Rows and steering points on [0, tau_1] (the row at tau_1 included).
+/// Rows and steering points on [tau0, tau_1] (tau0 = 0 from lift-off; the row at tau_1
+/// included), at the multiples of `step_s` and at tau0.
 pub fn sample(
     plan: &AscentPlan,
     mission: &Mission,
@@ -17,17 +18,18 @@ pub fn sample(
 ) -> (Vec<ProfileRow>, Vec<SteeringPoint>) {
     let ctx = RowContext::new(mission);
     let sc = plan.model.scales();
-    let tau1 = plan.boundary.tau1;
-    let t1_s = sc.time_s(tau1);
+    let (tau0, tau1) = (plan.boundary.tau0, plan.boundary.tau1);
+    let (t0_s, t1_s) = (sc.time_s(tau0), sc.time_s(tau1));
     let h = plan.boundary.h();
     let n = plan.boundary.n;
+    let first = (t0_s / step_s).floor() as usize;
     let count = (t1_s / step_s).ceil() as usize;
-    let mut rows = Vec::with_capacity(count + 1);
-    let mut steer = Vec::with_capacity(count + 1);
-    for k in 0..=count {
-        let t_s = (k as f64 * step_s).min(t1_s);
+    let mut rows = Vec::with_capacity(count + 1 - first);
+    let mut steer = Vec::with_capacity(count + 1 - first);
+    for k in first..=count {
+        let t_s = (k as f64 * step_s).clamp(t0_s, t1_s);
         let tau = sc.time_nd(t_s);
-        let s = (tau / h).clamp(0.0, n as f64);
+        let s = ((tau - tau0) / h).clamp(0.0, n as f64);
         let j = (s.floor() as usize).min(n - 1);
         let w = s - j as f64;
         let y = plan.nodes[j] * (1.0 - w) + plan.nodes[j + 1] * w;

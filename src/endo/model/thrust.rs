@@ -88,6 +88,48 @@ impl ThrustHistory {
         Ok((h, tau1))
     }
 
+    /// The throttle samples (tau, eta) of this history.
+    pub fn samples(&self) -> (&[f64], &[f64]) {
+        (&self.tau, &self.eta)
+    }
+
+    /// A history re-based on a flight at tau0 (an in-flight re-plan): before tau0 the
+    /// throttle is the constant that burns exactly what the flight has burned (segments
+    /// before `segment` whole, `used_kg` of `segment`), so the masses from tau0 on are the
+    /// flight's; at tau0 the throttle is `eta_now`, after it the samples `later` (those
+    /// beyond tau0). With an off-nominal mass flow the constant can exceed 1: it is
+    /// clamped, and the planned mass then differs from the flown one by the excess.
+    pub fn rebased(
+        mission: &Mission,
+        tau0: f64,
+        segment: usize,
+        used_kg: f64,
+        eta_now: f64,
+        later: &[(f64, f64)],
+    ) -> Result<(Self, f64), EndoModelError> {
+        let scales = Scales::new(&mission.planet);
+        let segs = &mission.vehicle.segments;
+        let flow = |k: usize| scales.mass_flow_nd(segs[k].mass_flow_kg_s);
+        let burned: f64 = (0..segment.min(segs.len()))
+            .map(|k| segs[k].propellant_kg / flow(k))
+            .sum::<f64>()
+            + segs.get(segment).map_or(0.0, |_| used_kg / flow(segment));
+        let (mut tau, mut eta) = (Vec::new(), Vec::new());
+        if tau0 > 1e-9 {
+            let eps = (1e-6_f64).min(0.5 * tau0);
+            let mean = ((burned - 0.5 * eta_now * eps) / (tau0 - 0.5 * eps)).clamp(1e-6, 1.0);
+            tau.extend([0.0, tau0 - eps]);
+            eta.extend([mean, mean]);
+        }
+        tau.push(tau0);
+        eta.push(eta_now.clamp(1e-6, 1.0));
+        for &(t, e) in later.iter().filter(|(t, _)| *t > tau0 + 1e-9) {
+            tau.push(t);
+            eta.push(e.clamp(1e-6, 1.0));
+        }
+        Self::from_samples(mission, &tau, &eta)
+    }
+
     /// Burn the atmospheric segments in order from lift-off.
     fn burn_segments(&self, mission: &Mission) -> Result<Vec<SegmentSpan>, EndoModelError> {
         let v = &mission.vehicle;

@@ -1,0 +1,44 @@
+//! Closed-loop flights with the first stage re-planned every cycle (the default
+//! `guidance.first_stage = "closed_loop"`, Sec. 6.3): FD + AMS + junction on [t, tau_1]
+//! from the simulated state each second, with the q-limit inside the plan.
+
+mod common;
+
+use ascent::run::fly::fly;
+
+/// Mission 7 (Table 6.12 row 2) flown with FD: every cycle converges, the first stage is
+/// re-planned each second up to HANDOVER_S before tau_1, and the insertion is within
+/// issue 5's precision (Table 6.12: |dr| < 10 m, |dV| < 0.5 m/s, |dgamma| < 0.01 deg,
+/// |di| < 1e-3 deg, |de| < 1e-4). Measured: dr -5e-7 m, dV 6e-10 m/s, no failures.
+#[test]
+fn mission_7_closed_loop_fd_reaches_its_orbit() {
+    let m = common::mission("ch6-m7", &["endo.solver=fd"]);
+    let out = fly(&m).unwrap_or_else(|e| panic!("{e}"));
+    let s = &out.summary;
+    let e = &s.errors;
+    assert!(
+        e.delta_r_m.abs() < 10.0 && e.delta_v_mps.abs() < 0.5 && e.delta_gamma_deg.abs() < 0.01,
+        "{e:?}"
+    );
+    assert!(
+        e.delta_i_deg.abs() < 1e-3 && e.delta_e.abs() < 1e-4,
+        "{e:?}"
+    );
+    assert_eq!(s.cycles.failures, 0);
+    let c = &out.flight.cycles;
+    let tau1 = s.events.tau1_s.unwrap();
+    let first: Vec<_> = c.iter().filter(|r| r.solver == "fd+ams").collect();
+    // Cycles 0, 1, ..., up to HANDOVER_S before tau_1 (the q-limit makes tau_1 ~ 164 s).
+    assert!(tau1 > 160.0, "q-limited tau_1 {tau1}");
+    assert_eq!(first[0].time_s, 0.0);
+    let last = first.last().unwrap().time_s;
+    assert!(
+        last > tau1 - ascent::fly::HANDOVER_S - 1.5 && last < tau1 - ascent::fly::HANDOVER_S,
+        "last first-stage re-plan at {last} s, tau_1 {tau1} s"
+    );
+    assert_eq!(first.len(), last as usize + 1, "one re-plan per second");
+    assert!(c
+        .iter()
+        .filter(|r| r.time_s > tau1)
+        .all(|r| r.solver == "ams"));
+}
