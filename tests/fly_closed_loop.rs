@@ -42,3 +42,47 @@ fn mission_7_closed_loop_fd_reaches_its_orbit() {
         .filter(|r| r.time_s > tau1)
         .all(|r| r.solver == "ams"));
 }
+
+/// Off-nominal truths (issue 5 item 5) with the first stage in closed loop, Mission 6
+/// (i = 51.6 deg, non-planar), FD: the planner keeps its nominal model and re-plans from
+/// the flown state each second; the insertion stays within Table 6.12's precision.
+/// Measured: density +10 % dr -2e-6 m (one cycle of 1127 failed and was flown through on
+/// the last plan); thrust -3 % dr 0.054 m, dV -6e-5 m/s; the jet stream dr -2e-6 m.
+fn off_nominal(set: &str) {
+    let m = common::mission("ch6-m6", &["endo.solver=fd", set]);
+    let out = fly(&m).unwrap_or_else(|e| panic!("{set}: {e}"));
+    let e = &out.summary.errors;
+    assert!(
+        e.delta_r_m.abs() < 10.0
+            && e.delta_v_mps.abs() < 0.5
+            && e.delta_gamma_deg.abs() < 0.01
+            && e.delta_i_deg.abs() < 1e-3
+            && e.delta_e.abs() < 1e-4,
+        "{set}: {e:?}"
+    );
+    // Failed cycles are counted and flown through; a handful at most.
+    assert!(
+        out.summary.cycles.failures <= 5,
+        "{set}: {:?}",
+        out.summary.cycles
+    );
+}
+
+#[test]
+fn mission_6_density_plus_10_percent() {
+    off_nominal("truth.density_scale=1.1");
+}
+
+#[test]
+fn mission_6_thrust_minus_3_percent() {
+    off_nominal("truth.thrust_scale=0.97");
+}
+
+/// A 50 m/s jet stream peaking at 12 km, blowing to the north-west.
+#[test]
+fn mission_6_jet_stream() {
+    off_nominal(
+        "truth.wind={altitude_m=[8000.0,12000.0,16000.0],\
+         east_mps=[0.0,-35.355,0.0],north_mps=[0.0,35.355,0.0]}",
+    );
+}

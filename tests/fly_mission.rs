@@ -84,7 +84,12 @@ fn bad_values_name_key_and_range() {
         "unknown variant `apogee`, expected `energy` or `time`",
     );
     let e = load("first", "first_stage = \"closed\"\n").unwrap_err();
-    check(&e, ":11:15", "guidance.first_stage", "expected `closed_loop` or `open_loop`");
+    check(
+        &e,
+        ":11:15",
+        "guidance.first_stage",
+        "expected `closed_loop` or `open_loop`",
+    );
     let e = load("unknown", "cycle = 1.0\n").unwrap_err();
     check(&e, ":11:1", "guidance.cycle", "unknown field `cycle`");
 }
