@@ -124,8 +124,11 @@ pub fn plan_with_path_constraints(
 
 /// Re-plan the rest of the ascent from the in-flight state `now` (Sec. 6.3), before tau_1,
 /// warm-started from `flown` (the plan being flown): the throttle history re-based on the
-/// flight ([`ThrustHistory::rebased`]: the masses are the flight's), and with the path
-/// constraints inside the plan, the throttle the laws give flying from `now`.
+/// flight ([`ThrustHistory::rebased`]: the masses are the flight's). With the path
+/// constraints inside the plan, the throttle after `now` is what the laws give flying
+/// `flown`'s steering from `now` (one update per guidance cycle: the cycles carry the
+/// throttle fixed point on, so a cycle re-plans once instead of iterating it to
+/// [`THROTTLE_TOLERANCE`]). Returns the plan and the number of throttle updates (0 or 1).
 pub fn replan_in_flight(
     mission: &Mission,
     opts: &JunctionOptions,
@@ -141,14 +144,20 @@ pub fn replan_in_flight(
         x0: Half::from_column_slice(&[r.x, r.y, r.z, v.x, v.y, v.z]),
     };
     let hist = flown.model.history();
-    let (t, e) = hist.samples();
-    let later: Vec<(f64, f64)> = t.iter().copied().zip(e.iter().copied()).collect();
-    let (history, _) = rebase(mission, now, tau0, hist.throttle(tau0), &later)?;
+    let (later, updates): (Vec<(f64, f64)>, usize) = if mission.endo.q_limit {
+        let (taus, etas) = throttle_samples_from(mission, flown, now)?;
+        (taus.into_iter().zip(etas).collect(), 1)
+    } else {
+        let (t, e) = hist.samples();
+        (t.iter().copied().zip(e.iter().copied()).collect(), 0)
+    };
+    let eta_now = later
+        .iter()
+        .find(|(t, _)| *t >= tau0 - 1e-12)
+        .map_or(hist.throttle(tau0), |&(_, e)| e);
+    let (history, _) = rebase(mission, now, tau0, eta_now, &later)?;
     let plan = plan_in_flight(mission, history, opts, flown, &start)?;
-    if !mission.endo.q_limit {
-        return Ok((plan, 0));
-    }
-    settle(mission, opts, plan, Some((now, &start)))
+    Ok((plan, updates))
 }
 
 fn rebase(
