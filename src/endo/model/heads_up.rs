@@ -111,6 +111,11 @@ impl<'a> HeadsUpH<'a> {
         }
     }
 
+    /// The coordinates' basis (X0, Z0, y) (module docs), unit vectors (ECI).
+    pub fn basis(&self) -> [Vector3<f64>; 3] {
+        [self.x0, self.z0, self.y]
+    }
+
     /// (theta, psi) of a unit body axis.
     pub fn coords(&self, b: &Vector3<f64>) -> Vector2<f64> {
         let (bx, bz, by) = (b.dot(&self.x0), b.dot(&self.z0), b.dot(&self.y));

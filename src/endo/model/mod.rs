@@ -57,7 +57,8 @@
 //! back-pressure slope (Eq. 3.5). p_r' = -dH/dr, p_V' = -dH/dV.
 //!
 //! The Jacobian df/dy the solvers use is [`EndoModel::analytic_jacobian`] (forward-mode
-//! automatic differentiation through the optimality condition, `jacobian.rs`).
+//! automatic differentiation through the optimality condition, module `jacobian`, both
+//! conventions).
 
 mod aero_terms;
 pub mod control;
@@ -458,15 +459,8 @@ impl Rhs for EndoModel {
     }
 
     /// df/dy of Eq. 5.2 by [`EndoModel::analytic_jacobian`] (forward-mode AD through the
-    /// optimality condition) instead of the default central differences.
-    /// Heads-up frame: central differences ([`crate::endo::bvp::central_difference_jacobian`])
-    /// until the analytic form carries the two-angle optimum.
+    /// optimality condition, both conventions) instead of the default central differences.
     fn jacobian(&self, tau: f64, y: &Y) -> Jac {
-        match self.aero_frame {
-            AeroFrame::ZeroSideslip => self.analytic_jacobian(tau, y),
-            AeroFrame::HeadsUp => {
-                crate::endo::bvp::central_difference_jacobian(|y| self.rhs(tau, y), y)
-            }
-        }
+        self.analytic_jacobian(tau, y)
     }
 }

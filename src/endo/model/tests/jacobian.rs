@@ -1,8 +1,8 @@
 //! The analytic Jacobian ([`EndoModel::analytic_jacobian`]) against central differences of
-//! the rhs, entry by entry, and FD (Sec. 5.2.1) with it against FD with the default
-//! (central-difference) Jacobian.
+//! the rhs, entry by entry, in both conventions for alpha and 1_n, and FD (Sec. 5.2.1) with
+//! it against FD with the default (central-difference) Jacobian.
 
-use super::{mission as mission_in_frame, model_of, *};
+use super::{mission as mission_m3, model_of, *};
 use crate::endo::bvp::{Boundary, Jac, Rhs};
 use crate::endo::fd::{solve_fd, FdOptions};
 use crate::endo::model::{Control, ControlCase};
@@ -10,19 +10,19 @@ use crate::frames::AeroFrame;
 use std::hint::black_box;
 use std::time::Instant;
 
-/// The analytic Jacobian is the zero-sideslip frame's (the heads-up one is differenced).
-fn mission() -> Mission {
-    let mut m = mission_in_frame();
-    m.aero_frame = AeroFrame::ZeroSideslip;
+/// Mission 3 (no vertical rise) in convention `frame`.
+fn mission(frame: AeroFrame) -> Mission {
+    let mut m = mission_m3();
+    m.aero_frame = frame;
     m
 }
 
-fn model() -> EndoModel {
-    model_of(&mission())
+fn model(frame: AeroFrame) -> EndoModel {
+    model_of(&mission(frame))
 }
 
-fn drag_model(cd: f64) -> EndoModel {
-    let mut m = mission();
+fn drag_model(frame: AeroFrame, cd: f64) -> EndoModel {
+    let mut m = mission(frame);
     m.vehicle.aero = crate::aero::AeroModel::DragOnly { cd };
     model_of(&m)
 }
@@ -89,6 +89,12 @@ fn worst(a: &Jac, f: &Jac, cols: &[usize]) -> (f64, usize, usize) {
 /// near the pad), <= 9e-7 elsewhere.
 const REL_TOL: f64 = 1e-5;
 
+/// Rounding of the rhs in the central differences of the random states, relative to
+/// 1 + |f_i|: 50 ulps (the sums of Eq. 3.2 and Eqs. 3.25-3.27 and the optimum search,
+/// which converges to ~1e-16 rad). Observed: the worst error is 0.68 of the allowance
+/// heads-up, 0.92 with zero sideslip.
+const ROUNDING: f64 = 1e-14;
+
 const ALL: [usize; 12] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11];
 
 /// Tolerance at the antiparallel state (Phi = pi - 5e-7): there 1_n turns by dp/(P s) with
@@ -120,9 +126,11 @@ fn check(model: &EndoModel, name: &str, tau: f64, y: &Y, st: &[f64; 12], cols: C
 }
 
 /// Stationary optima: near the pad, transonic (Mach 0.9-1.1 at 8 km), max q, thin air,
-/// out of the launch plane, both signs of alpha (p_V above or below V_r), on both
-/// aerodynamic models. Each state: (time s, altitude m, speed m/s, flight-path angle deg,
-/// p_V angle from V_r deg, lateral speed m/s).
+/// out of the launch plane (p_V with a Y_G part, lateral speeds of 2 and 30 m/s: there the
+/// heads-up optimum leaves the plane of p_V and V_r, so its two-angle stationarity is
+/// exercised), both signs of alpha (p_V above or below V_r), on both aerodynamic models,
+/// in both conventions. Each state: (time s, altitude m, speed m/s, flight-path angle deg,
+/// p_V angle from V_r deg, lateral speed m/s). Steps [`steps`], tolerance [`REL_TOL`].
 #[test]
 fn jacobian_matches_central_differences_at_stationary_optima() {
     let cases: [(f64, f64, f64, f64, f64, f64); 14] = [
@@ -141,7 +149,9 @@ fn jacobian_matches_central_differences_at_stationary_optima() {
         (120.0, 30_000.0, 1_500.0, 30.0, 2.0, 0.0),
         (150.0, 56_000.0, 2_100.0, 20.0, -3.0, 0.0),
     ];
-    for m in [model(), drag_model(0.3)] {
+    let models = FRAMES.map(|f| [model(f), drag_model(f, 0.3)]);
+    for m in models.iter().flatten() {
+        let m = m.clone();
         let ax = axes(&m);
         let mut rng = Rng::new(3);
         for &(t_s, alt, speed, gamma, dg, lat) in &cases {
@@ -150,19 +160,98 @@ fn jacobian_matches_central_differences_at_stationary_optima() {
             let pv = (ax.up * g.sin() + ax.down * g.cos() + ax.y_g * 0.05) * 1.3;
             let y = state(&m, alt, speed, gamma, lat, rng.vector(1.0), pv);
             assert_eq!(m.control(tau, &y).case, ControlCase::Stationary);
-            let name = format!("t {t_s} s, {alt} m, {speed} m/s, p_V at {dg} deg");
+            let name = format!(
+                "{:?}: t {t_s} s, {alt} m, {speed} m/s, p_V at {dg} deg",
+                m.aero_frame()
+            );
             check(&m, &name, tau, &y, &steps(&m, &y), Columns(&ALL, REL_TOL));
         }
+    }
+}
+
+/// Random states (time 0-150 s, altitude 0.2-60 km, relative speed 5-2500 m/s through the
+/// transonic range, flight-path angle 10-89 deg, p_V within 0.8 rad of V_r; heads-up also
+/// out of the launch plane: lateral speed +-20 m/s, a Y_G part of p_V up to 0.2; zero
+/// sideslip in the launch plane only, since out of it its 1_n turns by rounding / |alpha|,
+/// module docs of `frames::aero`, and with Phi >= 1e-3): every stationary optimum, in both
+/// conventions, with
+/// the steps of [`steps`]. Random states put small entries in rows with large ones, where
+/// the rounding of the rhs dominates the central differences, so each entry may differ
+/// by [`REL_TOL`] (|F_ij| + 1e-6 max_j' |F_ij'|) plus [`ROUNDING`] (1 + |f_i|) / h_j.
+/// At least 150 of the 200 per convention must be stationary.
+#[test]
+fn jacobian_matches_central_differences_at_random_states() {
+    for frame in FRAMES {
+        let model = model(frame);
+        let ax = axes(&model);
+        let mut rng = Rng::new(31);
+        let (mut stationary, mut worst_ratio) = (0, 0.0f64);
+        for _ in 0..200 {
+            let tau = model.scales().time_nd(rng.range(0.0, 150.0));
+            let gamma = rng.range(10.0, 89.0);
+            let g = gamma.to_radians() + rng.range(-0.8, 0.8);
+            let out_of_plane = if frame == AeroFrame::HeadsUp {
+                1.0
+            } else {
+                0.0
+            };
+            let tilt = rng.range(-0.2, 0.2) * out_of_plane;
+            let pv = (ax.up * g.sin() + ax.down * g.cos() + ax.y_g * tilt) * rng.range(0.5, 2.0);
+            let (alt, speed) = (rng.range(200.0, 60_000.0), rng.range(5.0, 2_500.0));
+            let lateral = rng.range(-20.0, 20.0) * out_of_plane;
+            let y = state(&model, alt, speed, gamma, lateral, rng.vector(1.0), pv);
+            let c = model.control(tau, &y);
+            // Zero sideslip: the plane of p_V and V_r turns by dV / (|V_r| Phi), so the
+            // steps of `steps` need Phi >> 1e-7 (an observed Phi = 7e-6 gives 2 %).
+            let narrow = frame == AeroFrame::ZeroSideslip && c.phi_rad < 1e-3;
+            if c.case != ControlCase::Stationary || narrow {
+                continue;
+            }
+            stationary += 1;
+            let st = steps(&model, &y);
+            let a = model.jacobian(tau, &y);
+            let c = central(&model, tau, &y, &st);
+            let f = model.rhs(tau, &y);
+            for i in 0..12 {
+                let row = (0..12).map(|j| c[(i, j)].abs()).fold(0.0, f64::max);
+                for (j, h) in st.iter().enumerate() {
+                    let e = (a[(i, j)] - c[(i, j)]).abs();
+                    let allowed = REL_TOL * (c[(i, j)].abs() + 1e-6 * row)
+                        + ROUNDING * (1.0 + f[i].abs()) / h;
+                    worst_ratio = worst_ratio.max(e / allowed);
+                    assert!(
+                        e <= allowed,
+                        "{frame:?}: {alt:.0} m, {speed:.0} m/s, lateral {lateral:.1} m/s: entry \
+                         ({i}, {j}) analytic {:e} central {:e}, allowed {allowed:e}",
+                        a[(i, j)],
+                        c[(i, j)]
+                    );
+                }
+            }
+        }
+        println!(
+            "{frame:?}: {stationary} stationary states, worst error / allowed {worst_ratio:.3}"
+        );
+        assert!(
+            stationary >= 150,
+            "{frame:?}: {stationary} stationary of 200"
+        );
     }
 }
 
 /// The altitude curvatures of DeltaT(h) (a back-pressure table on stage 1, natural cubic
 /// spline) and of an exponential atmosphere, which the shipped vehicle and US76 leave
 /// untested: stationary optima from 1 to 30 km (inside the table, away from its ends,
-/// where the spline's slope jumps to 0).
+/// where the spline's slope jumps to 0), in both conventions.
 #[test]
 fn jacobian_matches_central_differences_with_back_pressure_and_exponential_air() {
-    let mut m = mission();
+    for frame in FRAMES {
+        back_pressure_and_exponential_air_in(frame);
+    }
+}
+
+fn back_pressure_and_exponential_air_in(frame: AeroFrame) {
+    let mut m = mission(frame);
     m.vehicle.segments[0].back_pressure = Some(crate::vehicle::BackPressure {
         altitude_m: vec![0.0, 5_000.0, 10_000.0, 20_000.0, 40_000.0],
         delta_thrust_n: vec![-3.0e5, -1.9e5, -1.1e5, -4.0e4, 0.0],
@@ -188,7 +277,7 @@ fn jacobian_matches_central_differences_with_back_pressure_and_exponential_air()
             let pv = (ax.up * g.sin() + ax.down * g.cos()) * 1.1;
             let y = state(&model, alt, speed, gamma, 0.0, rng.vector(1.0), pv);
             assert_eq!(model.control(tau, &y).case, ControlCase::Stationary);
-            let name = format!("back pressure, {alt} m");
+            let name = format!("{frame:?}: back pressure, {alt} m");
             check(
                 &model,
                 &name,
@@ -202,10 +291,17 @@ fn jacobian_matches_central_differences_with_back_pressure_and_exponential_air()
 }
 
 /// Bracket ends beta = Phi + margin: p_V far from V_r (Phi > 1.9 rad). The states come from
-/// a deterministic scan; both kinds of end (Phi + margin, pi) must turn up.
+/// a deterministic scan; both kinds of end (Phi + margin, pi) must turn up, in both
+/// conventions.
 #[test]
 fn jacobian_matches_central_differences_at_bracket_ends() {
-    let model = model();
+    for frame in FRAMES {
+        bracket_ends_in(frame);
+    }
+}
+
+fn bracket_ends_in(frame: AeroFrame) {
+    let model = model(frame);
     let ax = axes(&model);
     let mut rng = Rng::new(5);
     let (mut at_phi, mut at_pi) = (0, 0);
@@ -228,15 +324,20 @@ fn jacobian_matches_central_differences_at_bracket_ends() {
         if c.case != ControlCase::BracketEnd {
             continue;
         }
-        if c.beta_rad == std::f64::consts::PI {
-            // 1_b = -1_Vr: alpha = +-pi by the sign of 1_b.u, which rounding decides, and
-            // C_A, C_N are not even in alpha: f jumps there, nothing to compare.
+        // (Heads-up reports beta through atan2: +-pi to rounding.)
+        if (c.beta_rad.abs() - std::f64::consts::PI).abs() < 1e-9 {
+            // 1_b = -1_Vr: alpha = +-pi by the sign of 1_b.u (heads-up: of -1_Vr.1_n),
+            // which rounding decides, and C_A, C_N are not even in alpha: f jumps there,
+            // nothing to compare.
             assert!(model.jacobian(tau, &y).iter().all(|v| v.is_finite()));
             at_pi += 1;
             continue;
         }
         at_phi += 1;
-        let name = format!("{alt:.0} m, {speed:.0} m/s, Phi {:.3}", c.phi_rad);
+        let name = format!(
+            "{frame:?}: {alt:.0} m, {speed:.0} m/s, Phi {:.3}",
+            c.phi_rad
+        );
         check(
             &model,
             &name,
@@ -246,7 +347,7 @@ fn jacobian_matches_central_differences_at_bracket_ends() {
             Columns(&ALL, REL_TOL),
         );
     }
-    assert!(at_phi >= 5 && at_pi >= 5, "{at_phi} {at_pi}");
+    assert!(at_phi >= 5 && at_pi >= 5, "{frame:?}: {at_phi} {at_pi}");
 }
 
 /// Pad (V_r = 0), no primer (p_V = 0), antiparallel (Phi = pi - 5e-7): the body axis is a
@@ -257,10 +358,16 @@ fn jacobian_matches_central_differences_at_bracket_ends() {
 /// r, V and p_r columns are compared.
 #[test]
 fn jacobian_matches_central_differences_in_the_fixed_axis_cases() {
-    let model = model();
+    for frame in FRAMES {
+        fixed_axis_cases_in(frame);
+    }
+}
+
+fn fixed_axis_cases_in(frame: AeroFrame) {
+    let model = model(frame);
     let ax = axes(&model);
     let tau = model.scales().time_nd(0.5);
-    let x0 = EndoModel::x0_from_mission(&mission());
+    let x0 = EndoModel::x0_from_mission(&mission(frame));
     let pv = ax.up + ax.down * 0.1;
     let pad = join(
         &x0,
@@ -299,20 +406,51 @@ fn jacobian_matches_central_differences_in_the_fixed_axis_cases() {
         &st,
         Columns(&ALL, ANTIPARALLEL_TOL),
     );
+
+    // The vertical rise (1_b the pad's vertical, fixed in ECI) at 5 s of a 10 s rise.
+    let mut m = mission(frame);
+    m.endo.vertical_rise_s = 10.0;
+    let rise = model_of(&m);
+    let tau = rise.scales().time_nd(5.0);
+    let g = f64::to_radians(80.0);
+    let y = state(
+        &rise,
+        60.0,
+        30.0,
+        88.0,
+        0.0,
+        ax.up,
+        ax.up * g.sin() + ax.down * g.cos(),
+    );
+    assert_eq!(rise.control(tau, &y).case, ControlCase::VerticalRise);
+    check(
+        &rise,
+        "vertical rise",
+        tau,
+        &y,
+        &steps(&rise, &y),
+        Columns(&ALL, REL_TOL),
+    );
 }
 
 /// Where f is not differentiable (module docs of jacobian.rs) the Jacobian is still finite:
 /// p_V parallel to V_r (Phi = 0 and 1e-12), the pad with p_V = 0 (1_b = r/|r|), V_r just
-/// above the pad threshold.
+/// above the pad threshold; both conventions.
 #[test]
 fn jacobian_is_finite_at_the_degenerate_points() {
-    let model = model();
+    for frame in FRAMES {
+        finite_at_the_degenerate_points_in(frame);
+    }
+}
+
+fn finite_at_the_degenerate_points_in(frame: AeroFrame) {
+    let model = model(frame);
     let ax = axes(&model);
     let tau = model.scales().time_nd(60.0);
     let y = state(&model, 9_000.0, 400.0, 70.0, 0.0, ax.up, Vector3::zeros());
     let e = vrel(&model, &y).normalize();
     let u = model.y_g().cross(&e).normalize();
-    let x0 = EndoModel::x0_from_mission(&mission());
+    let x0 = EndoModel::x0_from_mission(&mission(frame));
     let mut ys = vec![join(&x0, &Half::zeros())];
     for tilt in [0.0, 1e-12] {
         ys.push(state(
@@ -340,17 +478,23 @@ fn jacobian_is_finite_at_the_degenerate_points() {
         let j = model.jacobian(tau, y);
         assert!(
             j.iter().all(|v| v.is_finite()),
-            "{:?}: {j}",
+            "{frame:?}, {:?}: {j}",
             model.control(tau, y).case
         );
     }
 }
 
 /// The generic evaluation behind the Jacobian, at f64, is the rhs (to rounding: 1e-13
-/// relative to the half's norm).
+/// relative to the half's norm), in both conventions, with lateral speeds up to 20 m/s.
 #[test]
 fn generic_rhs_reproduces_the_rhs() {
-    let model = model();
+    for frame in FRAMES {
+        generic_rhs_reproduces_the_rhs_in(frame);
+    }
+}
+
+fn generic_rhs_reproduces_the_rhs_in(frame: AeroFrame) {
+    let model = model(frame);
     let ax = axes(&model);
     let mut rng = Rng::new(9);
     for _ in 0..200 {
@@ -364,19 +508,20 @@ fn generic_rhs_reproduces_the_rhs() {
             alt,
             speed,
             rng.range(10.0, 89.0),
-            0.0,
+            rng.range(-20.0, 20.0),
             rng.vector(1.0),
             pv,
         );
-        let c = model.control(tau, &y);
+        let opt = model.optimum(tau, &y);
+        let c = opt.control;
         let f = model.rhs(tau, &y);
         let arr: [f64; 12] = std::array::from_fn(|k| y[k]);
-        let g = model.rhs_in(tau, &arr, &c);
+        let g = model.rhs_in(tau, &arr, &opt);
         for k in 0..12 {
             let scale = 1.0 + f.fixed_rows::<3>(3 * (k / 3)).norm();
             assert!(
                 (g[k] - f[k]).abs() < 1e-13 * scale,
-                "{:?} component {k}: {} vs {}",
+                "{frame:?}, {:?} component {k}: {} vs {}",
                 c.case,
                 g[k],
                 f[k]
@@ -389,12 +534,24 @@ fn generic_rhs_reproduces_the_rhs() {
 /// intervals: p1 is the costate at 40 s of the extremal from the pad with p_V at 80 deg
 /// elevation (RK4, 400 steps); the initial profile is that trajectory's states with the
 /// costate held at p1 at every node. FD with the analytic Jacobian takes the same
-/// Newton iterations as with the default one and lands on the same nodes (1e-9).
+/// Newton iterations and step halvings as with the default one and lands on the same
+/// nodes (1e-9), in both conventions (heads-up: also with p_V tilted 0.01 towards Y_G, so the
+/// optimum leaves the plane of p_V and V_r). The iteration counts are pinned.
 #[test]
 fn fd_converges_as_with_the_default_jacobian() {
+    for (frame, tilt, iterations) in [
+        (AeroFrame::ZeroSideslip, 0.0, 13),
+        (AeroFrame::HeadsUp, 0.0, 11),
+        (AeroFrame::HeadsUp, 0.01, 12),
+    ] {
+        fd_parity_in(frame, tilt, iterations);
+    }
+}
+
+fn fd_parity_in(frame: AeroFrame, tilt: f64, iterations: usize) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/ch6-m4.toml");
     let mut mission = crate::mission::load_mission(&path, &[]).expect("shipped mission loads");
-    mission.aero_frame = AeroFrame::ZeroSideslip;
+    mission.aero_frame = frame;
     mission.endo.vertical_rise_s = 0.0;
     let (history, _) = ThrustHistory::full_throttle(&mission).unwrap();
     let model = EndoModel::new(&mission, history).unwrap();
@@ -402,7 +559,7 @@ fn fd_converges_as_with_the_default_jacobian() {
     let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
     let down = up.cross(&model.y_g());
     let g = 80f64.to_radians();
-    let pv = up * g.sin() + down * g.cos();
+    let pv = up * g.sin() + down * g.cos() + model.y_g() * tilt;
     let p0 = Half::from_column_slice(&[-0.1 * up.x, -0.1 * up.y, -0.1 * up.z, pv.x, pv.y, pv.z]);
     let (tau1, n, sub) = (model.scales().time_nd(40.0), 40, 10);
     let dt = tau1 / (n * sub) as f64;
@@ -429,33 +586,43 @@ fn fd_converges_as_with_the_default_jacobian() {
     let (a, ra) = solve_fd(&model, &bc, &guess, &opts).unwrap();
     let (b, rb) = solve_fd(&DefaultJacobian(&model), &bc, &guess, &opts).unwrap();
     println!(
-        "FD, analytic Jacobian: {} iterations, {:.2} ms; default: {} iterations, {:.2} ms",
+        "{frame:?}, tilt {tilt}: FD, analytic Jacobian: {} iterations, {:.2} ms; default: {} \
+         iterations, {:.2} ms",
         ra.iterations, ra.wall_ms, rb.iterations, rb.wall_ms
     );
     assert_eq!(ra.iterations, rb.iterations, "{ra:?}\n{rb:?}");
-    // Pinned: 13 Newton iterations from this guess.
-    assert_eq!(ra.iterations, 13, "{ra:?}");
+    assert_eq!(ra.iterations, iterations, "{frame:?}, tilt {tilt}: {ra:?}");
     assert_eq!(ra.halvings, rb.halvings);
     let diff = a
         .iter()
         .zip(&b)
         .map(|(u, v)| (u - v).amax())
         .fold(0.0, f64::max);
-    assert!(diff < 1e-9, "nodes differ by {diff:e}");
+    assert!(
+        diff < 1e-9,
+        "{frame:?}, tilt {tilt}: nodes differ by {diff:e}"
+    );
     // The solution is an ascent: above 400 m at 40 s.
     let r1 = Vector3::new(a[n][0], a[n][1], a[n][2]).norm();
     assert!(model.scales().len_m(r1 - 1.0) > 400.0);
 }
 
 /// Per-call time of the rhs, the control search alone, the analytic and the default
-/// Jacobian: the best of 5 batches of 1000 calls (printed with --nocapture, not asserted: the
-/// machine is shared).
+/// Jacobian, in both conventions (a transonic state with p_V a little out of the launch
+/// plane): the best of 5 batches of 1000 calls (printed with --nocapture, not asserted:
+/// the machine is shared).
 #[test]
 fn jacobian_timing() {
-    let model = model();
+    for frame in FRAMES {
+        timing_in(frame);
+    }
+}
+
+fn timing_in(frame: AeroFrame) {
+    let model = model(frame);
     let ax = axes(&model);
     let g = f64::to_radians(62.0);
-    let pv = (ax.up * g.sin() + ax.down * g.cos()) * 1.3;
+    let pv = (ax.up * g.sin() + ax.down * g.cos() + ax.y_g * 0.02) * 1.3;
     let y = state(&model, 8_000.0, 308.1, 60.0, 0.0, ax.down * 0.2, pv);
     let tau = model.scales().time_nd(55.0);
     let best_us = |f: &dyn Fn()| {
@@ -483,7 +650,7 @@ fn jacobian_timing() {
         black_box(DefaultJacobian(&model).jacobian(tau, &y));
     });
     println!(
-        "per call: rhs {rhs:.2} us, control search {control:.2} us, analytic Jacobian \
+        "{frame:?} per call: rhs {rhs:.2} us, control search {control:.2} us, analytic Jacobian \
          {analytic:.2} us, default (central differences) {default:.2} us"
     );
 }
