@@ -1,7 +1,8 @@
 //! Benchmarks of closed-loop flights (`ascent fly`): Mission 1 from its vacuum start
-//! state (AMS every second, 602 re-plans, truth integration at 1e-10) and Mission 7 from
-//! lift-off with the open-loop first stage (FD lift-off plan, q-limit off, then AMS every
-//! second). Run with `cargo bench --bench fly`; README quotes the medians.
+//! state (AMS every second, 602 re-plans, truth integration at 1e-10), and Missions 6, 7, 8
+//! from lift-off (Table 7.1) with the mission defaults: q-limit on, first stage re-planned
+//! every second (FD + AMS + junction on [t, tau_1]), then AMS every second. Run with
+//! `cargo bench --bench fly`; README quotes the medians.
 
 use ascent::mission::load_mission;
 use ascent::run::fly::fly;
@@ -19,12 +20,15 @@ fn bench(c: &mut Criterion) {
     c.bench_function("fly_ch6_m1_vacuum_closed_loop", |b| {
         b.iter(|| fly(&m1).expect("flies"))
     });
-    let m7 = mission("ch6-m7", &["endo.q_limit=false", "endo.solver=fd"]);
     let mut g = c.benchmark_group("liftoff");
     g.sample_size(10);
-    g.bench_function("fly_ch6_m7_fd_open_loop_first_stage", |b| {
-        b.iter(|| fly(&m7).expect("flies"))
-    });
+    for name in ["ch6-m6", "ch6-m7", "ch6-m8"] {
+        let m = mission(name, &["endo.solver=fd"]);
+        g.bench_function(
+            format!("fly_{}_fd_closed_loop", name.replace('-', "_")),
+            |b| b.iter(|| fly(&m).expect("flies")),
+        );
+    }
     g.finish();
 }
 
