@@ -19,21 +19,27 @@ const TEMPLATE: &str = "{bar:40.cyan/blue} {pos}/{len} cases  {elapsed_precise} 
 /// A progress handle for `total` cases: a bar on standard error when it is a terminal and
 /// `quiet` is false, else a hidden handle.
 pub fn progress(total: u64, quiet: bool) -> Progress {
+    progress_in(total, quiet, "cases")
+}
+
+/// [`progress`] counting `unit` (e.g. "cycles" for `ascent fly`).
+pub fn progress_in(total: u64, quiet: bool, unit: &'static str) -> Progress {
     if quiet || !std::io::stderr().is_terminal() {
         return Progress { bar: None };
     }
     Progress {
-        bar: Some(styled(total, ProgressDrawTarget::stderr())),
+        bar: Some(styled(total, ProgressDrawTarget::stderr(), unit)),
     }
 }
 
-fn styled(total: u64, target: ProgressDrawTarget) -> ProgressBar {
+fn styled(total: u64, target: ProgressDrawTarget, unit: &'static str) -> ProgressBar {
     let bar = ProgressBar::with_draw_target(Some(total), target);
-    if let Ok(style) = ProgressStyle::with_template(TEMPLATE) {
+    let template = TEMPLATE.replace("cases", unit);
+    if let Ok(style) = ProgressStyle::with_template(&template) {
         bar.set_style(style.with_key(
             "rate",
-            |s: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
-                let _ = write!(w, "{:.1} cases/s", s.per_sec());
+            move |s: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                let _ = write!(w, "{:.1} {unit}/s", s.per_sec());
             },
         ));
     }
@@ -56,6 +62,12 @@ impl Progress {
         }
     }
     /// Finish and clear the bar (it leaves no line behind).
+    /// Change the total (when it is only known once the work has started).
+    pub fn set_length(&self, total: u64) {
+        if let Some(b) = &self.bar {
+            b.set_length(total);
+        }
+    }
     pub fn finish(&self) {
         if let Some(b) = &self.bar {
             b.finish_and_clear();
@@ -80,7 +92,7 @@ mod tests {
     fn counts_cases_from_several_threads() {
         assert!(ProgressStyle::with_template(TEMPLATE).is_ok());
         let p = Progress {
-            bar: Some(styled(8, ProgressDrawTarget::hidden())),
+            bar: Some(styled(8, ProgressDrawTarget::hidden(), "cases")),
         };
         std::thread::scope(|s| {
             for _ in 0..4 {

@@ -2,7 +2,7 @@
 
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::run::fly::{fly, write};
+use crate::run::fly::{fly_with_progress, write};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -22,14 +22,15 @@ pub struct FlyArgs {
     /// may be repeated.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
-    /// Print nothing on success.
+    /// Print nothing on success, and no progress bar (shown on stderr only when it is a
+    /// terminal).
     #[arg(short = 'q', long = "quiet")]
     pub quiet: bool,
 }
 
 pub fn run(args: &FlyArgs) -> Result<(), Error> {
     let mission = load_mission(&args.mission, &args.set)?;
-    let out = fly(&mission)?;
+    let out = fly_with_progress(&mission, args.quiet)?;
     write(&out, &args.out)?;
     if args.quiet {
         return Ok(());

@@ -23,6 +23,57 @@ pub fn fly(mission: &Mission) -> Result<FlyOutput, Error> {
     fly_with(mission, &mut crate::fly::replanners(mission))
 }
 
+/// [`fly`] with a progress bar of the guidance cycles on stderr (a terminal only, not with
+/// `quiet`; [`crate::progress`]): its length is the newest plan's time to go in cycles.
+pub fn fly_with_progress(mission: &Mission, quiet: bool) -> Result<FlyOutput, Error> {
+    let bar = crate::progress::progress_in(0, quiet, "cycles");
+    let mut wrapped: Vec<Box<dyn Replanner>> = crate::fly::replanners(mission)
+        .into_iter()
+        .map(|inner| {
+            Box::new(Counted {
+                inner,
+                bar: bar.clone(),
+                cycle_s: mission.guidance.cycle_s,
+            }) as Box<dyn Replanner>
+        })
+        .collect();
+    let out = fly_with(mission, &mut wrapped);
+    bar.finish();
+    out
+}
+
+/// A re-planner that advances a progress bar at each re-plan.
+struct Counted {
+    inner: Box<dyn Replanner>,
+    bar: crate::progress::Progress,
+    cycle_s: f64,
+}
+
+impl Replanner for Counted {
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+    fn handles(&self, now: &crate::fly::FlightState, has_plan: bool) -> bool {
+        self.inner.handles(now, has_plan)
+    }
+    fn replan(
+        &mut self,
+        now: &crate::fly::FlightState,
+        last: Option<&crate::fly::GuidancePlan>,
+    ) -> Result<crate::fly::Replan, crate::fly::ReplanFailure> {
+        let r = self.inner.replan(now, last);
+        if let Ok(p) = &r {
+            let cycle = (now.state.t_s / self.cycle_s).round() as u64;
+            let to_go = ((p.plan.final_t_s() - now.state.t_s) / self.cycle_s)
+                .ceil()
+                .max(0.0);
+            self.bar.set_length(cycle + to_go as u64 + 1);
+        }
+        self.bar.inc();
+        r
+    }
+}
+
 /// Fly with the given re-planners (the first that handles a state re-plans).
 pub fn fly_with(
     mission: &Mission,
