@@ -1,7 +1,7 @@
 //! `ascent` binary: parse the command line, dispatch, map errors to exit codes
 //! (see [`ascent::error::Error::exit_code`]: 2 bad input, 1 failure).
 
-use ascent::cli::{check, fly, plan, plot, sweep, Cli, Command};
+use ascent::cli::{check, fly, plan, plot, robustness, sweep, Cli, Command};
 use clap::Parser;
 
 fn main() {
@@ -12,6 +12,7 @@ fn main() {
         Command::Sweep(args) => sweep::run(args),
         Command::Plot(args) => plot::run(args),
         Command::Fly(args) => fly::run(args),
+        Command::Robustness(args) => robustness::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

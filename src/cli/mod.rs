@@ -6,6 +6,7 @@ pub mod check;
 pub mod fly;
 pub mod plan;
 pub mod plot;
+pub mod robustness;
 pub mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -43,4 +44,7 @@ pub enum Command {
     /// Fly the mission in closed loop against the truth model; write summary.json,
     /// cycles.csv and profile.csv.
     Fly(fly::FlyArgs),
+    /// Plan from lift-off from each initial guess (Tables 7.2-7.4) with each solver, in
+    /// parallel with a time cap per case; print the work/fail matrix.
+    Robustness(robustness::RobustnessArgs),
 }

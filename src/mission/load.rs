@@ -5,10 +5,11 @@
 
 use super::checks::Issue;
 use super::overrides::{self, Override, SET_SPAN};
-use super::raw::{RawMission, RawVehicle};
+use super::raw::{RawGuessFile, RawMission, RawVehicle};
+use super::robustness::validate_robustness;
 use super::validate::validate_mission;
 use super::vehicle_file::validate_vehicle;
-use super::Mission;
+use super::{Mission, RobustnessGuess};
 use crate::error::InputError;
 use crate::vehicle::Vehicle;
 use serde::de::DeserializeOwned;
@@ -57,6 +58,22 @@ pub fn load_vehicle(path: &Path, overrides: &[String]) -> Result<Vehicle, InputE
     let doc = Doc::parse(path, &text, &parsed)?;
     let raw: RawVehicle = doc.deserialize()?;
     validate_vehicle(&raw).map_err(|i| doc.error(i))
+}
+
+/// Read the `[[robustness.guesses]]` of another file (`ascent robustness --guesses FILE`;
+/// other top-level keys are ignored, so a mission file serves), checked against
+/// `mission`'s site and start like the mission's own guesses.
+pub fn load_guesses(path: &Path, mission: &Mission) -> Result<Vec<RobustnessGuess>, InputError> {
+    let text = read(path, None)?;
+    let doc = Doc::parse(path, &text, &[])?;
+    let raw: RawGuessFile = doc.deserialize()?;
+    validate_robustness(
+        &raw.robustness,
+        &mission.site,
+        &mission.start,
+        &mission.vehicle,
+    )
+    .map_err(|i| doc.error(i))
 }
 
 /// Read a file; a missing vehicle file is reported on the mission's `vehicle` key.

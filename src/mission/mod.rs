@@ -8,11 +8,12 @@ pub mod derived;
 pub mod load;
 pub mod overrides;
 pub mod raw;
+mod robustness;
 pub mod validate;
 pub mod vehicle_file;
 
 pub use derived::{inclination_reachable, launch_azimuth_deg};
-pub use load::{load_mission, load_vehicle};
+pub use load::{load_guesses, load_mission, load_vehicle};
 
 use crate::atmosphere::Atmosphere;
 use crate::frames::AeroFrame;
@@ -194,6 +195,18 @@ pub struct JunctionGuess {
     pub inclination_deg: f64,
 }
 
+/// One initial guess of a cold-start robustness matrix (`[[robustness.guesses]]`,
+/// Sec. 7.3, Tables 7.2-7.4; run by `ascent robustness`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RobustnessGuess {
+    /// The guess's number in its table ("Initial Guess 5" is 5); unique in the list.
+    pub id: u32,
+    pub guess: JunctionGuess,
+    /// The solvers the source table reports converging from this guess (it reports the
+    /// others failing); `None` when the file gives no `table_works`. For comparison only.
+    pub table_works: Option<Vec<EndoSolver>>,
+}
+
 /// Wind relative to the rotating Earth: altitude -> east and north speed, linearly
 /// interpolated, held constant beyond the table ends.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -287,6 +300,8 @@ pub struct Mission {
     pub vacuum: VacuumOptions,
     pub endo: EndoOptions,
     pub guess: Option<JunctionGuess>,
+    /// The initial guesses of `ascent robustness` (`[[robustness.guesses]]`; empty if none).
+    pub robustness: Vec<RobustnessGuess>,
     pub truth: TruthOptions,
     /// Closed-loop guidance (`[guidance]`, `ascent fly`).
     pub guidance: GuidanceOptions,

@@ -125,6 +125,8 @@ pub struct RawMission {
     pub endo: RawEndo,
     pub guess: Option<RawGuess>,
     #[serde(default)]
+    pub robustness: RawRobustness,
+    #[serde(default)]
     pub truth: RawTruth,
     #[serde(default)]
     pub guidance: RawGuidance,
@@ -291,6 +293,34 @@ pub struct RawGuess {
     pub v1_mps: f64,
     pub gamma1_deg: f64,
     pub inclination_deg: f64,
+}
+
+/// `[robustness]`: the initial guesses of `ascent robustness`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRobustness {
+    #[serde(default)]
+    pub guesses: Vec<RawRobustnessGuess>,
+}
+
+/// One `[[robustness.guesses]]` entry: a `[guess]` with its table number and the solvers
+/// the table reports converging.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRobustnessGuess {
+    pub id: u32,
+    pub r1_km: f64,
+    pub v1_mps: f64,
+    pub gamma1_deg: f64,
+    pub inclination_deg: f64,
+    pub table_works: Option<Vec<RawEndoSolver>>,
+}
+
+/// A file read by `ascent robustness --guesses FILE`: its `[robustness]` table (other
+/// top-level keys are ignored, so a mission file serves).
+#[derive(Debug, Clone, Deserialize)]
+pub struct RawGuessFile {
+    pub robustness: RawRobustness,
 }
 
 #[derive(Debug, Clone, Deserialize)]

@@ -51,9 +51,11 @@ pub(crate) fn validate_mission(
         None => Start::Liftoff,
     };
     let guess = match &raw.guess {
-        Some(g) => Some(validate_guess(g, &site, &start, &vehicle)?),
+        Some(g) => Some(validate_guess("guess", g, &site, &start, &vehicle)?),
         None => None,
     };
+    let robustness =
+        super::robustness::validate_robustness(&raw.robustness, &site, &start, &vehicle)?;
     Ok(Mission {
         name: raw.name.clone(),
         file: file.to_path_buf(),
@@ -66,6 +68,7 @@ pub(crate) fn validate_mission(
         vacuum: validate_vacuum(&raw.vacuum)?,
         endo: validate_endo(&raw.endo)?,
         guess,
+        robustness,
         truth: validate_truth(&raw.truth)?,
         guidance: validate_guidance(&raw.guidance)?,
         aero_frame: match raw.model.aero_frame {
@@ -398,7 +401,9 @@ fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<Start
     })
 }
 
-fn validate_guess(
+/// A `[guess]`-like table at `prefix` (`guess`, `robustness.guesses[2]`).
+pub(super) fn validate_guess(
+    prefix: &str,
     raw: &RawGuess,
     site: &LaunchSite,
     start: &Start,
@@ -407,30 +412,34 @@ fn validate_guess(
     if let Start::State(s) = start {
         if !v.segments[s.segment].atmospheric {
             return Err(issue(
-                "guess",
-                "[guess] seeds the atmospheric solver, but [start] begins in a vacuum segment",
+                prefix,
+                format!("[{prefix}] seeds the atmospheric solver, but [start] begins in a vacuum segment"),
             ));
         }
     }
     let r1_km = raw.r1_km;
     if !(r1_km.is_finite() && r1_km > 0.0 && r1_km <= 1000.0) {
         return Err(issue(
-            "guess.r1_km",
+            join(prefix, "r1_km"),
             format!("expected a junction altitude in (0, 1000] km, got {r1_km}"),
         ));
     }
     let gamma1_deg = raw.gamma1_deg;
     if !(gamma1_deg.is_finite() && gamma1_deg.abs() < 90.0) {
         return Err(issue(
-            "guess.gamma1_deg",
+            join(prefix, "gamma1_deg"),
             format!("expected a flight-path angle in (-90, 90) deg, got {gamma1_deg}"),
         ));
     }
     Ok(JunctionGuess {
         r1_km,
-        v1_mps: positive("guess.v1_mps", raw.v1_mps, "m/s")?,
+        v1_mps: positive(&join(prefix, "v1_mps"), raw.v1_mps, "m/s")?,
         gamma1_deg,
-        inclination_deg: reachable_inclination("guess.inclination_deg", raw.inclination_deg, site)?,
+        inclination_deg: reachable_inclination(
+            &join(prefix, "inclination_deg"),
+            raw.inclination_deg,
+            site,
+        )?,
     })
 }
 

@@ -3,6 +3,9 @@
 
 pub mod endo_profile;
 pub mod fly;
+pub mod isolate;
 pub mod plan;
+pub mod robustness;
+pub mod robustness_table;
 pub mod sweep;
 pub mod truth_check;
