@@ -124,18 +124,12 @@ fn rows_of(jsonl: &str) -> Vec<MatrixRow> {
 #[test]
 fn cli_failures_and_timeouts_are_rows() {
     // Mission 2 fixes the node; guess 5 ends on the southbound pass, from which the cold
-    // AMS solve does not reach it (a failure in milliseconds). FPI on guess 1 takes
-    // minutes: a 1 s cap stops it.
-    let t = Instant::now();
+    // AMS solve does not reach it: a failure in milliseconds, for both solvers.
     let (code, out, err) = ascent(&[
         "robustness",
         "missions/ch7-m2.toml",
         "--guess",
         "5",
-        "--guess",
-        "1",
-        "--max-seconds",
-        "1",
         "--format",
         "jsonl",
     ]);
@@ -147,25 +141,39 @@ fn cli_failures_and_timeouts_are_rows() {
         .collect();
     assert_eq!(
         summary,
-        [
-            (1, "fpi", Status::Timeout),
-            (1, "fd", Status::Timeout),
-            (5, "fpi", Status::Failed),
-            (5, "fd", Status::Failed),
-        ]
+        [(5, "fpi", Status::Failed), (5, "fd", Status::Failed)]
     );
-    assert_eq!(rows[0].reason.as_deref(), Some("stopped at the 1 s cap"));
     assert_eq!(
-        rows[3].reason.as_deref(),
+        rows[1].reason.as_deref(),
         Some("AMS failed at junction iteration 0")
     );
-    assert!(rows[3]
+    assert!(rows[1]
         .detail
         .as_deref()
         .is_some_and(|d| d.contains("LineSearchFailed")));
-    assert_eq!(rows[3].table, Some(Verdict::Fails));
-    // Killed at the cap, not waited for.
-    assert!(t.elapsed().as_secs_f64() < 30.0, "{:?}", t.elapsed());
+    assert_eq!(rows[1].table, Some(Verdict::Fails));
+    // A whole plan from guess 1 takes seconds (FD, with its throttle re-plans) to minutes
+    // (FPI): a 50 ms cap stops both, and they are killed, not waited for.
+    let t = Instant::now();
+    let (code, out, err) = ascent(&[
+        "robustness",
+        "missions/ch7-m2.toml",
+        "--guess",
+        "1",
+        "--max-seconds",
+        "0.05",
+        "--format",
+        "jsonl",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let rows = rows_of(&out);
+    assert_eq!(rows.len(), 2);
+    for r in &rows {
+        assert_eq!(r.status, Status::Timeout, "{r:?}");
+        assert_eq!(r.reason.as_deref(), Some("stopped at the 0.05 s cap"));
+        assert!(r.wall_ms >= 50.0 && r.final_mass_kg.is_none(), "{r:?}");
+    }
+    assert!(t.elapsed().as_secs_f64() < 20.0, "{:?}", t.elapsed());
 }
 
 #[test]

@@ -199,25 +199,23 @@ pub fn run_case(mission: &Mission, case: &Case) -> MatrixRow {
     m.endo.solver = case.solver;
     let opts = JunctionOptions::from_mission(&m);
     let row = |status| MatrixRow::blank(&m.name, case, status, t0.elapsed());
+    let failed = |reason, e: &JunctionError| {
+        row(Status::Failed).failed(Status::Failed, reason, e.to_string())
+    };
     let cold = match plan_from_liftoff(&m, &opts) {
         Ok(p) => p,
-        Err(e) => {
-            return row(Status::Failed).failed(Status::Failed, short_reason(&e), e.to_string())
-        }
+        Err(e) => return failed(short_reason(&e), &e),
     };
     let (junction, endo) = (cold.junction_work.iterations, cold.endo_work.iterations);
     let (plan, updates) = if m.endo.q_limit {
         match plan_with_path_constraints(&m, &opts) {
             Ok(done) => done,
             Err(e) => {
-                let mut r = row(Status::Failed).failed(
-                    Status::Failed,
-                    format!("path-constraint re-plan: {}", short_reason(&e)),
-                    e.to_string(),
-                );
-                r.junction_iterations = Some(junction);
-                r.solver_iterations = Some(endo);
-                return r;
+                return MatrixRow {
+                    junction_iterations: Some(junction),
+                    solver_iterations: Some(endo),
+                    ..failed(format!("path-constraint re-plan: {}", short_reason(&e)), &e)
+                }
             }
         }
     } else {
@@ -265,6 +263,11 @@ pub struct Worker {
     pub cap: Option<Duration>,
 }
 
+/// The cap in seconds as given (`60`, `0.05`).
+fn cap_s(cap: Option<Duration>) -> String {
+    cap.map_or_else(|| "no".into(), |c| format!("{}", c.as_secs_f64()))
+}
+
 /// Plan one case in a child process, killed at the cap (a `timeout` row).
 pub fn run_case_in_child(worker: &Worker, mission: &str, case: &Case) -> MatrixRow {
     let mut cmd = Command::new(&worker.exe);
@@ -282,7 +285,7 @@ pub fn run_case_in_child(worker: &Worker, mission: &str, case: &Case) -> MatrixR
         ),
         Ok(ChildOutcome::TimedOut { wall }) => blank(Status::Timeout, wall).failed(
             Status::Timeout,
-            format!("stopped at the {:.0} s cap", wall.as_secs_f64().floor()),
+            format!("stopped at the {} s cap", cap_s(worker.cap)),
             format!("no result within {:.3} s", wall.as_secs_f64()),
         ),
         Ok(ChildOutcome::Exited {
