@@ -17,6 +17,12 @@ fn mission(name: &str, set: &[&str]) -> ascent::mission::Mission {
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("liftoff");
     g.sample_size(10);
+    // Mission 3 at 185.2 km as shipped (q-limit on, heads-up frame, 10 s vertical rise)
+    // with the FD solver, from the cold start.
+    let m3 = mission("ch6-m3.toml", &["endo.solver=fd"]);
+    g.bench_function("plan_ch6_m3_fd", |b| {
+        b.iter(|| plan(&m3).expect("converges"))
+    });
     let fd = mission("ch6-m4.toml", &["endo.solver=fd", "endo.q_limit=false"]);
     g.bench_function("plan_ch6_m4_fd_open_loop", |b| {
         b.iter(|| plan(&fd).expect("converges"))

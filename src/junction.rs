@@ -180,20 +180,53 @@ fn run_solver(
     solver: EndoSolver,
     bc: &Boundary,
     guess: &[Y],
+    fd: &FdOptions,
 ) -> crate::junction_homotopy::SolveResult {
     match solver {
-        EndoSolver::Fd => solve_fd(model, bc, guess, &FdOptions::default())
-            .map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
-            .map_err(|e| e.to_string()),
+        EndoSolver::Fd => {
+            let t = Instant::now();
+            let out = solve_fd(model, bc, guess, fd);
+            if std::env::var("ASCENT_DEBUG").is_ok() {
+                match &out {
+                    Ok((_, r)) => eprintln!(
+                        "  fd n {} s {}: {} its, {} halvings, {} rhs, {} jac, {:.2} ms",
+                        bc.n,
+                        model.aero_scale(),
+                        r.iterations,
+                        r.halvings,
+                        r.rhs_evaluations,
+                        r.jacobian_evaluations,
+                        r.wall_ms
+                    ),
+                    Err(e) => eprintln!(
+                        "  fd n {} s {}: failed after {:.2} ms: {e}",
+                        bc.n,
+                        model.aero_scale(),
+                        t.elapsed().as_secs_f64() * 1e3
+                    ),
+                }
+            }
+            out.map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
+                .map_err(|e| e.to_string())
+        }
         EndoSolver::Fpi => solve_fpi(model, bc, guess, &fpi_options(mission))
             .map(|(y, r)| (y, r.outer_iterations, r.outer_residual, r.wall_ms))
             .map_err(|e| e.to_string()),
     }
 }
 
-/// The atmospheric solve of one junction iteration: directly from `guess`, and where that
-/// fails and `endo.aero_continuation` is on, by the continuation of
-/// [`crate::junction_homotopy`] from the same guess.
+/// Consecutive stalled FD iterations (accepted step below [`crate::endo::fd::STALL_LAMBDA`])
+/// after which the direct FD solve from the cold start gives up for the continuations.
+/// From the lift-off vacuum guess a direct solve that fails stalls first (Mission 3 at
+/// 185.2 km: steps of 4e-3 ... 2e-9 from iteration 9, line search failure at 20, ~2/3 of
+/// the whole plan's work); of the 12 Table 6.9-6.11 cases whose direct solve converges,
+/// none has two stalled iterations in a row, so those solves are unchanged.
+pub const COLD_START_MAX_STALLED: usize = 3;
+
+/// The atmospheric solve of one junction iteration: directly from `guess` (FD with
+/// `direct_fd`), and where that fails and `endo.aero_continuation` is on, by the
+/// continuation of [`crate::junction_homotopy`] from the same guess (FD with the default
+/// options).
 fn solve_endo(
     mission: &Mission,
     model: &EndoModel,
@@ -201,7 +234,9 @@ fn solve_endo(
     bc: &Boundary,
     guess: &[Y],
     iteration: usize,
+    direct_fd: &FdOptions,
 ) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
+    let fd = FdOptions::default();
     let name = match solver {
         EndoSolver::Fd => "fd",
         EndoSolver::Fpi => "fpi",
@@ -211,11 +246,11 @@ fn solve_endo(
         iteration,
         message,
     };
-    match run_solver(mission, model, solver, bc, guess) {
+    match run_solver(mission, model, solver, bc, guess, direct_fd) {
         Ok(done) => Ok(done),
         Err(direct) if mission.endo.aero_continuation => {
             let mesh = crate::junction_homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
-                run_solver(mission, m, solver, b, g)
+                run_solver(mission, m, solver, b, g, &fd)
             });
             let mesh_error = match mesh {
                 Ok(done) => return Ok(done),
@@ -226,7 +261,7 @@ fn solve_endo(
             }
             let (result, record) =
                 crate::junction_homotopy::continue_in_air(model, bc, guess, |m, b, g| {
-                    run_solver(mission, m, solver, b, g)
+                    run_solver(mission, m, solver, b, g, &fd)
                 });
             if std::env::var("ASCENT_DEBUG").is_ok() {
                 eprintln!("continuation after \"{direct}\": {:?}", record.path);
@@ -357,7 +392,17 @@ pub fn plan_with_history(
             }
             first_profile_costate_pending = false;
         }
-        let (nodes, its, res, ms) = solve_endo(mission, &model, solver, &bc, &guess, k)?;
+        // The cold start's direct FD solve gives up once it stalls.
+        let direct_fd = FdOptions {
+            max_stalled_iterations: if warm.is_none() && k == 0 {
+                COLD_START_MAX_STALLED
+            } else {
+                FdOptions::default().max_stalled_iterations
+            },
+            ..FdOptions::default()
+        };
+        let (nodes, its, res, ms) =
+            solve_endo(mission, &model, solver, &bc, &guess, k, &direct_fd)?;
         endo_work.iterations += its;
         endo_work.residual_norm = res;
         endo_work.wall_ms += ms;

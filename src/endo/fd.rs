@@ -11,6 +11,9 @@
 //! first for which the sum of squares phi = |E|_2^2 satisfies the Armijo test
 //! phi(y + lambda dy) <= (1 - 2e-4 lambda) phi(y). Convergence: |E|_inf <= residual_tol
 //! and |dy|_inf <= step_tol at the same iterate (the final correction is applied).
+//! Stall: an iteration whose accepted lambda is below [`STALL_LAMBDA`] is stalled; after
+//! `max_stalled_iterations` stalled iterations in a row the solve gives up
+//! ([`FdError::Stalled`]; off by default).
 
 use super::block::{Block, SingularBlock, Staircase};
 use super::bvp::{split, Boundary, Half, Rhs, Y};
@@ -30,7 +33,13 @@ pub struct FdOptions {
     pub max_iterations: usize,
     /// Most step halvings per iteration; range [0, 60]. Default 30.
     pub max_halvings: usize,
+    /// Most consecutive stalled iterations (accepted lambda < [`STALL_LAMBDA`]) before the
+    /// solve gives up; range [1, 10000]. Default 10000 (never before `max_iterations`).
+    pub max_stalled_iterations: usize,
 }
+
+/// An accepted step length below this (7 or more halvings) counts as a stalled iteration.
+pub const STALL_LAMBDA: f64 = 1.0 / 64.0;
 
 impl Default for FdOptions {
     fn default() -> Self {
@@ -39,6 +48,7 @@ impl Default for FdOptions {
             step_tol: 1e-9,
             max_iterations: 50,
             max_halvings: 30,
+            max_stalled_iterations: 10_000,
         }
     }
 }
@@ -68,6 +78,13 @@ impl FdOptions {
         }
         if self.max_halvings > 60 {
             return bad("max_halvings", self.max_halvings as f64, "range [0, 60]");
+        }
+        if !(1..=10_000).contains(&self.max_stalled_iterations) {
+            return bad(
+                "max_stalled_iterations",
+                self.max_stalled_iterations as f64,
+                "range [1, 10000]",
+            );
         }
         Ok(())
     }
@@ -110,6 +127,12 @@ pub enum FdError {
     },
     #[error("FD step halving failed in Newton iteration {iteration}: residual {residual:e} not decreased")]
     LineSearchFailed { iteration: usize, residual: f64 },
+    #[error("FD stalled: {stalled} Newton iterations in a row up to {iteration} took steps below 1/64 (residual {residual:e})")]
+    Stalled {
+        iteration: usize,
+        stalled: usize,
+        residual: f64,
+    },
     #[error("FD Jacobian block of interval {interval} singular in Newton iteration {iteration}")]
     SingularBlock { interval: usize, iteration: usize },
     #[error("FD residual not finite at the initial profile (interval {interval})")]
@@ -163,7 +186,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e)
         .map_err(|interval| FdError::NonFiniteResidual { interval })?;
     let mut history = vec![res];
-    let (mut halvings, mut step) = (0, f64::INFINITY);
+    let (mut halvings, mut step, mut stalled) = (0, f64::INFINITY, 0);
     let eye = Block::identity();
     for iteration in 1..=opts.max_iterations {
         // Newton system: S_i = -I - (h/2) J_i, T_i = I - (h/2) J_i, right side -E.
@@ -206,6 +229,11 @@ pub fn solve_fd<R: Rhs + ?Sized>(
         std::mem::swap(&mut y, &mut trial);
         step = full * lambda;
         history.push(res);
+        stalled = if lambda < STALL_LAMBDA {
+            stalled + 1
+        } else {
+            0
+        };
         if res <= opts.residual_tol && step <= opts.step_tol {
             let report = FdReport {
                 iterations: iteration,
@@ -219,10 +247,77 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             };
             return Ok((y, report));
         }
+        if stalled >= opts.max_stalled_iterations {
+            return Err(FdError::Stalled {
+                iteration,
+                stalled,
+                residual: res,
+            });
+        }
     }
     Err(FdError::NotConverged {
         iterations: opts.max_iterations,
         residual: res,
         step,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::endo::bvp::join;
+
+    /// y' = 2 (y - atan(y)) / h on one interval: E_1 = 2 atan((y_0 + y_1)/2) - 2 y_0, so
+    /// with x_0 = 0 the state part is Newton on atan(x/2) = 0, which from x = 1e4 overshoots
+    /// (full step -1.6e8) and takes lambda ~ 8 / (pi x) < 1/64 while |x| > 160.
+    struct Overshoot {
+        h: f64,
+    }
+
+    impl Rhs for Overshoot {
+        fn rhs(&self, _tau: f64, y: &Y) -> Y {
+            y.map(|v| 2.0 * (v - v.atan()) / self.h)
+        }
+    }
+
+    /// The stall limit stops the damped Newton iteration after that many stalled
+    /// iterations in a row (pinned: at iteration 2 with a limit of 2); without it the same
+    /// start converges; the option's range is checked.
+    #[test]
+    fn fd_gives_up_after_consecutive_stalled_iterations() {
+        let h = 0.5;
+        let bc = Boundary {
+            tau1: h,
+            n: 1,
+            x0: Half::zeros(),
+            p1: Half::zeros(),
+        };
+        let guess = vec![Y::zeros(), join(&Half::repeat(1e4), &Half::zeros())];
+        let rhs = Overshoot { h };
+        let (y, report) = solve_fd(&rhs, &bc, &guess, &FdOptions::default()).unwrap();
+        assert!(y[1].amax() < 1e-9 && report.halvings >= 10, "{report:?}");
+        let opts = FdOptions {
+            max_stalled_iterations: 2,
+            ..FdOptions::default()
+        };
+        match solve_fd(&rhs, &bc, &guess, &opts) {
+            Err(FdError::Stalled {
+                iteration: 2,
+                stalled: 2,
+                residual,
+            }) => assert!(residual > 1.0, "{residual}"),
+            other => panic!("{other:?}"),
+        }
+        let bad = FdOptions {
+            max_stalled_iterations: 0,
+            ..FdOptions::default()
+        };
+        assert!(matches!(
+            bad.validate(),
+            Err(FdError::InvalidOption {
+                name: "max_stalled_iterations",
+                ..
+            })
+        ));
+    }
 }

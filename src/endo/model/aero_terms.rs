@@ -42,6 +42,75 @@ pub(crate) struct Local {
     /// Heads-up: C_N,alpha(Ma, 0) and d/dMa of it (the side-force slope); 0 otherwise.
     pub cn_alpha0: f64,
     pub cn_alpha0_mach: f64,
+    /// The rational fits at this Mach number (none for other models).
+    pub fits: Option<MachFits>,
+}
+
+/// The six fits of a rational model (Eqs. 3.7-3.8, 8.43-8.48) at one Mach number: (value,
+/// Mach slope) of CA0, CA1, CA2 and CN0, CN1, CN2, evaluated once per state so that the
+/// coefficients at any alpha are two quadratics. Bitwise the same as
+/// [`crate::aero::RationalAero::coefficients`] (same clamp, same arithmetic).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct MachFits {
+    pub ca: [(f64, f64); 3],
+    pub cn: [(f64, f64); 3],
+}
+
+impl MachFits {
+    /// The fits of `aero` at `mach` (clamped to [0, `mach_clamp`], slopes 0 outside it,
+    /// as [`crate::aero::RationalAero::coefficients`]); none for a model without fits.
+    pub fn new(aero: &AeroModel, mach: f64) -> Option<Self> {
+        let AeroModel::Rational(r) = aero else {
+            return None;
+        };
+        let mach_clamp = r.mach_clamp;
+        let m = if mach.is_nan() {
+            mach
+        } else {
+            mach.max(0.0).min(mach_clamp)
+        };
+        let inside = if (0.0..=mach_clamp).contains(&mach) {
+            1.0
+        } else {
+            0.0
+        };
+        let fit = |f: &crate::aero::RationalFit| {
+            let (v, s) = f.value_and_slope(m);
+            (v, s * inside)
+        };
+        Some(Self {
+            ca: [fit(&r.ca0), fit(&r.ca1), fit(&r.ca2)],
+            cn: [fit(&r.cn0), fit(&r.cn1), fit(&r.cn2)],
+        })
+    }
+
+    /// The coefficients at angle of attack `alpha_rad`.
+    pub fn coefficients(&self, alpha_rad: f64) -> AeroCoefficients {
+        let q = |c: &[(f64, f64); 3]| {
+            let [(c0, d0), (c1, d1), (c2, d2)] = *c;
+            (
+                c0 + (c1 + c2 * alpha_rad) * alpha_rad,
+                d0 + (d1 + d2 * alpha_rad) * alpha_rad,
+                c1 + 2.0 * c2 * alpha_rad,
+                2.0 * c2,
+                d1 + 2.0 * d2 * alpha_rad,
+            )
+        };
+        let (ca, ca_mach, ca_alpha, ca_alpha2, ca_mach_alpha) = q(&self.ca);
+        let (cn, cn_mach, cn_alpha, cn_alpha2, cn_mach_alpha) = q(&self.cn);
+        AeroCoefficients {
+            ca,
+            cn,
+            ca_mach,
+            cn_mach,
+            ca_alpha,
+            cn_alpha,
+            ca_alpha2,
+            cn_alpha2,
+            ca_mach_alpha,
+            cn_mach_alpha,
+        }
+    }
 }
 
 /// The aerodynamic part of the model at one body axis.
@@ -72,7 +141,10 @@ impl Forces {
     ) -> Self {
         let ub = ub.normalize();
         let geo = aero_geometry_with(frame, &ub, &local.vr, y_g);
-        let c = aero.coefficients(local.mach, geo.alpha_rad);
+        let c = match &local.fits {
+            Some(f) => f.coefficients(geo.alpha_rad),
+            None => aero.coefficients(local.mach, geo.alpha_rad),
+        };
         let kv2 = local.k * local.speed * local.speed;
         let (cn_alpha0, cn_alpha0_mach) = match frame {
             AeroFrame::HeadsUp => (local.cn_alpha0, local.cn_alpha0_mach),
@@ -189,6 +261,21 @@ pub(crate) enum AlphaSlice<'a> {
 pub(crate) type SliceValue = ([f64; 3], [f64; 3]);
 
 impl<'a> AlphaSlice<'a> {
+    /// The slice of the model at `local`'s Mach number, from its fits where it has them
+    /// (the same values as [`AlphaSlice::new`]).
+    pub fn at(aero: &'a AeroModel, local: &Local) -> Self {
+        match &local.fits {
+            Some(f) => {
+                let c = |q: &[(f64, f64); 3]| [q[0].0, q[1].0, q[2].0];
+                Self::Quadratic {
+                    ca: c(&f.ca),
+                    cn: c(&f.cn),
+                }
+            }
+            None => Self::new(aero, local.mach),
+        }
+    }
+
     pub fn new(aero: &'a AeroModel, mach: f64) -> Self {
         match aero {
             AeroModel::Rational(_) => {

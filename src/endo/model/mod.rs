@@ -72,7 +72,7 @@ mod tests;
 pub use control::{Control, ControlCase};
 pub use thrust::{SegmentSpan, ThrustHistory};
 
-use self::aero_terms::{AlphaSlice, Forces, Local};
+use self::aero_terms::{AlphaSlice, Forces, Local, MachFits};
 use self::control::{optimal_axis, Plane};
 use crate::aero::AeroModel;
 use crate::atmosphere::Atmosphere;
@@ -301,10 +301,15 @@ impl EndoModel {
         let mach = speed * mach_per_speed;
         let weight_n = mass_kg * self.scales.accel_mps2;
         let speed_mps = speed * self.scales.speed_mps;
-        // Heads-up side-force slope C_N,alpha(Ma, 0) and its Mach derivative.
+        // The fits at this Mach number, once; the heads-up side-force slope
+        // C_N,alpha(Ma, 0) and its Mach derivative.
+        let fits = MachFits::new(&self.aero, mach);
         let (cn_alpha0, cn_alpha0_mach) = match self.aero_frame {
             AeroFrame::HeadsUp => {
-                let c0 = self.aero.coefficients(mach, 0.0);
+                let c0 = match &fits {
+                    Some(f) => f.coefficients(0.0),
+                    None => self.aero.coefficients(mach, 0.0),
+                };
                 (c0.cn_alpha, c0.cn_mach_alpha)
             }
             AeroFrame::ZeroSideslip => (0.0, 0.0),
@@ -328,6 +333,7 @@ impl EndoModel {
             q_pa: 0.5 * air.density_kg_m3 * speed_mps * speed_mps,
             cn_alpha0,
             cn_alpha0_mach,
+            fits,
         }
     }
 
@@ -354,7 +360,7 @@ impl EndoModel {
             |phi, s| Plane {
                 thrust: local.thrust,
                 kv2,
-                slice: AlphaSlice::new(&self.aero, local.mach),
+                slice: AlphaSlice::at(&self.aero, local),
                 phi,
                 s,
             },

@@ -50,7 +50,7 @@ impl EndoModel {
                 let hu = HeadsUpH::new(
                     local.thrust,
                     local.k * local.speed * local.speed,
-                    AlphaSlice::new(&self.aero, local.mach),
+                    AlphaSlice::at(&self.aero, &local),
                     &(local.vr / local.speed),
                     &pv,
                     &self.y_g,

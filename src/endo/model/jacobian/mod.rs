@@ -1,5 +1,5 @@
 //! The Jacobian df/dy of Eq. 5.2 with the optimal body axis substituted, by forward-mode
-//! automatic differentiation (num-dual, 12 directions) of the model's equations, the body
+//! automatic differentiation (num-dual, 9 directions) of the model's equations, the body
 //! axis differentiated through the optimality condition; exact in both conventions for
 //! alpha and 1_n ([`crate::frames::AeroFrame`]).
 //!
@@ -96,14 +96,29 @@ struct Geometry<T> {
 
 impl EndoModel {
     /// df/dy at (tau, y) (Eq. 5.2, the optimal body axis substituted; see the module docs).
+    ///
+    /// f depends on p_r only through p_r' = -(p_r + G) (1_b* and the rest do not involve
+    /// p_r: it enters H as p_r.V alone), so the p_r columns are (0, 0, 0, -I) and the dual
+    /// numbers carry the 9 directions of r, V and p_V.
     pub fn analytic_jacobian(&self, tau: f64, y: &Y) -> Jac {
-        type D = DualSVec64<12>;
+        type D = DualSVec64<9>;
         let opt = self.optimum(tau, y);
-        let yd: [D; 12] = std::array::from_fn(|k| D::from_re(y[k]).derivative(k));
+        let yd: [D; 12] = std::array::from_fn(|k| match k {
+            0..=5 => D::from_re(y[k]).derivative(k),
+            6..=8 => D::from_re(y[k]),
+            _ => D::from_re(y[k]).derivative(k - 3),
+        });
         let f = self.rhs_in(tau, &yd, &opt);
         let mut j = Jac::zeros();
         for (i, fi) in f.into_iter().enumerate() {
-            j.set_row(i, &fi.eps.unwrap_generic(Const::<12>, U1).transpose());
+            let d = fi.eps.unwrap_generic(Const::<9>, U1);
+            for c in 0..6 {
+                j[(i, c)] = d[c];
+                j[(i, c + 6)] = if c < 3 { 0.0 } else { d[c + 3] };
+            }
+        }
+        for k in 0..3 {
+            j[(9 + k, 6 + k)] = -1.0;
         }
         j
     }

@@ -2,6 +2,7 @@
 
 mod control;
 mod costate;
+mod fits;
 mod flight;
 mod heads_up;
 mod jacobian;
