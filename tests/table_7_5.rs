@@ -10,8 +10,11 @@
 //! | 8 (60 km, 2400 m/s, 25 deg, 45 deg) | 164.24 | 202.74 | 551.36 | 194.12 | 1112.46 | 39330.87 |
 //!
 //! Guesses 3 and 8 lead to one extremal (they agree to 0.01 kg); guess 5 to a second one,
-//! 27.4 kg (0.07 %) heavier, whose angle of attack differs in the upper atmosphere (6.6 deg
-//! against -0.1 deg at tau_1) on a trajectory within 0.1 km and 10 m/s of the first. The
+//! 27.4 kg (0.07 %) heavier: with the node free, the 51.6 deg orbit can be entered on its
+//! ascending (northeast launch) or descending (southeast launch) pass, and guess 5 finds the
+//! descending one (`ascent robustness` classifies every guess so). The two differ in mass
+//! because the heads-up roll is tied to the mission's Y_G (the ascending plane) and the fits
+//! are not symmetric in alpha (its angle of attack at tau_1: -0.1 deg against 6.6 deg). The
 //! open-loop plans from the same guesses show the same two extremals (39334.56 and
 //! 39361.81 kg), so the closed loop keeps the extremal its first plan found. The
 //! dissertation's three FPI flights agree within 5 kg (38190.85-38195.69 kg); it reports no

@@ -287,6 +287,7 @@ mod tests {
     fn fd_gives_up_after_consecutive_stalled_iterations() {
         let h = 0.5;
         let bc = Boundary {
+            tau0: 0.0,
             tau1: h,
             n: 1,
             x0: Half::zeros(),
