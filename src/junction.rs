@@ -186,7 +186,26 @@ fn run_solver(
             .map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
             .map_err(|e| e.to_string()),
         EndoSolver::Fpi => solve_fpi(model, bc, guess, &fpi_options(mission))
-            .map(|(y, r)| (y, r.outer_iterations, r.outer_residual, r.wall_ms))
+            .map(|(y, r)| {
+                if std::env::var("ASCENT_DEBUG").is_ok() {
+                    let k = &r.first_costate_sweep;
+                    eprintln!(
+                        "  fpi: {} outer iterations, inner {} + {}, {} nodes by the full-matrix \
+                         fallback, {} Anderson restarts; first costate sweep K max {} min {} \
+                         avg {:.1}; {:.0} ms",
+                        r.outer_iterations,
+                        r.inner_state_iterations,
+                        r.inner_costate_iterations,
+                        r.newton_nodes,
+                        r.anderson_restarts,
+                        k.k_max,
+                        k.k_min,
+                        k.k_avg,
+                        r.wall_ms
+                    );
+                }
+                (y, r.outer_iterations, r.outer_residual, r.wall_ms)
+            })
             .map_err(|e| e.to_string()),
     }
 }

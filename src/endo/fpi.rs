@@ -12,7 +12,15 @@
 //! kappa follows `outer`: None (1), Constant, or DirectProportion on these sums (Eq. 5.36).
 //! SpectralRadius and MatrixNorm are inner-only: they need the Jacobian of the outer map,
 //! D_x of Eq. 5.22, a dense 6N x 6N product of inverses, which is what FPI avoids.
+//!
+//! Two options go beyond the dissertation (both on by default, both off reproduce it):
+//! the full-matrix fallback of the nodal iterations ([`FpiOptions::newton_fallback`],
+//! [`super::nodal`]) and Anderson mixing of the outer loop
+//! ([`FpiOptions::outer_anderson`], [`super::anderson`]). When an extrapolated (Anderson)
+//! iterate makes a sweep fail, the iteration goes back to the plain Eq. 5.14 step from the
+//! previous iterate, forgets its history and repeats the sweeps once.
 
+use super::anderson::Anderson;
 use super::bvp::{join, split, Boundary, Half, Rhs, Y};
 use super::grid::{self, Counted, SetupError};
 use super::nodal::{
@@ -38,8 +46,15 @@ pub struct FpiOptions {
     pub algorithm: Algorithm,
     /// kappa of Eqs. 5.14 / 5.28: None, Constant or DirectProportion. Default
     /// DirectProportion { c: 0.9 } (Approach 1 for the outer loop, Sec. 5.2.5; c is the
-    /// project's choice, the dissertation gives none).
+    /// project's choice, the dissertation gives none). With `outer_anderson` > 0 kappa is
+    /// the mixing parameter: theta for Constant, 1 otherwise (Eq. 5.36 is not applied: it
+    /// lets kappa decay geometrically once the outer map contracts more slowly than c, and
+    /// the iteration freezes; measured on ch6-m4 at residual 1.46e-7 for 120 iterations).
     pub outer: Relaxation,
+    /// Depth m of the Anderson mixing of the outer loop ([`super::anderson`]); 0 is the
+    /// plain Eq. 5.14 / 5.28. Range [0, 50]. Default 6 (ch6-m4 at omega = 0 with odd C_N:
+    /// junction iteration 0 in 24 outer iterations instead of 175).
+    pub outer_anderson: usize,
     /// Theta of the nodal iterations (Eqs. 5.11-5.12). Default MatrixNorm (Approach 3,
     /// Sec. 5.2.5 and Sec. 6.3.1).
     pub inner: Relaxation,
@@ -60,6 +75,12 @@ pub struct FpiOptions {
     pub warm_start: bool,
     /// When SpectralRadius / MatrixNorm recompute Theta. Default EveryIteration.
     pub theta_update: ThetaUpdate,
+    /// Re-solve a node on which the `inner` iteration stalls or fails with the full-matrix
+    /// Theta = (I - G)^{-1} (Newton on the nodal equation; see [`super::nodal`]). Scalar and
+    /// diagonal Theta cannot contract when G has eigenvalues on both sides of 1, which the
+    /// atmospheric model produces where p_V nearly parallels V_r. Default true; false gives
+    /// the dissertation's nodal iterations alone.
+    pub newton_fallback: bool,
 }
 
 impl Default for FpiOptions {
@@ -67,6 +88,7 @@ impl Default for FpiOptions {
         Self {
             algorithm: Algorithm::F1,
             outer: Relaxation::DirectProportion { c: 0.9 },
+            outer_anderson: 6,
             inner: Relaxation::MatrixNorm,
             outer_tol: 1e-10,
             max_outer: 200,
@@ -74,6 +96,7 @@ impl Default for FpiOptions {
             max_inner: 300,
             warm_start: true,
             theta_update: ThetaUpdate::EveryIteration,
+            newton_fallback: true,
         }
     }
 }
@@ -109,6 +132,13 @@ impl FpiOptions {
         }
         if !(1..=100_000).contains(&self.max_inner) {
             return bad("max_inner", self.max_inner as f64, "range [1, 100000]");
+        }
+        if self.outer_anderson > 50 {
+            return bad(
+                "outer_anderson",
+                self.outer_anderson as f64,
+                "range [0, 50]",
+            );
         }
         Ok(())
     }
@@ -156,6 +186,11 @@ pub struct FpiReport {
     pub costate_sweeps: usize,
     /// Relaxation fallbacks (see [`Relaxation::SpectralRadius`], [`Relaxation::MatrixNorm`]).
     pub fallbacks: usize,
+    /// Nodes solved by the full-matrix fallback ([`FpiOptions::newton_fallback`]), over all
+    /// sweeps.
+    pub newton_nodes: usize,
+    /// Returns from an Anderson iterate to the plain Eq. 5.14 step after a failed sweep.
+    pub anderson_restarts: usize,
     pub rhs_evaluations: usize,
     pub jacobian_evaluations: usize,
     pub wall_ms: f64,
@@ -214,6 +249,7 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
         update: opts.theta_update,
         tol: opts.inner_tol,
         max_iter: opts.max_inner,
+        newton_fallback: opts.newton_fallback,
     };
     let (mut x, mut p): (Vec<Half>, Vec<Half>) = guess.iter().map(split).unzip();
     x[0] = bc.x0;
@@ -227,35 +263,32 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
     let mut totals = (SweepCount::default(), SweepCount::default());
     let (mut sweeps_x, mut sweeps_p) = (0usize, 0usize);
     let (mut last_step, mut residual) = (0.0, f64::INFINITY);
+    let mut accel = Anderson::new(opts.outer_anderson);
+    // The plain Eq. 5.14 step, kept while the current iterate is an Anderson extrapolation.
+    let mut retreat: Option<Vec<Half>> = None;
+    let mut restarts = 0usize;
     for j in 1..=opts.max_outer {
-        let fail = |sweep| {
-            move |f: NodeFailure| FpiError::NodeNotConverged {
-                sweep,
-                node: f.node,
-                outer_iteration: j,
-                iterations: f.iterations,
-                residual: f.residual,
-            }
-        };
-        let warm_x = opts.warm_start && sweeps_x > 0;
-        let warm_p = opts.warm_start && sweeps_p > 0;
+        let warm = (
+            opts.warm_start && sweeps_x > 0,
+            opts.warm_start && sweeps_p > 0,
+        );
         let k = (sweeps_p == 0).then_some(first.as_mut_slice());
-        if outer_is_x {
-            // Step 2 on p (in place: warm start from the previous sweep), Step 4 into hat.
-            let c = costate_sweep(&rhs, bc, &x, &mut p, warm_p, &settings, k)
-                .map_err(fail(Sweep::Costate))?;
-            hat.copy_from_slice(&x);
-            let s = state_sweep(&rhs, bc, &p, &mut hat, warm_x, &settings, None)
-                .map_err(fail(Sweep::State))?;
-            add(&mut totals, s, c);
-        } else {
-            let s = state_sweep(&rhs, bc, &p, &mut x, warm_x, &settings, None)
-                .map_err(fail(Sweep::State))?;
-            hat.copy_from_slice(&p);
-            let c = costate_sweep(&rhs, bc, &x, &mut hat, warm_p, &settings, k)
-                .map_err(fail(Sweep::Costate))?;
-            add(&mut totals, s, c);
+        let mut ends = Ends {
+            x: &mut x,
+            p: &mut p,
+            hat: &mut hat,
+        };
+        let mut attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, k, j);
+        if attempt.is_err() {
+            if let Some(plain) = retreat.take() {
+                ends.outer(outer_is_x).copy_from_slice(&plain);
+                accel.reset();
+                restarts += 1;
+                attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, None, j);
+            }
         }
+        let (s, c) = attempt?;
+        add(&mut totals, s, c);
         sweeps_x += 1;
         sweeps_p += 1;
         let z = if outer_is_x { &mut x } else { &mut p };
@@ -272,7 +305,7 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
             } else {
                 p = hat;
                 let s = state_sweep(&rhs, bc, &p, &mut x, opts.warm_start, &settings, None)
-                    .map_err(fail(Sweep::State))?;
+                    .map_err(node_error(Sweep::State, j))?;
                 add(&mut totals, s, SweepCount::default());
                 sweeps_x += 1;
             }
@@ -286,6 +319,8 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
                 state_sweeps: sweeps_x,
                 costate_sweeps: sweeps_p,
                 fallbacks: totals.0.fallbacks + totals.1.fallbacks,
+                newton_nodes: totals.0.newton_nodes + totals.1.newton_nodes,
+                anderson_restarts: restarts,
                 rhs_evaluations: rhs.rhs_calls.get(),
                 jacobian_evaluations: rhs.jacobian_calls.get(),
                 wall_ms: start.elapsed().as_secs_f64() * 1e3,
@@ -295,15 +330,20 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
         }
         let kappa = match opts.outer {
             Relaxation::Constant { theta } => theta,
-            Relaxation::DirectProportion { c } => {
+            Relaxation::DirectProportion { c } if opts.outer_anderson == 0 => {
                 direct_proportion_theta(c, j - 1, last_step, residual)
             }
             _ => 1.0,
         };
         // Eq. 5.14 (F1) / Eq. 5.28 (F2); the boundary node is fixed.
-        for (a, b) in z.iter_mut().zip(&hat) {
-            *a += (b - *a) * kappa;
-        }
+        let plain: Vec<Half> = z
+            .iter()
+            .zip(&hat)
+            .map(|(a, b)| a + (b - a) * kappa)
+            .collect();
+        let next = accel.next(z, &hat, kappa);
+        retreat = (next != plain).then_some(plain);
+        z.copy_from_slice(&next);
         last_step = kappa.abs() * residual;
     }
     Err(FpiError::OuterNotConverged {
@@ -312,9 +352,70 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
     })
 }
 
+/// The [`FpiError`] of a failed node in outer iteration `j`.
+fn node_error(sweep: Sweep, j: usize) -> impl Fn(NodeFailure) -> FpiError {
+    move |f| FpiError::NodeNotConverged {
+        sweep,
+        node: f.node,
+        outer_iteration: j,
+        iterations: f.iterations,
+        residual: f.residual,
+    }
+}
+
+/// The profiles one outer iteration works on.
+struct Ends<'a> {
+    x: &'a mut [Half],
+    p: &'a mut [Half],
+    hat: &'a mut [Half],
+}
+
+impl Ends<'_> {
+    /// The outer iterate: x for F1, p for F2.
+    fn outer(&mut self, outer_is_x: bool) -> &mut [Half] {
+        if outer_is_x {
+            self.x
+        } else {
+            self.p
+        }
+    }
+
+    /// The two sweeps of outer iteration `j`: F1 costate (in place in p: warm start from the
+    /// previous sweep, Step 2) then state (into hat, Step 4); F2 state (in place in x) then
+    /// costate (into hat). `k` receives K of the costate sweep.
+    #[allow(clippy::too_many_arguments)]
+    fn sweep<R: Rhs + ?Sized>(
+        &mut self,
+        rhs: &R,
+        bc: &Boundary,
+        outer_is_x: bool,
+        (warm_x, warm_p): (bool, bool),
+        settings: &NodeSettings,
+        k: Option<&mut [usize]>,
+        j: usize,
+    ) -> Result<(SweepCount, SweepCount), FpiError> {
+        let (state, costate) = (node_error(Sweep::State, j), node_error(Sweep::Costate, j));
+        if outer_is_x {
+            let c = costate_sweep(rhs, bc, self.x, self.p, warm_p, settings, k).map_err(costate)?;
+            self.hat.copy_from_slice(self.x);
+            let s =
+                state_sweep(rhs, bc, self.p, self.hat, warm_x, settings, None).map_err(state)?;
+            Ok((s, c))
+        } else {
+            let s = state_sweep(rhs, bc, self.p, self.x, warm_x, settings, None).map_err(state)?;
+            self.hat.copy_from_slice(self.p);
+            let c =
+                costate_sweep(rhs, bc, self.x, self.hat, warm_p, settings, k).map_err(costate)?;
+            Ok((s, c))
+        }
+    }
+}
+
 fn add(t: &mut (SweepCount, SweepCount), s: SweepCount, c: SweepCount) {
     t.0.iterations += s.iterations;
     t.0.fallbacks += s.fallbacks;
+    t.0.newton_nodes += s.newton_nodes;
     t.1.iterations += c.iterations;
     t.1.fallbacks += c.fallbacks;
+    t.1.newton_nodes += c.newton_nodes;
 }

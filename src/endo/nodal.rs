@@ -7,12 +7,38 @@
 //! [`Relaxation`]. It stops at the first l with |g(z^l) - z^l|_inf <= tol max(1, |g|_inf) (a residual
 //! test, independent of Theta) and returns g(z^l); K, the iteration count, is the number of
 //! evaluations of g.
+//!
+//! Full-matrix fallback (an option, on by default; not in the dissertation). A scalar or
+//! diagonal Theta cannot make the iteration contract when G = dg/dz has eigenvalues on both
+//! sides of 1 (Eqs. 5.49-5.50 then give disjoint intervals, and Eq. 5.63 fails). The
+//! atmospheric model produces such nodes: where p_V is nearly parallel to V_r
+//! (Phi = angle(p_V, V_r) below the optimal angle of attack at Phi = 0, about 0.01 rad,
+//! which is not 0 because C_A'(0) + C_N(0) != 0) the optimal 1_b is offset from V_r towards
+//! the direction of the part of p_V normal to V_r, which turns at a rate 1/Phi with V_r; G
+//! then has a real eigenvalue well above 1 next to eigenvalues below 1 (ch6-m4: 4.13 and
+//! -0.165 at Phi = 6.6e-4). When the configured iteration stalls there (no new least
+//! residual in [`STALL_WINDOW`] iterations), exhausts its iterations or meets a non-finite
+//! residual, the node is solved again with the full matrix Theta = (I - G)^{-1}: the Theta
+//! of Eq. 5.52 that makes M of Eq. 5.57 vanish, i.e. Newton's method on z - g(z) = 0, with
+//! step halving on |g(z) - z|_inf, started from the least-residual iterate of the failed
+//! attempt, then from the nodal start, then from the neighbouring node (its basin can be
+//! small: the sensitivity grows like 1/Phi). The fixed point, the residual test and the
+//! tolerance are the same; a node where all of this fails is still an error. K then counts
+//! the evaluations of all attempts.
 
 use super::bvp::{join, split, Boundary, Half, Rhs};
 use super::grid::tau_mid;
 use super::relax::{
     direct_proportion_theta, matrix_norm_theta, spectral_radius_theta, Mat6, Relaxation,
 };
+
+/// Iterations without a new least residual after which a nodal iteration counts as stalled
+/// and the full-matrix fallback takes over (only with the fallback on). A contracting
+/// iteration lowers its residual every step or two; 30 is far beyond that.
+pub const STALL_WINDOW: usize = 30;
+
+/// Most step halvings of one full-matrix (Newton) step.
+const MAX_HALVINGS: usize = 30;
 
 /// When Theta of SpectralRadius / MatrixNorm is recomputed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,6 +56,8 @@ pub(crate) struct NodeSettings {
     pub update: ThetaUpdate,
     pub tol: f64,
     pub max_iter: usize,
+    /// Re-solve a failing node with the full-matrix Theta = (I - G)^{-1} (module docs).
+    pub newton_fallback: bool,
 }
 
 /// Counters of a sweep.
@@ -39,6 +67,8 @@ pub(crate) struct SweepCount {
     /// Updates where SpectralRadius had no admissible theta, plus rows where Eq. 5.63
     /// failed under MatrixNorm.
     pub fallbacks: usize,
+    /// Nodes solved by the full-matrix fallback (module docs).
+    pub newton_nodes: usize,
 }
 
 /// A node that did not converge: node index, K so far, last residual.
@@ -91,29 +121,92 @@ fn eta<R: Rhs + ?Sized>(
     (p_next - f2 * h, jac)
 }
 
+/// The nodal convergence test: |g(z) - z|_inf <= tol max(1, |g(z)|_inf), relative to the
+/// size of the node's values so that rounding in large costates cannot stall the iteration.
+fn converged(gz: &Half, residual: f64, tol: f64) -> bool {
+    residual <= tol * gz.amax().max(1.0)
+}
+
+/// A failed nodal attempt: evaluations of g, the last residual, the iterate with the least
+/// residual.
+struct Failed {
+    evals: usize,
+    residual: f64,
+    best: Half,
+}
+
 /// Solve z = g(z) from z0. `g(z, need_jacobian)` returns g(z) and, when asked, G = dg/dz.
+/// With the fallback on, a failed relaxed iteration is followed by the full-matrix one from
+/// the least-residual iterate, then from z0, then from `alt` (the neighbouring node's value).
 fn iterate(
     mut g: impl FnMut(&Half, bool) -> (Half, Mat6),
     z0: Half,
+    alt: Half,
     s: &NodeSettings,
     count: &mut SweepCount,
 ) -> Result<(Half, usize), (usize, f64)> {
+    let fail = match relaxed(&mut g, z0, s, count) {
+        Ok(done) => return Ok(done),
+        Err(f) => f,
+    };
+    if !s.newton_fallback {
+        return Err((fail.evals, fail.residual));
+    }
+    count.newton_nodes += 1;
+    let (mut k, mut residual) = (fail.evals, fail.residual);
+    let mut tried: Vec<Half> = Vec::with_capacity(3);
+    for start in [fail.best, z0, alt] {
+        if tried.contains(&start) {
+            continue;
+        }
+        tried.push(start);
+        match full_matrix(&mut g, start, s) {
+            Ok((z, kn)) => return Ok((z, k + kn)),
+            Err((kn, r)) => {
+                k += kn;
+                residual = r;
+            }
+        }
+    }
+    Err((k, residual))
+}
+
+/// Eq. 5.52 with the Theta of `s.relax`. With the fallback on it also gives up when the
+/// iteration stalls ([`STALL_WINDOW`]).
+fn relaxed(
+    g: &mut impl FnMut(&Half, bool) -> (Half, Mat6),
+    z0: Half,
+    s: &NodeSettings,
+    count: &mut SweepCount,
+) -> Result<(Half, usize), Failed> {
     let mut z = z0;
     let mut theta = Half::repeat(1.0);
     let mut last_step = 0.0;
     let mut residual = f64::INFINITY;
+    let (mut least, mut since_least, mut best) = (f64::INFINITY, 0usize, z0);
+    let failed = |evals, residual, best| Failed {
+        evals,
+        residual,
+        best,
+    };
     for l in 0..s.max_iter {
         let need = s.relax.needs_jacobian() && (l == 0 || s.update == ThetaUpdate::EveryIteration);
         let (gz, jac) = g(&z, need);
         let r = gz - z;
         residual = r.amax();
         if !residual.is_finite() {
-            return Err((l + 1, residual));
+            return Err(failed(l + 1, residual, best));
         }
-        // Relative to the size of the node's values, so that rounding in large costates
-        // cannot stall the iteration.
-        if residual <= s.tol * gz.amax().max(1.0) {
+        if converged(&gz, residual, s.tol) {
             return Ok((gz, l + 1));
+        }
+        if residual < least {
+            (least, since_least, best) = (residual, 0, z);
+        } else {
+            since_least += 1;
+            if s.newton_fallback && since_least >= STALL_WINDOW {
+                return Err(failed(l + 1, residual, best));
+            }
         }
         match s.relax {
             Relaxation::None => theta.fill(1.0),
@@ -139,7 +232,46 @@ fn iterate(
         last_step = step.norm();
         z += step;
     }
-    Err((s.max_iter, residual))
+    Err(failed(s.max_iter, residual, best))
+}
+
+/// The full-matrix fallback: z^{l+1} = z^l + lambda (I - G)^{-1} (g(z^l) - z^l) (Eq. 5.52
+/// with Theta = (I - G)^{-1}, so M = 0 in Eq. 5.57), lambda = 1, 1/2, ... (at most
+/// [`MAX_HALVINGS`] halvings) until |g(z) - z|_inf falls. Fails on a singular I - G, a
+/// non-finite residual, or after `s.max_iter` evaluations of g.
+fn full_matrix(
+    g: &mut impl FnMut(&Half, bool) -> (Half, Mat6),
+    z0: Half,
+    s: &NodeSettings,
+) -> Result<(Half, usize), (usize, f64)> {
+    let mut z = z0;
+    let mut evals = 0;
+    let mut residual = f64::INFINITY;
+    while evals < s.max_iter {
+        let (gz, jac) = g(&z, true);
+        evals += 1;
+        residual = (gz - z).amax();
+        if !residual.is_finite() {
+            return Err((evals, residual));
+        }
+        if converged(&gz, residual, s.tol) {
+            return Ok((gz, evals));
+        }
+        let Some(step) = (Mat6::identity() - jac).lu().solve(&(gz - z)) else {
+            return Err((evals, residual));
+        };
+        let mut lambda = 1.0;
+        for _ in 0..MAX_HALVINGS {
+            let (gt, _) = g(&(z + step * lambda), false);
+            evals += 1;
+            if (gt - z - step * lambda).amax() < residual {
+                break;
+            }
+            lambda *= 0.5;
+        }
+        z += step * lambda;
+    }
+    Err((evals, residual))
 }
 
 /// Forward sweep (Eq. 5.12): x[0] = x0, then x[i] = zeta_i(x[i]) for i = 1..N with p
@@ -162,7 +294,7 @@ pub(crate) fn state_sweep<R: Rhs + ?Sized>(
         let g = |z: &Half, need: bool| zeta(rhs, tau, h, &xa, &pm, z, need);
         let z0 = if warm { x[i] } else { xa };
         let (z, its) =
-            iterate(g, z0, s, &mut count).map_err(|(iterations, residual)| NodeFailure {
+            iterate(g, z0, xa, s, &mut count).map_err(|(iterations, residual)| NodeFailure {
                 node: i,
                 iterations,
                 residual,
@@ -196,7 +328,7 @@ pub(crate) fn costate_sweep<R: Rhs + ?Sized>(
         let g = |z: &Half, need: bool| eta(rhs, tau, h, &xm, &pb, z, need);
         let z0 = if warm { p[i - 1] } else { pb };
         let (z, its) =
-            iterate(g, z0, s, &mut count).map_err(|(iterations, residual)| NodeFailure {
+            iterate(g, z0, pb, s, &mut count).map_err(|(iterations, residual)| NodeFailure {
                 node: i - 1,
                 iterations,
                 residual,
@@ -236,5 +368,102 @@ mod tests {
                 assert!((col - g.column(k)).amax() < 1e-9, "column {k}");
             }
         }
+    }
+
+    /// G of the state node that stalled on ch6-m4 (node 30, outer iteration 2 of the first
+    /// junction iteration), measured at its fixed point (Phi = 6.6e-4): eigenvalues 4.13,
+    /// -0.165, -0.079, 0.007, 0, 0.
+    fn ch6_m4_node_30() -> Mat6 {
+        Mat6::from_row_slice(&[
+            0.0, 0.0, 0.0, 9.692e-4, 0.0, 0.0, //
+            0.0, 0.0, 0.0, 0.0, 9.692e-4, 0.0, //
+            0.0, 0.0, 0.0, 0.0, 0.0, 9.692e-4, //
+            -6.2745e-2, -2.0270e-1, 1.9040e-1, 2.4310, 2.0484, -2.7058e-1, //
+            -1.6159e-1, 5.2416e-1, -2.2282e-1, 2.0487, 1.5783, -2.6250e-1, //
+            4.1999e-2, -1.7106e-1, 8.4555e-2, -2.6817e-1, -2.6545e-1, -1.1624e-1,
+        ])
+    }
+
+    fn settings(relax: Relaxation, newton_fallback: bool) -> NodeSettings {
+        NodeSettings {
+            relax,
+            update: ThetaUpdate::EveryIteration,
+            tol: 1e-13,
+            max_iter: 300,
+            newton_fallback,
+        }
+    }
+
+    /// On the linear map g(z) = z* + G (z - z*) with the measured G no rule of Sec. 5.2.4
+    /// contracts: rho(G) = 4.13, Eq. 5.63 fails on rows 3 and 4 and the Matrix Norm Theta
+    /// leaves rho(M) = 1.27, the eigenvalues straddle 1 so Eqs. 5.49-5.50 have no common
+    /// theta. The full-matrix fallback solves it (one Newton step on a linear map, then the
+    /// confirming evaluation). Counts pinned.
+    #[test]
+    fn full_matrix_fallback_solves_a_node_no_scalar_or_diagonal_theta_can() {
+        let gm = ch6_m4_node_30();
+        let star = Half::from([1.02, -0.3, 0.5, 0.04, 0.9, -0.2]);
+        let z0 = star + Half::from([1e-3, -2e-3, 5e-4, 3e-3, -1e-3, 2e-3]);
+        let map = |z: &Half, _need: bool| (star + gm * (z - star), gm);
+        assert!(spectral_radius_theta(&gm).is_none());
+        let (theta, failed) = matrix_norm_theta(&gm);
+        assert_eq!(failed, 2);
+        let m = Mat6::identity() - Mat6::from_diagonal(&theta) + Mat6::from_diagonal(&theta) * gm;
+        let rho = |a: &Mat6| {
+            a.complex_eigenvalues()
+                .iter()
+                .map(|l| l.norm())
+                .fold(0.0, f64::max)
+        };
+        assert!((rho(&gm) - 4.13).abs() < 0.01 && (rho(&m) - 1.27).abs() < 0.01);
+        let mut ks = Vec::new();
+        for relax in [
+            Relaxation::None,
+            Relaxation::MatrixNorm,
+            Relaxation::SpectralRadius,
+        ] {
+            let mut count = SweepCount::default();
+            let r = iterate(map, z0, z0, &settings(relax, false), &mut count);
+            assert!(
+                matches!(r, Err((_, res)) if res.is_nan() || res >= 1e-13),
+                "{relax:?}: {r:?}"
+            );
+            let mut count = SweepCount::default();
+            let (z, k) = iterate(map, z0, z0, &settings(relax, true), &mut count).unwrap();
+            assert!((z - star).amax() < 1e-13, "{relax:?}");
+            assert_eq!(count.newton_nodes, 1);
+            println!("{relax:?}: K = {k}");
+            ks.push(k);
+        }
+        // The relaxed attempt stops STALL_WINDOW iterations after its least residual (the
+        // first for None and SpectralRadius, which fall back to theta = 1; the third for
+        // MatrixNorm), then Newton: one evaluation with G, one trial, one confirmation.
+        assert_eq!(
+            ks,
+            vec![STALL_WINDOW + 4, STALL_WINDOW + 6, STALL_WINDOW + 4]
+        );
+    }
+
+    /// A node whose map has no fixed point still fails with the fallback on, with the
+    /// evaluations of all attempts counted.
+    #[test]
+    fn a_node_without_fixed_point_is_still_an_error() {
+        // g(z) = z + c: no fixed point; I - G = 0 is singular for Newton.
+        let c = Half::repeat(1e-3);
+        let map = |z: &Half, _need: bool| (z + c, Mat6::identity());
+        let mut count = SweepCount::default();
+        let r = iterate(
+            map,
+            Half::zeros(),
+            Half::repeat(1.0),
+            &settings(Relaxation::MatrixNorm, true),
+            &mut count,
+        );
+        let (k, res) = r.unwrap_err();
+        assert!((res - 1e-3).abs() < 1e-12);
+        assert_eq!(count.newton_nodes, 1);
+        // Relaxed: stall after STALL_WINDOW + 1; three Newton starts (least-residual
+        // iterate = z0, so two distinct), one evaluation each before the singular solve.
+        assert_eq!(k, STALL_WINDOW + 1 + 2);
     }
 }

@@ -24,6 +24,16 @@ fn tight_fd() -> FdOptions {
     }
 }
 
+/// The dissertation's FPI alone: no Anderson mixing of the outer loop, no full-matrix
+/// nodal fallback (the iteration counts of Sec. 5.2 and Tables 6.6-6.8 are pinned on it).
+fn dissertation() -> FpiOptions {
+    FpiOptions {
+        outer_anderson: 0,
+        newton_fallback: false,
+        ..FpiOptions::default()
+    }
+}
+
 fn tight_fpi(algorithm: Algorithm) -> FpiOptions {
     FpiOptions {
         algorithm,
@@ -236,15 +246,16 @@ const RULES: [Relaxation; 4] = [
 /// One row of a K table: N, rule, and (K_max, K_min, K_avg, outer iterations).
 type KRow = (usize, &'static str, Option<(usize, usize, f64, usize)>);
 
-fn k_table(rhs: &dyn super::bvp::Rhs, bc_of: impl Fn(usize) -> Boundary) -> Vec<KRow> {
+fn k_table(
+    rhs: &dyn super::bvp::Rhs,
+    bc_of: impl Fn(usize) -> Boundary,
+    base: FpiOptions,
+) -> Vec<KRow> {
     let mut table = Vec::new();
     for n in [100, 60, 40] {
         for r in RULES {
             let bc = bc_of(n);
-            let opts = FpiOptions {
-                inner: r,
-                ..FpiOptions::default()
-            };
+            let opts = FpiOptions { inner: r, ..base };
             let row = match solve_fpi(rhs, &bc, &flat_guess(&bc), &opts) {
                 Ok((_, rep)) => {
                     let s = &rep.first_costate_sweep;
@@ -285,7 +296,7 @@ fn k_table(rhs: &dyn super::bvp::Rhs, bc_of: impl Fn(usize) -> Boundary) -> Vec<
 #[test]
 fn burn_k_statistics_pinned() {
     let burn = Burn::standard();
-    let table = k_table(&burn, |n| burn.boundary(0.2, n));
+    let table = k_table(&burn, |n| burn.boundary(0.2, n), dissertation());
     let expected = vec![
         (100, "direct-proportion", Some((5, 5, 5.0, 2))),
         (100, "spectral-radius", Some((5, 5, 5.0, 2))),
@@ -309,7 +320,7 @@ fn burn_k_statistics_pinned() {
 #[test]
 fn stiff_k_statistics_pinned() {
     let lin = Linear::stiff_costate();
-    let table = k_table(&lin, linear_bc);
+    let table = k_table(&lin, linear_bc, dissertation());
     // MatrixNorm is exact in two iterations (G is diagonal); SpectralRadius tunes its
     // scalar theta to the stiff mode and is slow on the others; DirectProportion is the
     // original iteration while that contracts faster than c = 0.9 and rescues it at N = 40,
@@ -332,7 +343,7 @@ fn stiff_k_statistics_pinned() {
     assert_eq!(table, expected);
     let plain = FpiOptions {
         inner: Relaxation::None,
-        ..FpiOptions::default()
+        ..dissertation()
     };
     let bc = linear_bc(40);
     match solve_fpi(&lin, &bc, &flat_guess(&bc), &plain) {
@@ -354,7 +365,7 @@ fn matrix_norm_converges_where_plain_iteration_fails() {
     let bc = linear_bc(20);
     let plain = FpiOptions {
         inner: Relaxation::None,
-        ..FpiOptions::default()
+        ..dissertation()
     };
     match solve_fpi(&lin, &bc, &flat_guess(&bc), &plain) {
         Err(FpiError::NodeNotConverged {
@@ -397,7 +408,7 @@ fn outer_rules_pinned() {
             let opts = FpiOptions {
                 algorithm: alg,
                 outer,
-                ..FpiOptions::default()
+                ..dissertation()
             };
             let (y, rep) = solve_fpi(&lin, &bc, &flat_guess(&bc), &opts).unwrap();
             println!(
@@ -464,7 +475,7 @@ fn fpi_validates_options_and_reports_outer_failure() {
     ));
     let few = FpiOptions {
         max_inner: 2,
-        ..FpiOptions::default()
+        ..dissertation()
     };
     assert!(matches!(
         solve_fpi(&burn, &bc, &g, &few),
@@ -476,4 +487,44 @@ fn fpi_validates_options_and_reports_outer_failure() {
         })
     ));
     let _ = (join, split, ThetaUpdate::FirstIteration);
+}
+
+/// The project's defaults beyond the dissertation on the stiff-costate problem: the
+/// full-matrix nodal fallback turns the plain iteration's failure at N = 40 (node 39, see
+/// `stiff_k_statistics_pinned`) into a solution, and Anderson mixing of the outer loop
+/// cuts the outer iterations. Both agree with FD; counts pinned.
+#[test]
+fn anderson_and_full_matrix_fallback_pinned() {
+    let lin = Linear::stiff_costate();
+    let mut got = Vec::new();
+    for (n, inner) in [(40, Relaxation::None), (60, Relaxation::MatrixNorm)] {
+        let bc = linear_bc(n);
+        let (fd, _) = solve_fd(&lin, &bc, &flat_guess(&bc), &tight_fd()).unwrap();
+        for (name, base) in [
+            ("dissertation", dissertation()),
+            ("default", FpiOptions::default()),
+        ] {
+            let opts = FpiOptions { inner, ..base };
+            match solve_fpi(&lin, &bc, &flat_guess(&bc), &opts) {
+                Ok((y, rep)) => {
+                    println!(
+                        "N = {n} {} {name}: outer {} newton nodes {} restarts {} inner {} + {}",
+                        inner.name(),
+                        rep.outer_iterations,
+                        rep.newton_nodes,
+                        rep.anderson_restarts,
+                        rep.inner_state_iterations,
+                        rep.inner_costate_iterations
+                    );
+                    assert!(max_diff(&y, &fd) < 1e-9, "N = {n} {name}");
+                    got.push(Some((rep.outer_iterations, rep.newton_nodes)));
+                }
+                Err(e) => {
+                    println!("N = {n} {} {name}: {e}", inner.name());
+                    got.push(None);
+                }
+            }
+        }
+    }
+    assert_eq!(got, vec![None, Some((8, 267)), Some((17, 0)), Some((9, 0))]);
 }

@@ -1,0 +1,163 @@
+//! Anderson mixing of the FPI outer loop (an option of [`super::fpi::FpiOptions`]; not in
+//! the dissertation).
+//!
+//! The outer loop of Algorithm F1 is the fixed-point iteration x = xi(theta(x)) of
+//! Eq. 5.21, relaxed by Eq. 5.14 / 5.23 with a scalar kappa (F2: Eq. 5.28). A scalar kappa
+//! contracts only if every eigenvalue lambda of D_x (Eq. 5.22) gives
+//! |1 + kappa (lambda - 1)| < 1, and converges at the rate of the worst mode. The
+//! atmospheric problem has modes near lambda = 1 (on ch6-m4 the lift-off yaw of the primer
+//! creeps by about 5e-4 rad per iteration) next to modes with lambda < -1 (kappa = 1 then
+//! cycles), so no kappa is fast. Anderson mixing (type II, depth m) keeps the last m
+//! differences of iterates dZ and residuals dR, r = f(z) - z, and steps
+//!
+//!   z^{j+1} = z^j + kappa r^j - (dZ + kappa dR) gamma,  gamma = argmin |r^j - dR gamma|_2,
+//!
+//! a multisecant quasi-Newton step that needs no derivative. The fixed point is that of
+//! Eq. 5.21; with no history (or depth 0) the step is Eq. 5.14 exactly.
+
+use super::bvp::Half;
+use nalgebra::{DMatrix, DVector};
+use std::collections::VecDeque;
+
+/// Singular values below this fraction of the largest are dropped in the least-squares
+/// problem for gamma (the differences become nearly collinear near convergence).
+const RCOND: f64 = 1e-12;
+
+/// Anderson mixing over profiles of nodes (`Half` per node).
+#[derive(Debug, Clone)]
+pub struct Anderson {
+    depth: usize,
+    z: VecDeque<DVector<f64>>,
+    r: VecDeque<DVector<f64>>,
+}
+
+fn flat(v: &[Half]) -> DVector<f64> {
+    DVector::from_iterator(6 * v.len(), v.iter().flat_map(|h| h.iter().copied()))
+}
+
+impl Anderson {
+    /// Mixing over the last `depth` differences (0: the plain Eq. 5.14).
+    pub fn new(depth: usize) -> Self {
+        Self {
+            depth,
+            z: VecDeque::new(),
+            r: VecDeque::new(),
+        }
+    }
+
+    /// Forget the history: the next step is the plain one.
+    pub fn reset(&mut self) {
+        self.z.clear();
+        self.r.clear();
+    }
+
+    /// The next iterate from z^j and f(z^j) with mixing parameter `kappa`. Falls back to
+    /// the plain step when the least-squares problem has no finite solution.
+    pub fn next(&mut self, z: &[Half], fz: &[Half], kappa: f64) -> Vec<Half> {
+        let zv = flat(z);
+        let rv = flat(fz) - &zv;
+        let plain = &zv + &rv * kappa;
+        self.z.push_back(zv);
+        self.r.push_back(rv.clone());
+        if self.z.len() > self.depth + 1 {
+            self.z.pop_front();
+            self.r.pop_front();
+        }
+        let m = self.z.len() - 1;
+        let mut next = plain.clone();
+        if m > 0 {
+            let mut dr = DMatrix::zeros(rv.len(), m);
+            let mut dz = DMatrix::zeros(rv.len(), m);
+            for j in 0..m {
+                dr.set_column(j, &(&self.r[j + 1] - &self.r[j]));
+                dz.set_column(j, &(&self.z[j + 1] - &self.z[j]));
+            }
+            let svd = dr.clone().svd(true, true);
+            let tol = RCOND * svd.singular_values.max();
+            if let Ok(gamma) = svd.solve(&rv, tol) {
+                next = &plain - (dz + dr * kappa) * gamma;
+            }
+        }
+        if !next.iter().all(|v| v.is_finite()) {
+            next = plain;
+        }
+        next.as_slice()
+            .chunks(6)
+            .map(Half::from_column_slice)
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    /// A linear outer map f(z) = A z + b on two nodes with the spectrum of the atmospheric
+    /// problem: a slow mode (0.999), a mode below -1 (-1.5, kappa = 1 diverges) and fast
+    /// ones.
+    fn map() -> (DMatrix<f64>, DVector<f64>) {
+        let diag = [
+            0.999, -1.5, 0.3, 0.1, -0.2, 0.5, 0.0, 0.05, -0.4, 0.7, 0.2, 0.6,
+        ];
+        let mut a = DMatrix::from_diagonal(&DVector::from_column_slice(&diag));
+        // Couple the modes so that no diagonal rule sees them separately.
+        let q = DMatrix::from_fn(12, 12, |i, j| ((i * 7 + j * 3) % 5) as f64 * 0.05)
+            + DMatrix::identity(12, 12);
+        let qi = q.clone().try_inverse().unwrap();
+        a = &q * a * qi;
+        let b = DVector::from_fn(12, |i, _| 1.0 + i as f64);
+        (a, b)
+    }
+
+    fn apply(a: &DMatrix<f64>, b: &DVector<f64>, z: &[Half]) -> Vec<Half> {
+        let v = a * flat(z) + b;
+        v.as_slice()
+            .chunks(6)
+            .map(Half::from_column_slice)
+            .collect()
+    }
+
+    #[test]
+    fn depth_zero_is_eq_5_14() {
+        let (a, b) = map();
+        let z = vec![Half::repeat(0.3), Half::repeat(-0.1)];
+        let fz = apply(&a, &b, &z);
+        let next = Anderson::new(0).next(&z, &fz, 0.4);
+        for (k, n) in next.iter().enumerate() {
+            assert!((n - (z[k] + (fz[k] - z[k]) * 0.4)).amax() < 1e-15);
+        }
+    }
+
+    /// The plain Eq. 5.14 needs kappa < 0.8 for the mode -1.5 (|1 + kappa (-2.5)| < 1), and
+    /// then contracts the slow mode by only 1 - 0.001 kappa per iteration: 2000 iterations
+    /// leave it far from converged. Anderson of depth 12 (the dimension) behaves like a
+    /// secant method on the whole space; depth 6 restarts but still converges. Counts
+    /// pinned.
+    #[test]
+    fn anderson_solves_slow_and_oscillating_modes() {
+        let (a, b) = map();
+        let exact = (DMatrix::identity(12, 12) - &a).lu().solve(&b).unwrap();
+        let err = |z: &[Half]| (flat(z) - &exact).amax();
+        let run = |depth: usize, kappa: f64, max: usize| {
+            let mut acc = Anderson::new(depth);
+            let mut z = vec![Half::zeros(); 2];
+            for j in 0..max {
+                if err(&z) < 1e-8 {
+                    return j;
+                }
+                let fz = apply(&a, &b, &z);
+                z = acc.next(&z, &fz, kappa);
+            }
+            max
+        };
+        assert_eq!(
+            run(0, 0.7, 2000),
+            2000,
+            "plain Eq. 5.14 is far from converged"
+        );
+        let (n12, n6) = (run(12, 1.0, 2000), run(6, 1.0, 2000));
+        println!("Anderson depth 12: {n12} iterations, depth 6: {n6}");
+        assert_eq!((n12, n6), (13, 29));
+    }
+}
