@@ -21,6 +21,16 @@ fn bench(c: &mut Criterion) {
     g.bench_function("plan_ch6_m4_fd_open_loop", |b| {
         b.iter(|| plan(&fd).expect("converges"))
     });
+    // The full FPI plan of Mission 3 at 185.2 km from the default cold start, with the
+    // mission's q-limit (on), and FD on the same mission.
+    let fpi = mission("ch6-m3.toml", &["endo.solver=fpi"]);
+    g.bench_function("plan_ch6_m3_fpi", |b| {
+        b.iter(|| plan(&fpi).expect("converges"))
+    });
+    let fd3 = mission("ch6-m3.toml", &["endo.solver=fd"]);
+    g.bench_function("plan_ch6_m3_fd", |b| {
+        b.iter(|| plan(&fd3).expect("converges"))
+    });
     g.finish();
 }
 

@@ -15,7 +15,7 @@
 
 use crate::endo::bvp::{join, split, Boundary, Half, Y};
 use crate::endo::fd::{solve_fd, FdOptions};
-use crate::endo::fpi::{solve_fpi, FpiOptions};
+use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
 use crate::endo::model::{EndoModel, ThrustHistory};
 use crate::mission::{EndoSolver, Mission, StartState};
 use crate::vacuum::costate;
@@ -24,6 +24,27 @@ use crate::vacuum::plan::{self as vplan, VacuumPlan};
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
+
+/// Inexact FPI solves inside the junction (with `endo.fpi_acceleration`; not in the
+/// dissertation): each atmospheric solve is one step of the junction's own fixed-point
+/// iteration, so solving it far more finely than x(tau_1) still moves is wasted work.
+/// Junction iteration k > 0 solves to FPI_REDUCTION times the last jump (Eq. 5.13 sum,
+/// at least the mission's outer tolerance), iteration 0 until the outer residual has
+/// fallen by this factor; the solve whose jump meets the tolerance is repeated tight
+/// unless it already was. 0.1 measured best among 0.01-0.3 on Missions 3-5 (q-limit on
+/// and off, fewest right-hand sides).
+pub const FPI_REDUCTION: f64 = 0.1;
+
+/// How finely one junction iteration solves the FPI problem ([`FPI_REDUCTION`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Accuracy {
+    /// To the mission's outer tolerance.
+    Tight,
+    /// Until the outer residual falls by [`FPI_REDUCTION`] (no jump known yet).
+    Relative,
+    /// To [`FPI_REDUCTION`] times the last junction jump.
+    Jump(f64),
+}
 
 /// Settings of the junction iteration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -50,17 +71,28 @@ impl JunctionOptions {
     }
 }
 
-/// The FPI settings of a mission (Sec. 5.2.5 defaults unless `[endo]` says otherwise).
+/// The FPI settings of a mission: [`FpiOptions::default`] with `endo.fpi_acceleration`
+/// (the project's accelerations, plus nodal starts from the previous junction
+/// iteration's profile), else [`FpiOptions::dissertation`] (Sec. 5.2.5); the algorithm
+/// and the relaxations as `[endo]` says.
 pub fn fpi_options(mission: &Mission) -> FpiOptions {
     use crate::endo::fpi::Algorithm;
     use crate::endo::relax::Relaxation;
     use crate::mission::{FpiAlgorithm, RelaxationChoice as R};
-    let d = FpiOptions::default();
+    let d = if mission.endo.fpi_acceleration {
+        FpiOptions {
+            guess_start: true,
+            ..FpiOptions::default()
+        }
+    } else {
+        FpiOptions::dissertation()
+    };
     let map = |r: R, dp: Relaxation| match r {
         R::None => Relaxation::None,
         R::DirectProportion => dp,
         R::SpectralRadius => Relaxation::SpectralRadius,
         R::MatrixNorm => Relaxation::MatrixNorm,
+        R::FullMatrix => Relaxation::FullMatrix,
     };
     let dp = match d.outer {
         Relaxation::DirectProportion { c } => Relaxation::DirectProportion { c },
@@ -180,19 +212,32 @@ fn run_solver(
     solver: EndoSolver,
     bc: &Boundary,
     guess: &[Y],
+    accuracy: Accuracy,
+    work: &mut FpiWorkspace,
 ) -> crate::junction_homotopy::SolveResult {
+    let base = fpi_options(mission);
+    let (outer_tol, outer_reduction) = match accuracy {
+        Accuracy::Tight => (base.outer_tol, 0.0),
+        Accuracy::Relative => (base.outer_tol, FPI_REDUCTION),
+        Accuracy::Jump(jump) => (base.outer_tol.max(FPI_REDUCTION * jump), 0.0),
+    };
+    let fpi = FpiOptions {
+        outer_tol,
+        outer_reduction,
+        ..base
+    };
     match solver {
         EndoSolver::Fd => solve_fd(model, bc, guess, &FdOptions::default())
             .map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
             .map_err(|e| e.to_string()),
-        EndoSolver::Fpi => solve_fpi(model, bc, guess, &fpi_options(mission))
+        EndoSolver::Fpi => solve_fpi_with(model, bc, guess, &fpi, work)
             .map(|(y, r)| {
                 if std::env::var("ASCENT_DEBUG").is_ok() {
                     let k = &r.first_costate_sweep;
                     eprintln!(
                         "  fpi: {} outer iterations, inner {} + {}, {} nodes by the full-matrix \
                          fallback, {} Anderson restarts; first costate sweep K max {} min {} \
-                         avg {:.1}; {:.0} ms",
+                         avg {:.1}; {} rhs {} jac; {:.0} ms",
                         r.outer_iterations,
                         r.inner_state_iterations,
                         r.inner_costate_iterations,
@@ -201,6 +246,8 @@ fn run_solver(
                         k.k_max,
                         k.k_min,
                         k.k_avg,
+                        r.rhs_evaluations,
+                        r.jacobian_evaluations,
                         r.wall_ms
                     );
                 }
@@ -220,6 +267,8 @@ fn solve_endo(
     bc: &Boundary,
     guess: &[Y],
     iteration: usize,
+    accuracy: Accuracy,
+    work: &mut FpiWorkspace,
 ) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
     let name = match solver {
         EndoSolver::Fd => "fd",
@@ -230,11 +279,11 @@ fn solve_endo(
         iteration,
         message,
     };
-    match run_solver(mission, model, solver, bc, guess) {
+    match run_solver(mission, model, solver, bc, guess, accuracy, work) {
         Ok(done) => Ok(done),
         Err(direct) if mission.endo.aero_continuation => {
             let mesh = crate::junction_homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
-                run_solver(mission, m, solver, b, g)
+                run_solver(mission, m, solver, b, g, accuracy, work)
             });
             let mesh_error = match mesh {
                 Ok(done) => return Ok(done),
@@ -245,7 +294,7 @@ fn solve_endo(
             }
             let (result, record) =
                 crate::junction_homotopy::continue_in_air(model, bc, guess, |m, b, g| {
-                    run_solver(mission, m, solver, b, g)
+                    run_solver(mission, m, solver, b, g, accuracy, work)
                 });
             if std::env::var("ASCENT_DEBUG").is_ok() {
                 eprintln!("continuation after \"{direct}\": {:?}", record.path);
@@ -331,6 +380,9 @@ pub fn plan_with_history(
     };
     let mut first_profile_costate_pending = warm.is_none();
     let mut accel = crate::junction_accel::Anderson::new(opts.anderson_depth, opts.relaxation);
+    let (mut tight, mut last_jump) = (false, None);
+    // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
+    let mut work = FpiWorkspace::default();
     for k in 0..opts.max_iterations {
         // Step 2 of Sec. 5.1: the vacuum solver from x(tau_1).
         let start = vacuum_start(&model, mission, &x1);
@@ -376,7 +428,13 @@ pub fn plan_with_history(
             }
             first_profile_costate_pending = false;
         }
-        let (nodes, its, res, ms) = solve_endo(mission, &model, solver, &bc, &guess, k)?;
+        let accuracy = match last_jump {
+            _ if tight || !mission.endo.fpi_acceleration => Accuracy::Tight,
+            None => Accuracy::Relative,
+            Some(j) => Accuracy::Jump(j),
+        };
+        let (nodes, its, res, ms) =
+            solve_endo(mission, &model, solver, &bc, &guess, k, accuracy, &mut work)?;
         endo_work.iterations += its;
         endo_work.residual_norm = res;
         endo_work.wall_ms += ms;
@@ -388,7 +446,13 @@ pub fn plan_with_history(
                 plan.report.iterations
             );
         }
-        if jump <= opts.tolerance {
+        // An inexact FPI solve (FPI_REDUCTION) is repeated tight before the plan is accepted.
+        let precise = accuracy == Accuracy::Tight
+            || solver == EndoSolver::Fd
+            || res <= fpi_options(mission).outer_tol;
+        tight |= jump <= opts.tolerance;
+        last_jump = Some(jump);
+        if jump <= opts.tolerance && precise {
             let junction_work = SolverWork {
                 name: "junction".into(),
                 iterations: k + 1,

@@ -24,11 +24,14 @@ use std::collections::VecDeque;
 const RCOND: f64 = 1e-12;
 
 /// Anderson mixing over profiles of nodes (`Half` per node).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct Anderson {
     depth: usize,
-    z: VecDeque<DVector<f64>>,
-    r: VecDeque<DVector<f64>>,
+    /// The last iterate and its residual, from which the next differences are formed.
+    last: Option<(DVector<f64>, DVector<f64>)>,
+    /// Differences of consecutive iterates and of their residuals, oldest first.
+    dz: VecDeque<DVector<f64>>,
+    dr: VecDeque<DVector<f64>>,
 }
 
 fn flat(v: &[Half]) -> DVector<f64> {
@@ -40,15 +43,38 @@ impl Anderson {
     pub fn new(depth: usize) -> Self {
         Self {
             depth,
-            z: VecDeque::new(),
-            r: VecDeque::new(),
+            ..Self::default()
         }
+    }
+
+    /// The depth given to [`Anderson::new`].
+    pub fn depth(&self) -> usize {
+        self.depth
+    }
+
+    /// The differences held (at most the depth).
+    pub fn len(&self) -> usize {
+        self.dz.len()
+    }
+
+    /// Whether no differences are held.
+    pub fn is_empty(&self) -> bool {
+        self.dz.is_empty()
     }
 
     /// Forget the history: the next step is the plain one.
     pub fn reset(&mut self) {
-        self.z.clear();
-        self.r.clear();
+        self.last = None;
+        self.dz.clear();
+        self.dr.clear();
+    }
+
+    /// Keep the differences but not the last iterate: the next iterate belongs to a
+    /// neighbouring problem (another boundary value, say), whose map has nearly the same
+    /// Jacobian but another offset, so its residual must not be differenced against the
+    /// old one. The secant information of the old problem then starts the new one.
+    pub fn new_problem(&mut self) {
+        self.last = None;
     }
 
     /// The next iterate from z^j and f(z^j) with mixing parameter `kappa`. Falls back to
@@ -57,20 +83,25 @@ impl Anderson {
         let zv = flat(z);
         let rv = flat(fz) - &zv;
         let plain = &zv + &rv * kappa;
-        self.z.push_back(zv);
-        self.r.push_back(rv.clone());
-        if self.z.len() > self.depth + 1 {
-            self.z.pop_front();
-            self.r.pop_front();
+        if let Some((lz, lr)) = self.last.take() {
+            if lz.len() == zv.len() && self.depth > 0 {
+                self.dz.push_back(&zv - lz);
+                self.dr.push_back(&rv - lr);
+            }
         }
-        let m = self.z.len() - 1;
+        while self.dz.len() > self.depth || self.dz.front().is_some_and(|d| d.len() != zv.len()) {
+            self.dz.pop_front();
+            self.dr.pop_front();
+        }
+        self.last = Some((zv, rv.clone()));
+        let m = self.dz.len();
         let mut next = plain.clone();
         if m > 0 {
             let mut dr = DMatrix::zeros(rv.len(), m);
             let mut dz = DMatrix::zeros(rv.len(), m);
             for j in 0..m {
-                dr.set_column(j, &(&self.r[j + 1] - &self.r[j]));
-                dz.set_column(j, &(&self.z[j + 1] - &self.z[j]));
+                dr.set_column(j, &self.dr[j]);
+                dz.set_column(j, &self.dz[j]);
             }
             let svd = dr.clone().svd(true, true);
             let tol = RCOND * svd.singular_values.max();
@@ -159,5 +190,35 @@ mod tests {
         let (n12, n6) = (run(12, 1.0, 2000), run(6, 1.0, 2000));
         println!("Anderson depth 12: {n12} iterations, depth 6: {n6}");
         assert_eq!((n12, n6), (13, 29));
+    }
+
+    /// A neighbouring problem, f'(z) = A z + b', started from the solution of f: the
+    /// differences kept from f (same A) make the first steps on f' secant steps, where a
+    /// fresh history starts over with plain steps. Counts pinned.
+    #[test]
+    fn differences_carry_over_to_a_neighbouring_problem() {
+        let (a, b) = map();
+        let b2 = &b + DVector::from_fn(12, |i, _| 0.01 * (i as f64 - 5.0));
+        let solve = |acc: &mut Anderson, b: &DVector<f64>, z0: Vec<Half>| {
+            let exact = (DMatrix::identity(12, 12) - &a).lu().solve(b).unwrap();
+            let mut z = z0;
+            for j in 0..500 {
+                if (flat(&z) - &exact).amax() < 1e-8 {
+                    return (z, j);
+                }
+                let fz = apply(&a, b, &z);
+                z = acc.next(&z, &fz, 1.0);
+            }
+            (z, 500)
+        };
+        let mut acc = Anderson::new(6);
+        let (z1, first) = solve(&mut acc, &b, vec![Half::zeros(); 2]);
+        let mut kept = acc.clone();
+        kept.new_problem();
+        assert_eq!(kept.len(), 6);
+        let (_, carried) = solve(&mut kept, &b2, z1.clone());
+        let (_, fresh) = solve(&mut Anderson::new(6), &b2, z1);
+        println!("first {first}, then carried {carried}, fresh {fresh}");
+        assert_eq!((first, carried, fresh), (29, 16, 27));
     }
 }

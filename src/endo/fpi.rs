@@ -13,136 +13,22 @@
 //! SpectralRadius and MatrixNorm are inner-only: they need the Jacobian of the outer map,
 //! D_x of Eq. 5.22, a dense 6N x 6N product of inverses, which is what FPI avoids.
 //!
-//! Two options go beyond the dissertation (both on by default, both off reproduce it):
-//! the full-matrix fallback of the nodal iterations ([`FpiOptions::newton_fallback`],
-//! [`super::nodal`]) and Anderson mixing of the outer loop
-//! ([`FpiOptions::outer_anderson`], [`super::anderson`]). When an extrapolated (Anderson)
+//! The options beyond the dissertation are listed in [`super::fpi_options`]
+//! ([`FpiOptions::dissertation`] turns them all off). When an extrapolated (Anderson)
 //! iterate makes a sweep fail, the iteration goes back to the plain Eq. 5.14 step from the
-//! previous iterate, forgets its history and repeats the sweeps once.
+//! previous iterate, forgets its history and repeats the sweeps once. A sequence of
+//! neighbouring problems (the junction iterations of Sec. 5.1) can pass an
+//! [`FpiWorkspace`] from one solve to the next ([`solve_fpi_with`]).
+
+pub use super::fpi_options::{Algorithm, FpiOptions, INEXACT_CAP};
 
 use super::anderson::Anderson;
 use super::bvp::{join, split, Boundary, Half, Rhs, Y};
 use super::grid::{self, Counted, SetupError};
-use super::nodal::{
-    costate_sweep, state_sweep, NodeFailure, NodeSettings, SweepCount, ThetaUpdate,
-};
-use super::relax::{direct_proportion_theta, Relaxation};
+use super::nodal::{costate_sweep, state_sweep, NodeFailure, NodeSettings, SweepCount};
+use super::relax::{direct_proportion_theta, Mat6, Relaxation};
 use std::time::Instant;
 use thiserror::Error;
-
-/// Which loop is outer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Algorithm {
-    /// Outer loop on the state profile {x} (Algorithm F1).
-    F1,
-    /// Outer loop on the costate profile {p} (Algorithm F2).
-    F2,
-}
-
-/// Settings of the FPI method (tolerances in the nondimensional units of Sec. 3.2).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FpiOptions {
-    /// Default F1.
-    pub algorithm: Algorithm,
-    /// kappa of Eqs. 5.14 / 5.28: None, Constant or DirectProportion. Default
-    /// DirectProportion { c: 0.9 } (Approach 1 for the outer loop, Sec. 5.2.5; c is the
-    /// project's choice, the dissertation gives none). With `outer_anderson` > 0 kappa is
-    /// the mixing parameter: theta for Constant, 1 otherwise (Eq. 5.36 is not applied: it
-    /// lets kappa decay geometrically once the outer map contracts more slowly than c, and
-    /// the iteration freezes; measured on ch6-m4 at residual 1.46e-7 for 120 iterations).
-    pub outer: Relaxation,
-    /// Depth m of the Anderson mixing of the outer loop ([`super::anderson`]); 0 is the
-    /// plain Eq. 5.14 / 5.28. Range [0, 50]. Default 6 (ch6-m4 at omega = 0 with odd C_N:
-    /// junction iteration 0 in 24 outer iterations instead of 175).
-    pub outer_anderson: usize,
-    /// Theta of the nodal iterations (Eqs. 5.11-5.12). Default MatrixNorm (Approach 3,
-    /// Sec. 5.2.5 and Sec. 6.3.1).
-    pub inner: Relaxation,
-    /// eps_x of Eq. 5.13 (sum over nodes of Euclidean norms; for F2 the same sum on p);
-    /// range (0, inf). Default 1e-10.
-    pub outer_tol: f64,
-    /// Most outer iterations; range [1, 100000]. Default 200.
-    pub max_outer: usize,
-    /// Largest nodal fixed-point residual |g(z) - z|_inf at convergence; range (0, inf).
-    /// Default 1e-13.
-    pub inner_tol: f64,
-    /// Most iterations K per node; range [1, 100000]. Default 300 (Tables 6.6-6.8 show up
-    /// to 173).
-    pub max_inner: usize,
-    /// From the second sweep of each kind on, start each node from its value in the
-    /// previous sweep instead of from the neighbouring node. The first sweeps always start
-    /// from the neighbour (Eqs. 5.11-5.12). Default true.
-    pub warm_start: bool,
-    /// When SpectralRadius / MatrixNorm recompute Theta. Default EveryIteration.
-    pub theta_update: ThetaUpdate,
-    /// Re-solve a node on which the `inner` iteration stalls or fails with the full-matrix
-    /// Theta = (I - G)^{-1} (Newton on the nodal equation; see [`super::nodal`]). Scalar and
-    /// diagonal Theta cannot contract when G has eigenvalues on both sides of 1, which the
-    /// atmospheric model produces where p_V nearly parallels V_r. Default true; false gives
-    /// the dissertation's nodal iterations alone.
-    pub newton_fallback: bool,
-}
-
-impl Default for FpiOptions {
-    fn default() -> Self {
-        Self {
-            algorithm: Algorithm::F1,
-            outer: Relaxation::DirectProportion { c: 0.9 },
-            outer_anderson: 6,
-            inner: Relaxation::MatrixNorm,
-            outer_tol: 1e-10,
-            max_outer: 200,
-            inner_tol: 1e-13,
-            max_inner: 300,
-            warm_start: true,
-            theta_update: ThetaUpdate::EveryIteration,
-            newton_fallback: true,
-        }
-    }
-}
-
-impl FpiOptions {
-    /// Check every field against its documented range.
-    pub fn validate(&self) -> Result<(), FpiError> {
-        let bad = |name, value, expected| {
-            Err(FpiError::InvalidOption {
-                name,
-                value,
-                expected,
-            })
-        };
-        if self.outer.needs_jacobian() {
-            return Err(FpiError::InnerOnlyRelaxation {
-                relaxation: self.outer.name(),
-            });
-        }
-        for (which, r) in [("outer", self.outer), ("inner", self.inner)] {
-            if let Err((_, value, expected)) = r.check() {
-                return bad(which, value, expected);
-            }
-        }
-        if !(self.outer_tol > 0.0 && self.outer_tol.is_finite()) {
-            return bad("outer_tol", self.outer_tol, "range (0, inf)");
-        }
-        if !(self.inner_tol > 0.0 && self.inner_tol.is_finite()) {
-            return bad("inner_tol", self.inner_tol, "range (0, inf)");
-        }
-        if !(1..=100_000).contains(&self.max_outer) {
-            return bad("max_outer", self.max_outer as f64, "range [1, 100000]");
-        }
-        if !(1..=100_000).contains(&self.max_inner) {
-            return bad("max_inner", self.max_inner as f64, "range [1, 100000]");
-        }
-        if self.outer_anderson > 50 {
-            return bad(
-                "outer_anderson",
-                self.outer_anderson as f64,
-                "range [0, 50]",
-            );
-        }
-        Ok(())
-    }
-}
 
 /// Per-node iteration counts K of one sweep and their statistics (Tables 6.6-6.8).
 #[derive(Debug, Clone, PartialEq)]
@@ -230,6 +116,37 @@ pub enum FpiError {
     OuterNotConverged { iterations: usize, residual: f64 },
 }
 
+/// What one FPI solve leaves for the next on the same grid, for a sequence of nearby
+/// problems (the junction iterations of Sec. 5.1): the nodal G stored under
+/// [`super::nodal::ThetaUpdate::Reuse`] (state nodes, costate nodes) and the differences of the outer
+/// Anderson mixing ([`Anderson::new_problem`]). A workspace of another grid size is
+/// cleared.
+#[derive(Debug, Clone, Default)]
+pub struct FpiWorkspace {
+    state: Vec<Option<Mat6>>,
+    costate: Vec<Option<Mat6>>,
+    accel: Anderson,
+}
+
+impl FpiWorkspace {
+    /// Forget the outer Anderson differences (keep the nodal G).
+    pub fn forget_outer(&mut self) {
+        self.accel.reset();
+    }
+
+    fn fit(&mut self, n: usize, depth: usize) {
+        if self.state.len() != n + 1 {
+            self.state = vec![None; n + 1];
+            self.costate = vec![None; n + 1];
+            self.accel = Anderson::new(depth);
+        }
+        if self.accel.depth() != depth {
+            self.accel = Anderson::new(depth);
+        }
+        self.accel.new_problem();
+    }
+}
+
 /// Solve Eqs. 5.6-5.7 on the grid of `bc` by Algorithm F1 or F2. F1 starts from the x
 /// part of `guess` (N + 1 nodes), F2 from its p part; x_0 and p_N are set from `bc`.
 /// Returns y_0..y_N.
@@ -239,12 +156,23 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
     guess: &[Y],
     opts: &FpiOptions,
 ) -> Result<(Vec<Y>, FpiReport), FpiError> {
+    solve_fpi_with(rhs, bc, guess, opts, &mut FpiWorkspace::default())
+}
+
+/// [`solve_fpi`] starting from (and updating) what `work` holds from an earlier solve.
+pub fn solve_fpi_with<R: Rhs + ?Sized>(
+    rhs: &R,
+    bc: &Boundary,
+    guess: &[Y],
+    opts: &FpiOptions,
+    work: &mut FpiWorkspace,
+) -> Result<(Vec<Y>, FpiReport), FpiError> {
     let start = Instant::now();
     opts.validate()?;
     grid::check(bc, guess)?;
     let rhs = Counted::new(rhs);
     let n = bc.n;
-    let settings = NodeSettings {
+    let mut settings = NodeSettings {
         relax: opts.inner,
         update: opts.theta_update,
         tol: opts.inner_tol,
@@ -263,14 +191,25 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
     let mut totals = (SweepCount::default(), SweepCount::default());
     let (mut sweeps_x, mut sweeps_p) = (0usize, 0usize);
     let (mut last_step, mut residual) = (0.0, f64::INFINITY);
-    let mut accel = Anderson::new(opts.outer_anderson);
+    let mut stop_at = opts.outer_tol;
     // The plain Eq. 5.14 step, kept while the current iterate is an Anderson extrapolation.
     let mut retreat: Option<Vec<Half>> = None;
     let mut restarts = 0usize;
+    work.fit(n, opts.outer_anderson);
+    let FpiWorkspace {
+        state,
+        costate,
+        accel,
+    } = work;
     for j in 1..=opts.max_outer {
+        if opts.inner_forcing > 0.0 {
+            let last = if j == 1 { opts.outer_tol } else { residual };
+            let loose = (opts.inner_forcing * last / n as f64).min(INEXACT_CAP);
+            settings.tol = opts.inner_tol.max(loose);
+        }
         let warm = (
-            opts.warm_start && sweeps_x > 0,
-            opts.warm_start && sweeps_p > 0,
+            opts.warm_start && (sweeps_x > 0 || opts.guess_start),
+            opts.warm_start && (sweeps_p > 0 || opts.guess_start),
         );
         let k = (sweeps_p == 0).then_some(first.as_mut_slice());
         let mut ends = Ends {
@@ -278,13 +217,31 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
             p: &mut p,
             hat: &mut hat,
         };
-        let mut attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, k, j);
+        let mut attempt = ends.sweep(
+            &rhs,
+            bc,
+            outer_is_x,
+            warm,
+            &settings,
+            (state, costate),
+            k,
+            j,
+        );
         if attempt.is_err() {
             if let Some(plain) = retreat.take() {
                 ends.outer(outer_is_x).copy_from_slice(&plain);
                 accel.reset();
                 restarts += 1;
-                attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, None, j);
+                attempt = ends.sweep(
+                    &rhs,
+                    bc,
+                    outer_is_x,
+                    warm,
+                    &settings,
+                    (state, costate),
+                    None,
+                    j,
+                );
             }
         }
         let (s, c) = attempt?;
@@ -299,13 +256,25 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
                 residual,
             });
         }
-        if residual <= opts.outer_tol {
+        if j == 1 {
+            stop_at = stop_at.max(opts.outer_reduction * residual);
+        }
+        if residual <= stop_at {
             if outer_is_x {
                 x = hat;
             } else {
                 p = hat;
-                let s = state_sweep(&rhs, bc, &p, &mut x, opts.warm_start, &settings, None)
-                    .map_err(node_error(Sweep::State, j))?;
+                let s = state_sweep(
+                    &rhs,
+                    bc,
+                    &p,
+                    &mut x,
+                    opts.warm_start,
+                    &settings,
+                    state,
+                    None,
+                )
+                .map_err(node_error(Sweep::State, j))?;
                 add(&mut totals, s, SweepCount::default());
                 sweeps_x += 1;
             }
@@ -391,21 +360,24 @@ impl Ends<'_> {
         outer_is_x: bool,
         (warm_x, warm_p): (bool, bool),
         settings: &NodeSettings,
+        (cache_x, cache_p): (&mut [Option<Mat6>], &mut [Option<Mat6>]),
         k: Option<&mut [usize]>,
         j: usize,
     ) -> Result<(SweepCount, SweepCount), FpiError> {
         let (state, costate) = (node_error(Sweep::State, j), node_error(Sweep::Costate, j));
         if outer_is_x {
-            let c = costate_sweep(rhs, bc, self.x, self.p, warm_p, settings, k).map_err(costate)?;
+            let c = costate_sweep(rhs, bc, self.x, self.p, warm_p, settings, cache_p, k)
+                .map_err(costate)?;
             self.hat.copy_from_slice(self.x);
-            let s =
-                state_sweep(rhs, bc, self.p, self.hat, warm_x, settings, None).map_err(state)?;
+            let s = state_sweep(rhs, bc, self.p, self.hat, warm_x, settings, cache_x, None)
+                .map_err(state)?;
             Ok((s, c))
         } else {
-            let s = state_sweep(rhs, bc, self.p, self.x, warm_x, settings, None).map_err(state)?;
+            let s = state_sweep(rhs, bc, self.p, self.x, warm_x, settings, cache_x, None)
+                .map_err(state)?;
             self.hat.copy_from_slice(self.p);
-            let c =
-                costate_sweep(rhs, bc, self.x, self.hat, warm_p, settings, k).map_err(costate)?;
+            let c = costate_sweep(rhs, bc, self.x, self.hat, warm_p, settings, cache_p, k)
+                .map_err(costate)?;
             Ok((s, c))
         }
     }

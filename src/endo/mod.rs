@@ -11,8 +11,13 @@ pub mod anderson;
 pub mod block;
 pub mod fd;
 pub mod fpi;
+#[cfg(test)]
+mod fpi_accel_tests;
+pub mod fpi_options;
 pub mod grid;
 pub mod nodal;
+#[cfg(test)]
+mod nodal_reuse_tests;
 pub mod relax;
 #[cfg(test)]
 mod solver_tests;

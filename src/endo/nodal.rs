@@ -47,7 +47,19 @@ pub enum ThetaUpdate {
     EveryIteration,
     /// From G at the starting iterate of each node only (one Jacobian per node).
     FirstIteration,
+    /// Not in the dissertation: G is kept per node from one sweep to the next (and within
+    /// a node's iterations) and taken afresh only where an iteration lowers the residual
+    /// by less than [`REUSE_RATIO`] (and at a node's first solve). Between outer
+    /// iterations a node moves little, so its G stays good and most nodes need none.
+    Reuse,
 }
+
+/// Under [`ThetaUpdate::Reuse`], G is taken afresh when |g(z) - z|_inf falls by less than
+/// this factor in one iteration. With the full-matrix Theta a stored G makes the
+/// iteration contract at a rate |(I - G_stored)^{-1} (G - G_stored)|; 0.25 still reaches
+/// 1e-13 from 1e-5 in about 12 cheap iterations, while one Jacobian of the heads-up model
+/// (central differences, 24 right-hand sides) costs about as much as 24.
+pub const REUSE_RATIO: f64 = 0.25;
 
 /// Settings of one nodal iteration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -136,16 +148,18 @@ struct Failed {
 }
 
 /// Solve z = g(z) from z0. `g(z, need_jacobian)` returns g(z) and, when asked, G = dg/dz.
-/// With the fallback on, a failed relaxed iteration is followed by the full-matrix one from
-/// the least-residual iterate, then from z0, then from `alt` (the neighbouring node's value).
-fn iterate(
+/// `slot` is the node's stored G ([`ThetaUpdate::Reuse`]; untouched otherwise). With the
+/// fallback on, a failed relaxed iteration is followed by the full-matrix one from the
+/// least-residual iterate, then from z0, then from `alt` (the neighbouring node's value).
+pub(crate) fn iterate(
     mut g: impl FnMut(&Half, bool) -> (Half, Mat6),
     z0: Half,
     alt: Half,
     s: &NodeSettings,
+    slot: &mut Option<Mat6>,
     count: &mut SweepCount,
 ) -> Result<(Half, usize), (usize, f64)> {
-    let fail = match relaxed(&mut g, z0, s, count) {
+    let fail = match relaxed(&mut g, z0, s, slot, count) {
         Ok(done) => return Ok(done),
         Err(f) => f,
     };
@@ -160,7 +174,7 @@ fn iterate(
             continue;
         }
         tried.push(start);
-        match full_matrix(&mut g, start, s) {
+        match full_matrix(&mut g, start, s, slot) {
             Ok((z, kn)) => return Ok((z, k + kn)),
             Err((kn, r)) => {
                 k += kn;
@@ -171,78 +185,149 @@ fn iterate(
     Err((k, residual))
 }
 
-/// Eq. 5.52 with the Theta of `s.relax`. With the fallback on it also gives up when the
-/// iteration stalls ([`STALL_WINDOW`]).
+/// Theta of Eq. 5.52: diagonal (scalar and diagonal rules) or full ([`Relaxation::FullMatrix`]).
+enum Theta {
+    Diag(Half),
+    Full(Mat6),
+}
+
+impl Theta {
+    /// Theta of the Jacobian rules from G; fallbacks counted into `count`.
+    fn from_jacobian(relax: Relaxation, jac: &Mat6, count: &mut SweepCount) -> Self {
+        match relax {
+            Relaxation::SpectralRadius => match spectral_radius_theta(jac) {
+                Some(t) => Theta::Diag(Half::repeat(t)),
+                None => {
+                    count.fallbacks += 1;
+                    Theta::Diag(Half::repeat(1.0))
+                }
+            },
+            Relaxation::MatrixNorm => {
+                let (t, failed) = matrix_norm_theta(jac);
+                count.fallbacks += failed;
+                Theta::Diag(t)
+            }
+            Relaxation::FullMatrix => match (Mat6::identity() - jac).try_inverse() {
+                Some(inv) if inv.iter().all(|v| v.is_finite()) => Theta::Full(inv),
+                _ => {
+                    count.fallbacks += 1;
+                    Theta::Diag(Half::repeat(1.0))
+                }
+            },
+            Relaxation::None
+            | Relaxation::Constant { .. }
+            | Relaxation::DirectProportion { .. } => Theta::Diag(Half::repeat(1.0)),
+        }
+    }
+
+    fn apply(&self, r: &Half) -> Half {
+        match self {
+            Theta::Diag(t) => t.component_mul(r),
+            Theta::Full(m) => m * r,
+        }
+    }
+}
+
+/// Eq. 5.52 with the Theta of `s.relax`, G taken as `s.update` says. With the fallback on
+/// it also gives up when the iteration stalls ([`STALL_WINDOW`]).
 fn relaxed(
     g: &mut impl FnMut(&Half, bool) -> (Half, Mat6),
     z0: Half,
     s: &NodeSettings,
+    slot: &mut Option<Mat6>,
     count: &mut SweepCount,
 ) -> Result<(Half, usize), Failed> {
     let mut z = z0;
-    let mut theta = Half::repeat(1.0);
+    let mut theta = Theta::Diag(Half::repeat(1.0));
     let mut last_step = 0.0;
-    let mut residual = f64::INFINITY;
+    let (mut residual, mut previous) = (f64::INFINITY, f64::INFINITY);
     let (mut least, mut since_least, mut best) = (f64::INFINITY, 0usize, z0);
     let failed = |evals, residual, best| Failed {
         evals,
         residual,
         best,
     };
+    let jacobian_rule = s.relax.needs_jacobian();
+    let reuse = jacobian_rule && s.update == ThetaUpdate::Reuse;
+    let mut evals = 0;
+    let mut last = (z0, Half::zeros());
     for l in 0..s.max_iter {
-        let need = s.relax.needs_jacobian() && (l == 0 || s.update == ThetaUpdate::EveryIteration);
-        let (gz, jac) = g(&z, need);
-        let r = gz - z;
+        let need = jacobian_rule
+            && match s.update {
+                ThetaUpdate::EveryIteration => true,
+                ThetaUpdate::FirstIteration => l == 0,
+                ThetaUpdate::Reuse => slot.is_none(),
+            };
+        let (gz, mut jac) = g(&z, need);
+        evals += 1;
+        let mut r = gz - z;
         residual = r.amax();
-        if !residual.is_finite() {
-            return Err(failed(l + 1, residual, best));
+        if !residual.is_finite() && !reuse {
+            return Err(failed(evals, residual, best));
         }
         if converged(&gz, residual, s.tol) {
-            return Ok((gz, l + 1));
+            return Ok((gz, evals));
         }
         if residual < least {
             (least, since_least, best) = (residual, 0, z);
         } else {
             since_least += 1;
             if s.newton_fallback && since_least >= STALL_WINDOW {
-                return Err(failed(l + 1, residual, best));
+                return Err(failed(evals, residual, best));
+            }
+        }
+        // Reuse: a stored G that no longer contracts by REUSE_RATIO is taken afresh, at the
+        // previous iterate when the step made things worse.
+        let mut fresh = need;
+        if reuse && !need && l > 0 && !(residual <= REUSE_RATIO * previous) {
+            if !(residual < previous) {
+                (z, r, residual) = (last.0, last.1, previous);
+            }
+            jac = g(&z, true).1;
+            evals += 1;
+            fresh = true;
+        }
+        if !residual.is_finite() {
+            return Err(failed(evals, residual, best));
+        }
+        last = (z, r);
+        previous = residual;
+        if fresh {
+            theta = Theta::from_jacobian(s.relax, &jac, count);
+            if reuse {
+                *slot = Some(jac);
+            }
+        } else if reuse && l == 0 {
+            if let Some(stored) = slot.as_ref() {
+                theta = Theta::from_jacobian(s.relax, stored, count);
             }
         }
         match s.relax {
-            Relaxation::None => theta.fill(1.0),
-            Relaxation::Constant { theta: t } => theta.fill(t),
+            Relaxation::None => theta = Theta::Diag(Half::repeat(1.0)),
+            Relaxation::Constant { theta: t } => theta = Theta::Diag(Half::repeat(t)),
             Relaxation::DirectProportion { c } => {
-                theta.fill(direct_proportion_theta(c, l, last_step, r.norm()));
+                let t = direct_proportion_theta(c, l, last_step, r.norm());
+                theta = Theta::Diag(Half::repeat(t));
             }
-            Relaxation::SpectralRadius if need => match spectral_radius_theta(&jac) {
-                Some(t) => theta.fill(t),
-                None => {
-                    count.fallbacks += 1;
-                    theta.fill(1.0);
-                }
-            },
-            Relaxation::MatrixNorm if need => {
-                let (t, failed) = matrix_norm_theta(&jac);
-                count.fallbacks += failed;
-                theta = t;
-            }
-            Relaxation::SpectralRadius | Relaxation::MatrixNorm => {}
+            Relaxation::SpectralRadius | Relaxation::MatrixNorm | Relaxation::FullMatrix => {}
         }
-        let step = theta.component_mul(&r);
+        let step = theta.apply(&r);
         last_step = step.norm();
         z += step;
     }
-    Err(failed(s.max_iter, residual, best))
+    Err(failed(evals, residual, best))
 }
 
 /// The full-matrix fallback: z^{l+1} = z^l + lambda (I - G)^{-1} (g(z^l) - z^l) (Eq. 5.52
 /// with Theta = (I - G)^{-1}, so M = 0 in Eq. 5.57), lambda = 1, 1/2, ... (at most
 /// [`MAX_HALVINGS`] halvings) until |g(z) - z|_inf falls. Fails on a singular I - G, a
-/// non-finite residual, or after `s.max_iter` evaluations of g.
+/// non-finite residual, or after `s.max_iter` evaluations of g. Under
+/// [`ThetaUpdate::Reuse`] the last G is stored in `slot`.
 fn full_matrix(
     g: &mut impl FnMut(&Half, bool) -> (Half, Mat6),
     z0: Half,
     s: &NodeSettings,
+    slot: &mut Option<Mat6>,
 ) -> Result<(Half, usize), (usize, f64)> {
     let mut z = z0;
     let mut evals = 0;
@@ -253,6 +338,9 @@ fn full_matrix(
         residual = (gz - z).amax();
         if !residual.is_finite() {
             return Err((evals, residual));
+        }
+        if s.update == ThetaUpdate::Reuse {
+            *slot = Some(jac);
         }
         if converged(&gz, residual, s.tol) {
             return Ok((gz, evals));
@@ -284,6 +372,7 @@ pub(crate) fn state_sweep<R: Rhs + ?Sized>(
     x: &mut [Half],
     warm: bool,
     s: &NodeSettings,
+    cache: &mut [Option<Mat6>],
     mut k: Option<&mut [usize]>,
 ) -> Result<SweepCount, NodeFailure> {
     let h = bc.h();
@@ -293,12 +382,13 @@ pub(crate) fn state_sweep<R: Rhs + ?Sized>(
         let (tau, xa, pm) = (tau_mid(bc, i), x[i - 1], (p[i] + p[i - 1]) * 0.5);
         let g = |z: &Half, need: bool| zeta(rhs, tau, h, &xa, &pm, z, need);
         let z0 = if warm { x[i] } else { xa };
-        let (z, its) =
-            iterate(g, z0, xa, s, &mut count).map_err(|(iterations, residual)| NodeFailure {
+        let (z, its) = iterate(g, z0, xa, s, &mut cache[i], &mut count).map_err(
+            |(iterations, residual)| NodeFailure {
                 node: i,
                 iterations,
                 residual,
-            })?;
+            },
+        )?;
         x[i] = z;
         count.iterations += its;
         if let Some(k) = k.as_deref_mut() {
@@ -318,6 +408,7 @@ pub(crate) fn costate_sweep<R: Rhs + ?Sized>(
     p: &mut [Half],
     warm: bool,
     s: &NodeSettings,
+    cache: &mut [Option<Mat6>],
     mut k: Option<&mut [usize]>,
 ) -> Result<SweepCount, NodeFailure> {
     let h = bc.h();
@@ -327,12 +418,13 @@ pub(crate) fn costate_sweep<R: Rhs + ?Sized>(
         let (tau, pb, xm) = (tau_mid(bc, i), p[i], (x[i] + x[i - 1]) * 0.5);
         let g = |z: &Half, need: bool| eta(rhs, tau, h, &xm, &pb, z, need);
         let z0 = if warm { p[i - 1] } else { pb };
-        let (z, its) =
-            iterate(g, z0, pb, s, &mut count).map_err(|(iterations, residual)| NodeFailure {
+        let (z, its) = iterate(g, z0, pb, s, &mut cache[i - 1], &mut count).map_err(
+            |(iterations, residual)| NodeFailure {
                 node: i - 1,
                 iterations,
                 residual,
-            })?;
+            },
+        )?;
         p[i - 1] = z;
         count.iterations += its;
         if let Some(k) = k.as_deref_mut() {
@@ -423,13 +515,14 @@ mod tests {
             Relaxation::SpectralRadius,
         ] {
             let mut count = SweepCount::default();
-            let r = iterate(map, z0, z0, &settings(relax, false), &mut count);
+            let r = iterate(map, z0, z0, &settings(relax, false), &mut None, &mut count);
             assert!(
                 matches!(r, Err((_, res)) if res.is_nan() || res >= 1e-13),
                 "{relax:?}: {r:?}"
             );
             let mut count = SweepCount::default();
-            let (z, k) = iterate(map, z0, z0, &settings(relax, true), &mut count).unwrap();
+            let (z, k) =
+                iterate(map, z0, z0, &settings(relax, true), &mut None, &mut count).unwrap();
             assert!((z - star).amax() < 1e-13, "{relax:?}");
             assert_eq!(count.newton_nodes, 1);
             println!("{relax:?}: K = {k}");
@@ -457,6 +550,7 @@ mod tests {
             Half::zeros(),
             Half::repeat(1.0),
             &settings(Relaxation::MatrixNorm, true),
+            &mut None,
             &mut count,
         );
         let (k, res) = r.unwrap_err();

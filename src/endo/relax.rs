@@ -5,6 +5,9 @@
 //! - Approach 2, spectral radius (Eqs. 5.41-5.50): scalar theta from the eigenvalues of
 //!   G = df/dz.
 //! - Approach 3, matrix norm (Eqs. 5.62-5.65): diagonal Theta from the rows of G.
+//!
+//! Beyond the dissertation, [`Relaxation::FullMatrix`]: the full Theta = (I - G)^{-1},
+//! which makes M of Eq. 5.57 vanish (Newton's method on z - g(z) = 0).
 
 use nalgebra::{SMatrix, SVector};
 
@@ -34,12 +37,22 @@ pub enum Relaxation {
     /// satisfies Eq. 5.62) the same formula is kept (theta_k = 1 if d_k = 0) and the row is
     /// counted as a fallback. Needs G: inner loops only.
     MatrixNorm,
+    /// Not in the dissertation: the full matrix Theta = (I - G)^{-1} of Eq. 5.52, so that
+    /// M = I - Theta + Theta G of Eq. 5.57 is zero at the point where G was taken: Newton's
+    /// method on z - g(z) = 0 (with G kept over several iterations, the chord method). It
+    /// contracts where scalar and diagonal rules cannot (eigenvalues of G on both sides
+    /// of 1). When I - G is singular the step is the plain one (theta = 1) and a fallback is
+    /// counted. Needs G: inner loops only.
+    FullMatrix,
 }
 
 impl Relaxation {
     /// Whether the rule needs the Jacobian G of the map.
     pub fn needs_jacobian(&self) -> bool {
-        matches!(self, Relaxation::SpectralRadius | Relaxation::MatrixNorm)
+        matches!(
+            self,
+            Relaxation::SpectralRadius | Relaxation::MatrixNorm | Relaxation::FullMatrix
+        )
     }
 
     /// Check the parameter: Constant theta finite and != 0, DirectProportion c in (0, 1).
@@ -64,6 +77,7 @@ impl Relaxation {
             Relaxation::DirectProportion { .. } => "direct-proportion",
             Relaxation::SpectralRadius => "spectral-radius",
             Relaxation::MatrixNorm => "matrix-norm",
+            Relaxation::FullMatrix => "full-matrix",
         }
     }
 }

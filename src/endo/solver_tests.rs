@@ -24,14 +24,10 @@ fn tight_fd() -> FdOptions {
     }
 }
 
-/// The dissertation's FPI alone: no Anderson mixing of the outer loop, no full-matrix
-/// nodal fallback (the iteration counts of Sec. 5.2 and Tables 6.6-6.8 are pinned on it).
+/// The dissertation's FPI alone (the iteration counts of Sec. 5.2 and Tables 6.6-6.8 are
+/// pinned on it).
 fn dissertation() -> FpiOptions {
-    FpiOptions {
-        outer_anderson: 0,
-        newton_fallback: false,
-        ..FpiOptions::default()
-    }
+    FpiOptions::dissertation()
 }
 
 fn tight_fpi(algorithm: Algorithm) -> FpiOptions {
@@ -486,45 +482,105 @@ fn fpi_validates_options_and_reports_outer_failure() {
             ..
         })
     ));
+    for (name, opts) in [
+        (
+            "inner_forcing",
+            FpiOptions {
+                inner_forcing: 1.0,
+                ..FpiOptions::default()
+            },
+        ),
+        (
+            "outer_reduction",
+            FpiOptions {
+                outer_reduction: -0.1,
+                ..FpiOptions::default()
+            },
+        ),
+    ] {
+        match solve_fpi(&burn, &bc, &g, &opts) {
+            Err(FpiError::InvalidOption { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
     let _ = (join, split, ThetaUpdate::FirstIteration);
 }
 
-/// The project's defaults beyond the dissertation on the stiff-costate problem: the
+/// The project's options beyond the dissertation on the stiff-costate problem: the
 /// full-matrix nodal fallback turns the plain iteration's failure at N = 40 (node 39, see
-/// `stiff_k_statistics_pinned`) into a solution, and Anderson mixing of the outer loop
-/// cuts the outer iterations. Both agree with FD; counts pinned.
+/// `stiff_k_statistics_pinned`) into a solution, Anderson mixing of the outer loop cuts the
+/// outer iterations, and the defaults (full-matrix Theta with stored G, inexact inner
+/// loops) need the fewest nodal evaluations. All agree with FD; counts pinned as (outer
+/// iterations, nodes by the fallback, nodal evaluations).
 #[test]
 fn anderson_and_full_matrix_fallback_pinned() {
     let lin = Linear::stiff_costate();
     let mut got = Vec::new();
-    for (n, inner) in [(40, Relaxation::None), (60, Relaxation::MatrixNorm)] {
+    let default_with = |inner| FpiOptions {
+        inner,
+        ..FpiOptions::default()
+    };
+    for n in [40, 60] {
         let bc = linear_bc(n);
         let (fd, _) = solve_fd(&lin, &bc, &flat_guess(&bc), &tight_fd()).unwrap();
-        for (name, base) in [
-            ("dissertation", dissertation()),
+        for (name, opts) in [
+            (
+                "dissertation, none",
+                FpiOptions {
+                    inner: Relaxation::None,
+                    ..dissertation()
+                },
+            ),
+            ("dissertation, matrix norm", dissertation()),
+            (
+                "Anderson + fallback, none",
+                FpiOptions {
+                    inner: Relaxation::None,
+                    outer_anderson: 6,
+                    newton_fallback: true,
+                    ..dissertation()
+                },
+            ),
+            // G is diagonal here, so MatrixNorm is as exact as FullMatrix.
+            ("default, matrix norm", default_with(Relaxation::MatrixNorm)),
             ("default", FpiOptions::default()),
         ] {
-            let opts = FpiOptions { inner, ..base };
             match solve_fpi(&lin, &bc, &flat_guess(&bc), &opts) {
                 Ok((y, rep)) => {
+                    let evals = rep.inner_state_iterations + rep.inner_costate_iterations;
                     println!(
-                        "N = {n} {} {name}: outer {} newton nodes {} restarts {} inner {} + {}",
-                        inner.name(),
+                        "N = {n} {name}: outer {} newton nodes {} restarts {} nodal evaluations \
+                         {evals} jacobians {}",
                         rep.outer_iterations,
                         rep.newton_nodes,
                         rep.anderson_restarts,
-                        rep.inner_state_iterations,
-                        rep.inner_costate_iterations
+                        rep.jacobian_evaluations
                     );
+                    // The inexact inner loops leave at most ~inner_forcing r in the last
+                    // sweep, far below the outer tolerance 1e-10 at the end.
                     assert!(max_diff(&y, &fd) < 1e-9, "N = {n} {name}");
-                    got.push(Some((rep.outer_iterations, rep.newton_nodes)));
+                    got.push(Some((rep.outer_iterations, rep.newton_nodes, evals)));
                 }
                 Err(e) => {
-                    println!("N = {n} {} {name}: {e}", inner.name());
+                    println!("N = {n} {name}: {e}");
                     got.push(None);
                 }
             }
         }
     }
-    assert_eq!(got, vec![None, Some((8, 267)), Some((17, 0)), Some((9, 0))]);
+    assert_eq!(
+        got,
+        vec![
+            None,
+            Some((16, 0, 2560)),
+            Some((8, 267, 11602)),
+            Some((10, 0, 1530)),
+            Some((10, 0, 1530)),
+            Some((17, 0, 23762)),
+            Some((17, 0, 4067)),
+            Some((9, 0, 27865)),
+            Some((10, 0, 2312)),
+            Some((10, 0, 2312)),
+        ]
+    );
 }

@@ -158,6 +158,9 @@ pub enum RelaxationChoice {
     SpectralRadius,
     /// Approach 3, Eqs. 5.62-5.65 (inner loops only).
     MatrixNorm,
+    /// Theta = (I - G)^{-1}, Newton on the nodal equation (inner loops only; not in the
+    /// dissertation).
+    FullMatrix,
 }
 
 /// Options of the atmospheric solver (Sec. 5.2) and the junction (Sec. 5.1).
@@ -170,6 +173,10 @@ pub struct EndoOptions {
     pub algorithm: FpiAlgorithm,
     pub inner_relaxation: RelaxationChoice,
     pub outer_relaxation: RelaxationChoice,
+    /// The project's FPI accelerations (stored nodal Jacobians, inexact inner loops and
+    /// junction solves, outer Anderson mixing, full-matrix nodal fallback); false runs the
+    /// dissertation's FPI of Sec. 5.2.5 ([`crate::junction::fpi_options`]).
+    pub fpi_acceleration: bool,
     /// eps of Eq. 5.1, (0, 1].
     pub junction_relaxation: f64,
     /// delta of Sec. 5.1 step 4 (nondimensional).

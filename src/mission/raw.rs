@@ -259,6 +259,7 @@ pub struct RawEndo {
     pub algorithm: Option<RawFpiAlgorithm>,
     pub inner_relaxation: Option<RawRelaxation>,
     pub outer_relaxation: Option<RawRelaxation>,
+    pub fpi_acceleration: Option<bool>,
     pub junction_relaxation: Option<f64>,
     pub junction_tolerance: Option<f64>,
     pub junction_anderson_depth: Option<usize>,
@@ -282,6 +283,7 @@ pub enum RawRelaxation {
     DirectProportion,
     SpectralRadius,
     MatrixNorm,
+    FullMatrix,
 }
 
 #[derive(Debug, Clone, Deserialize)]

@@ -499,9 +499,18 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
             Some(RawFpiAlgorithm::F2) => FpiAlgorithm::F2,
             _ => FpiAlgorithm::F1,
         },
-        inner_relaxation: relaxation(raw.inner_relaxation, RelaxationChoice::MatrixNorm),
+        inner_relaxation: relaxation(
+            raw.inner_relaxation,
+            if raw.fpi_acceleration.unwrap_or(true) {
+                RelaxationChoice::FullMatrix
+            } else {
+                RelaxationChoice::MatrixNorm
+            },
+        ),
         outer_relaxation: match relaxation(raw.outer_relaxation, RelaxationChoice::DirectProportion) {
-            r @ (RelaxationChoice::SpectralRadius | RelaxationChoice::MatrixNorm) => {
+            r @ (RelaxationChoice::SpectralRadius
+            | RelaxationChoice::MatrixNorm
+            | RelaxationChoice::FullMatrix) => {
                 return Err(issue(
                     "endo.outer_relaxation",
                     format!("{r:?} needs the Jacobian of the outer map (Eq. 5.22); expected \"none\" or \"direct_proportion\""),
@@ -518,6 +527,7 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         },
         junction_tolerance: positive("endo.junction_tolerance", raw.junction_tolerance.unwrap_or(1e-9), "")?,
         junction_anderson_depth: count("endo.junction_anderson_depth", raw.junction_anderson_depth.unwrap_or(4), 0, 20)?,
+        fpi_acceleration: raw.fpi_acceleration.unwrap_or(true),
         aero_continuation: raw.aero_continuation.unwrap_or(true),
         vertical_rise_s: {
             let t = raw.vertical_rise_s.unwrap_or(10.0);
@@ -536,6 +546,7 @@ fn relaxation(raw: Option<RawRelaxation>, default: RelaxationChoice) -> Relaxati
         Some(RawRelaxation::DirectProportion) => RelaxationChoice::DirectProportion,
         Some(RawRelaxation::SpectralRadius) => RelaxationChoice::SpectralRadius,
         Some(RawRelaxation::MatrixNorm) => RelaxationChoice::MatrixNorm,
+        Some(RawRelaxation::FullMatrix) => RelaxationChoice::FullMatrix,
     }
 }
 
