@@ -15,7 +15,7 @@
 
 use crate::endo::bvp::{join, split, Boundary, Half, Y};
 use crate::endo::fd::{solve_fd, FdOptions};
-use crate::endo::fpi::{solve_fpi, FpiOptions};
+use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
 use crate::endo::model::{EndoModel, ThrustHistory};
 use crate::mission::{EndoSolver, Mission, StartState};
 use crate::vacuum::costate;
@@ -24,6 +24,27 @@ use crate::vacuum::plan::{self as vplan, VacuumPlan};
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
+
+/// Inexact FPI solves inside the junction (with `endo.fpi_acceleration`; not in the
+/// dissertation): each atmospheric solve is one step of the junction's own fixed-point
+/// iteration, so solving it far more finely than x(tau_1) still moves is wasted work.
+/// Junction iteration k > 0 solves to FPI_REDUCTION times the last jump (Eq. 5.13 sum,
+/// at least the mission's outer tolerance), iteration 0 until the outer residual has
+/// fallen by this factor; the solve whose jump meets the tolerance is repeated tight
+/// unless it already was. 0.1 measured best among 0.01-0.3 on Missions 3-5 (q-limit on
+/// and off, fewest right-hand sides).
+pub const FPI_REDUCTION: f64 = 0.1;
+
+/// How finely one junction iteration solves the FPI problem ([`FPI_REDUCTION`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Accuracy {
+    /// To the mission's outer tolerance.
+    Tight,
+    /// Until the outer residual falls by [`FPI_REDUCTION`] (no jump known yet).
+    Relative,
+    /// To [`FPI_REDUCTION`] times the last junction jump.
+    Jump(f64),
+}
 
 /// Settings of the junction iteration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -50,17 +71,28 @@ impl JunctionOptions {
     }
 }
 
-/// The FPI settings of a mission (Sec. 5.2.5 defaults unless `[endo]` says otherwise).
+/// The FPI settings of a mission: [`FpiOptions::default`] with `endo.fpi_acceleration`
+/// (the project's accelerations, plus nodal starts from the previous junction
+/// iteration's profile), else [`FpiOptions::dissertation`] (Sec. 5.2.5); the algorithm
+/// and the relaxations as `[endo]` says.
 pub fn fpi_options(mission: &Mission) -> FpiOptions {
     use crate::endo::fpi::Algorithm;
     use crate::endo::relax::Relaxation;
     use crate::mission::{FpiAlgorithm, RelaxationChoice as R};
-    let d = FpiOptions::default();
+    let d = if mission.endo.fpi_acceleration {
+        FpiOptions {
+            guess_start: true,
+            ..FpiOptions::default()
+        }
+    } else {
+        FpiOptions::dissertation()
+    };
     let map = |r: R, dp: Relaxation| match r {
         R::None => Relaxation::None,
         R::DirectProportion => dp,
         R::SpectralRadius => Relaxation::SpectralRadius,
         R::MatrixNorm => Relaxation::MatrixNorm,
+        R::FullMatrix => Relaxation::FullMatrix,
     };
     let dp = match d.outer {
         Relaxation::DirectProportion { c } => Relaxation::DirectProportion { c },
@@ -190,6 +222,7 @@ fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
 }
 
 /// One run of the mission's atmospheric solver on `model`.
+#[allow(clippy::too_many_arguments)]
 fn run_solver(
     mission: &Mission,
     model: &EndoModel,
@@ -197,7 +230,20 @@ fn run_solver(
     bc: &Boundary,
     guess: &[Y],
     fd: &FdOptions,
+    accuracy: Accuracy,
+    work: &mut FpiWorkspace,
 ) -> crate::junction_homotopy::SolveResult {
+    let base = fpi_options(mission);
+    let (outer_tol, outer_reduction) = match accuracy {
+        Accuracy::Tight => (base.outer_tol, 0.0),
+        Accuracy::Relative => (base.outer_tol, FPI_REDUCTION),
+        Accuracy::Jump(jump) => (base.outer_tol.max(FPI_REDUCTION * jump), 0.0),
+    };
+    let fpi = FpiOptions {
+        outer_tol,
+        outer_reduction,
+        ..base
+    };
     match solver {
         EndoSolver::Fd => {
             let t = Instant::now();
@@ -225,8 +271,29 @@ fn run_solver(
             out.map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
                 .map_err(|e| e.to_string())
         }
-        EndoSolver::Fpi => solve_fpi(model, bc, guess, &fpi_options(mission))
-            .map(|(y, r)| (y, r.outer_iterations, r.outer_residual, r.wall_ms))
+        EndoSolver::Fpi => solve_fpi_with(model, bc, guess, &fpi, work)
+            .map(|(y, r)| {
+                if std::env::var("ASCENT_DEBUG").is_ok() {
+                    let k = &r.first_costate_sweep;
+                    eprintln!(
+                        "  fpi: {} outer iterations, inner {} + {}, {} nodes by the full-matrix \
+                         fallback, {} Anderson restarts; first costate sweep K max {} min {} \
+                         avg {:.1}; {} rhs {} jac; {:.0} ms",
+                        r.outer_iterations,
+                        r.inner_state_iterations,
+                        r.inner_costate_iterations,
+                        r.newton_nodes,
+                        r.anderson_restarts,
+                        k.k_max,
+                        k.k_min,
+                        k.k_avg,
+                        r.rhs_evaluations,
+                        r.jacobian_evaluations,
+                        r.wall_ms
+                    );
+                }
+                (y, r.outer_iterations, r.outer_residual, r.wall_ms)
+            })
             .map_err(|e| e.to_string()),
     }
 }
@@ -243,6 +310,7 @@ pub const COLD_START_MAX_STALLED: usize = 3;
 /// `direct_fd`), and where that fails and `endo.aero_continuation` is on, by the
 /// continuation of [`crate::junction_homotopy`] from the same guess (FD with the default
 /// options).
+#[allow(clippy::too_many_arguments)]
 fn solve_endo(
     mission: &Mission,
     model: &EndoModel,
@@ -251,6 +319,8 @@ fn solve_endo(
     guess: &[Y],
     iteration: usize,
     direct_fd: &FdOptions,
+    accuracy: Accuracy,
+    work: &mut FpiWorkspace,
 ) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
     let fd = FdOptions::default();
     let name = match solver {
@@ -262,11 +332,11 @@ fn solve_endo(
         iteration,
         message,
     };
-    match run_solver(mission, model, solver, bc, guess, direct_fd) {
+    match run_solver(mission, model, solver, bc, guess, direct_fd, accuracy, work) {
         Ok(done) => Ok(done),
         Err(direct) if mission.endo.aero_continuation => {
             let mesh = crate::junction_homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
-                run_solver(mission, m, solver, b, g, &fd)
+                run_solver(mission, m, solver, b, g, &fd, accuracy, work)
             });
             let mesh_error = match mesh {
                 Ok(done) => return Ok(done),
@@ -277,7 +347,7 @@ fn solve_endo(
             }
             let (result, record) =
                 crate::junction_homotopy::continue_in_air(model, bc, guess, |m, b, g| {
-                    run_solver(mission, m, solver, b, g, &fd)
+                    run_solver(mission, m, solver, b, g, &fd, accuracy, work)
                 });
             if std::env::var("ASCENT_DEBUG").is_ok() {
                 eprintln!("continuation after \"{direct}\": {:?}", record.path);
@@ -428,6 +498,9 @@ fn plan_leg(
     };
     let mut first_profile_costate_pending = warm.is_none();
     let mut accel = crate::junction_accel::Anderson::new(opts.anderson_depth, opts.relaxation);
+    let (mut tight, mut last_jump) = (false, None);
+    // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
+    let mut work = FpiWorkspace::default();
     for k in 0..opts.max_iterations {
         // Step 2 of Sec. 5.1: the vacuum solver from x(tau_1).
         let start = vacuum_start(&model, mission, &x1);
@@ -488,8 +561,14 @@ fn plan_leg(
             },
             ..FdOptions::default()
         };
-        let (nodes, its, res, ms) =
-            solve_endo(mission, &model, solver, &bc, &guess, k, &direct_fd)?;
+        let accuracy = match last_jump {
+            _ if tight || !mission.endo.fpi_acceleration => Accuracy::Tight,
+            None => Accuracy::Relative,
+            Some(j) => Accuracy::Jump(j),
+        };
+        let (nodes, its, res, ms) = solve_endo(
+            mission, &model, solver, &bc, &guess, k, &direct_fd, accuracy, &mut work,
+        )?;
         endo_work.iterations += its;
         endo_work.residual_norm = res;
         endo_work.wall_ms += ms;
@@ -501,7 +580,13 @@ fn plan_leg(
                 plan.report.iterations
             );
         }
-        if jump <= opts.tolerance {
+        // An inexact FPI solve (FPI_REDUCTION) is repeated tight before the plan is accepted.
+        let precise = accuracy == Accuracy::Tight
+            || solver == EndoSolver::Fd
+            || res <= fpi_options(mission).outer_tol;
+        tight |= jump <= opts.tolerance;
+        last_jump = Some(jump);
+        if jump <= opts.tolerance && precise {
             let junction_work = SolverWork {
                 name: "junction".into(),
                 iterations: k + 1,

@@ -24,6 +24,12 @@ fn tight_fd() -> FdOptions {
     }
 }
 
+/// The dissertation's FPI alone (the iteration counts of Sec. 5.2 and Tables 6.6-6.8 are
+/// pinned on it).
+fn dissertation() -> FpiOptions {
+    FpiOptions::dissertation()
+}
+
 fn tight_fpi(algorithm: Algorithm) -> FpiOptions {
     FpiOptions {
         algorithm,
@@ -237,15 +243,16 @@ const RULES: [Relaxation; 4] = [
 /// One row of a K table: N, rule, and (K_max, K_min, K_avg, outer iterations).
 type KRow = (usize, &'static str, Option<(usize, usize, f64, usize)>);
 
-fn k_table(rhs: &dyn super::bvp::Rhs, bc_of: impl Fn(usize) -> Boundary) -> Vec<KRow> {
+fn k_table(
+    rhs: &dyn super::bvp::Rhs,
+    bc_of: impl Fn(usize) -> Boundary,
+    base: FpiOptions,
+) -> Vec<KRow> {
     let mut table = Vec::new();
     for n in [100, 60, 40] {
         for r in RULES {
             let bc = bc_of(n);
-            let opts = FpiOptions {
-                inner: r,
-                ..FpiOptions::default()
-            };
+            let opts = FpiOptions { inner: r, ..base };
             let row = match solve_fpi(rhs, &bc, &flat_guess(&bc), &opts) {
                 Ok((_, rep)) => {
                     let s = &rep.first_costate_sweep;
@@ -286,7 +293,7 @@ fn k_table(rhs: &dyn super::bvp::Rhs, bc_of: impl Fn(usize) -> Boundary) -> Vec<
 #[test]
 fn burn_k_statistics_pinned() {
     let burn = Burn::standard();
-    let table = k_table(&burn, |n| burn.boundary(0.2, n));
+    let table = k_table(&burn, |n| burn.boundary(0.2, n), dissertation());
     let expected = vec![
         (100, "direct-proportion", Some((5, 5, 5.0, 2))),
         (100, "spectral-radius", Some((5, 5, 5.0, 2))),
@@ -310,7 +317,7 @@ fn burn_k_statistics_pinned() {
 #[test]
 fn stiff_k_statistics_pinned() {
     let lin = Linear::stiff_costate();
-    let table = k_table(&lin, linear_bc);
+    let table = k_table(&lin, linear_bc, dissertation());
     // MatrixNorm is exact in two iterations (G is diagonal); SpectralRadius tunes its
     // scalar theta to the stiff mode and is slow on the others; DirectProportion is the
     // original iteration while that contracts faster than c = 0.9 and rescues it at N = 40,
@@ -333,7 +340,7 @@ fn stiff_k_statistics_pinned() {
     assert_eq!(table, expected);
     let plain = FpiOptions {
         inner: Relaxation::None,
-        ..FpiOptions::default()
+        ..dissertation()
     };
     let bc = linear_bc(40);
     match solve_fpi(&lin, &bc, &flat_guess(&bc), &plain) {
@@ -355,7 +362,7 @@ fn matrix_norm_converges_where_plain_iteration_fails() {
     let bc = linear_bc(20);
     let plain = FpiOptions {
         inner: Relaxation::None,
-        ..FpiOptions::default()
+        ..dissertation()
     };
     match solve_fpi(&lin, &bc, &flat_guess(&bc), &plain) {
         Err(FpiError::NodeNotConverged {
@@ -398,7 +405,7 @@ fn outer_rules_pinned() {
             let opts = FpiOptions {
                 algorithm: alg,
                 outer,
-                ..FpiOptions::default()
+                ..dissertation()
             };
             let (y, rep) = solve_fpi(&lin, &bc, &flat_guess(&bc), &opts).unwrap();
             println!(
@@ -465,7 +472,7 @@ fn fpi_validates_options_and_reports_outer_failure() {
     ));
     let few = FpiOptions {
         max_inner: 2,
-        ..FpiOptions::default()
+        ..dissertation()
     };
     assert!(matches!(
         solve_fpi(&burn, &bc, &g, &few),
@@ -476,5 +483,105 @@ fn fpi_validates_options_and_reports_outer_failure() {
             ..
         })
     ));
+    for (name, opts) in [
+        (
+            "inner_forcing",
+            FpiOptions {
+                inner_forcing: 1.0,
+                ..FpiOptions::default()
+            },
+        ),
+        (
+            "outer_reduction",
+            FpiOptions {
+                outer_reduction: -0.1,
+                ..FpiOptions::default()
+            },
+        ),
+    ] {
+        match solve_fpi(&burn, &bc, &g, &opts) {
+            Err(FpiError::InvalidOption { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
     let _ = (join, split, ThetaUpdate::FirstIteration);
+}
+
+/// The project's options beyond the dissertation on the stiff-costate problem: the
+/// full-matrix nodal fallback turns the plain iteration's failure at N = 40 (node 39, see
+/// `stiff_k_statistics_pinned`) into a solution, Anderson mixing of the outer loop cuts the
+/// outer iterations, and the defaults (full-matrix Theta with stored G, inexact inner
+/// loops) need the fewest nodal evaluations. All agree with FD; counts pinned as (outer
+/// iterations, nodes by the fallback, nodal evaluations).
+#[test]
+fn anderson_and_full_matrix_fallback_pinned() {
+    let lin = Linear::stiff_costate();
+    let mut got = Vec::new();
+    let default_with = |inner| FpiOptions {
+        inner,
+        ..FpiOptions::default()
+    };
+    for n in [40, 60] {
+        let bc = linear_bc(n);
+        let (fd, _) = solve_fd(&lin, &bc, &flat_guess(&bc), &tight_fd()).unwrap();
+        for (name, opts) in [
+            (
+                "dissertation, none",
+                FpiOptions {
+                    inner: Relaxation::None,
+                    ..dissertation()
+                },
+            ),
+            ("dissertation, matrix norm", dissertation()),
+            (
+                "Anderson + fallback, none",
+                FpiOptions {
+                    inner: Relaxation::None,
+                    outer_anderson: 6,
+                    newton_fallback: true,
+                    ..dissertation()
+                },
+            ),
+            // G is diagonal here, so MatrixNorm is as exact as FullMatrix.
+            ("default, matrix norm", default_with(Relaxation::MatrixNorm)),
+            ("default", FpiOptions::default()),
+        ] {
+            match solve_fpi(&lin, &bc, &flat_guess(&bc), &opts) {
+                Ok((y, rep)) => {
+                    let evals = rep.inner_state_iterations + rep.inner_costate_iterations;
+                    println!(
+                        "N = {n} {name}: outer {} newton nodes {} restarts {} nodal evaluations \
+                         {evals} jacobians {}",
+                        rep.outer_iterations,
+                        rep.newton_nodes,
+                        rep.anderson_restarts,
+                        rep.jacobian_evaluations
+                    );
+                    // The inexact inner loops leave at most ~inner_forcing r in the last
+                    // sweep, far below the outer tolerance 1e-10 at the end.
+                    assert!(max_diff(&y, &fd) < 1e-9, "N = {n} {name}");
+                    got.push(Some((rep.outer_iterations, rep.newton_nodes, evals)));
+                }
+                Err(e) => {
+                    println!("N = {n} {name}: {e}");
+                    got.push(None);
+                }
+            }
+        }
+    }
+    assert_eq!(
+        got,
+        vec![
+            None,
+            Some((16, 0, 2560)),
+            Some((8, 267, 11602)),
+            Some((10, 0, 1530)),
+            Some((10, 0, 1530)),
+            Some((17, 0, 23762)),
+            Some((17, 0, 4067)),
+            Some((9, 0, 27865)),
+            Some((10, 0, 2312)),
+            Some((10, 0, 2312)),
+        ]
+    );
 }
