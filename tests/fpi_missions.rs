@@ -75,18 +75,12 @@ fn regress_ch6_m4_planar_symmetric_aero_fpi_matches_fd() {
     );
 }
 
-/// The flight-model ch6-m4 from the default cold start. FD converges (40917.6 kg); FPI
-/// does not yet: with the fixed "heads-up" roll of MODEL.md and C_N(0), C_A'(0) != 0 the
-/// optimal body axis jumps where the part of p_V normal to V_r turns through the normal of
-/// the launch plane, and turns at a rate 1/Phi as p_V passes V_r, so nodal maps with
-/// eigenvalues on both sides of 1 (or without a fixed point) appear while the outer
-/// iteration slowly builds the lift-off yaw (pv.Y_G = 0.43 at tau = 0 in the converged
-/// plan, 0 without Earth rotation). Run with `--ignored` to check a model change.
+/// The flight-model ch6-m4 from the default cold start (heads-up frame, smooth planner
+/// atmosphere, 10 s vertical rise): FD 40835.543 kg, and FPI the same to 1e-4.
 #[test]
-#[ignore = "FPI does not converge from lift-off on the flight model yet (see the doc comment)"]
 fn ch6_m4_fpi_from_liftoff_matches_fd() {
     let (fd, fpi, _) = fd_and_fpi("ch6-m4", &["endo.q_limit=false"], |_| {});
-    assert!((fd - 40917.6).abs() < 0.1, "FD {fd} kg");
+    assert!((fd - 40835.543).abs() < 0.01, "FD {fd} kg");
     assert!(
         common::rel(fpi, fd).abs() < 1e-4,
         "FD {fd} kg, FPI {fpi} kg"
