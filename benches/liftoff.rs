@@ -28,14 +28,10 @@ fn bench(c: &mut Criterion) {
         b.iter(|| plan(&fd).expect("converges"))
     });
     // The full FPI plan of Mission 3 at 185.2 km from the default cold start, with the
-    // mission's q-limit (on), and FD on the same mission.
+    // mission's q-limit (on).
     let fpi = mission("ch6-m3.toml", &["endo.solver=fpi"]);
     g.bench_function("plan_ch6_m3_fpi", |b| {
         b.iter(|| plan(&fpi).expect("converges"))
-    });
-    let fd3 = mission("ch6-m3.toml", &["endo.solver=fd"]);
-    g.bench_function("plan_ch6_m3_fd", |b| {
-        b.iter(|| plan(&fd3).expect("converges"))
     });
     g.finish();
 }
