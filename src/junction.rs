@@ -8,7 +8,9 @@
 //! 3. Stop when |x~ - x^(k)| <= delta, else x^(k+1) = eps x~ + (1 - eps) x^(k) (Eq. 5.1).
 //!
 //! At convergence state and costate are continuous at tau_1. Each step warm-starts both
-//! solvers from the previous one. The first x(tau_1) and the atmospheric profile come
+//! solvers from the previous one; with `endo.fpi_acceleration` the FPI solves are inexact
+//! until the last ([`FPI_REDUCTION`]) and hand their stored nodal Jacobians and outer
+//! Anderson differences on ([`FpiWorkspace`]). The first x(tau_1) and the atmospheric profile come
 //! from the lift-off vacuum guess of Sec. 7.3 ([`crate::vacuum::liftoff`]), its time
 //! rescaled onto [0, tau_1]; the first costate profile is the vacuum costate (Eq. 5.66)
 //! run back from p(tau_1).
@@ -259,7 +261,9 @@ fn run_solver(
 
 /// The atmospheric solve of one junction iteration: directly from `guess`, and where that
 /// fails and `endo.aero_continuation` is on, by the continuation of
-/// [`crate::junction_homotopy`] from the same guess.
+/// [`crate::junction_homotopy`] from the same guess. FPI solves to `accuracy` and starts
+/// from (and updates) `work`.
+#[allow(clippy::too_many_arguments)]
 fn solve_endo(
     mission: &Mission,
     model: &EndoModel,

@@ -15,6 +15,8 @@ pub mod fpi;
 mod fpi_accel_tests;
 pub mod fpi_options;
 pub mod grid;
+#[cfg(test)]
+mod mission_k_tests;
 pub mod nodal;
 #[cfg(test)]
 mod nodal_reuse_tests;

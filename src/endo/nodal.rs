@@ -186,6 +186,8 @@ pub(crate) fn iterate(
 }
 
 /// Theta of Eq. 5.52: diagonal (scalar and diagonal rules) or full ([`Relaxation::FullMatrix`]).
+/// A short-lived value, one per nodal iteration: the size difference does not matter.
+#[allow(clippy::large_enum_variant)]
 enum Theta {
     Diag(Half),
     Full(Mat6),
@@ -279,8 +281,9 @@ fn relaxed(
         // Reuse: a stored G that no longer contracts by REUSE_RATIO is taken afresh, at the
         // previous iterate when the step made things worse.
         let mut fresh = need;
-        if reuse && !need && l > 0 && !(residual <= REUSE_RATIO * previous) {
-            if !(residual < previous) {
+        let (contracted, improved) = (residual <= REUSE_RATIO * previous, residual < previous);
+        if reuse && !need && l > 0 && !contracted {
+            if !improved {
                 (z, r, residual) = (last.0, last.1, previous);
             }
             jac = g(&z, true).1;
@@ -364,7 +367,9 @@ fn full_matrix(
 
 /// Forward sweep (Eq. 5.12): x[0] = x0, then x[i] = zeta_i(x[i]) for i = 1..N with p
 /// given. On entry x[i] is the nodal start when `warm`, else x[i-1] is (the dissertation's
-/// choice). `k` receives K per node i (index i - 1) when given.
+/// choice). `cache` holds the stored G per node ([`ThetaUpdate::Reuse`]). `k` receives K
+/// per node i (index i - 1) when given.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn state_sweep<R: Rhs + ?Sized>(
     rhs: &R,
     bc: &Boundary,
@@ -401,6 +406,7 @@ pub(crate) fn state_sweep<R: Rhs + ?Sized>(
 /// Backward sweep (Eq. 5.11): p[N] = p1, then p[i-1] = eta_i(p[i-1]) for i = N..1 with x
 /// given. Warm start as in [`state_sweep`] (cold: p[i]). `k` receives K per node i - 1
 /// (index i - 1) when given.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn costate_sweep<R: Rhs + ?Sized>(
     rhs: &R,
     bc: &Boundary,
