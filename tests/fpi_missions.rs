@@ -6,8 +6,8 @@
 //! What is asserted and why: FD and FPI solve the same discrete equations (Eqs. 5.5-5.7)
 //! and the junction stops at the same tolerance (1e-9 in x(tau_1)), so the plans agree to
 //! far better than the dissertation's FD/FPI pairs do (0.01 % in m(tau_f), 0.1 s in tau_1,
-//! the coast and the stage-3 burn, the tolerances asserted here). Measured: |dm| / m below
-//! 6e-10, the times within 1e-4 s. The FPI work is bounded too (outer iterations summed
+//! the coast and the stage-3 burn, the tolerances asserted here). Measured: |dm| / m at
+//! most 1.1e-9, the times within 5e-6 s. The FPI work is bounded too (outer iterations summed
 //! over the junction iterations; measured 39-49 with the q-limit off), so that a loss of
 //! the accelerations of src/endo/fpi_options.rs shows.
 
@@ -127,4 +127,38 @@ fn regress_ch6_m4_planar_symmetric_aero_fpi_matches_fd() {
     );
     let (_, _, outer) = agree("planar symmetric ch6-m4", &fd, &fpi);
     assert!(outer <= 70, "{outer} outer iterations");
+}
+
+/// `endo.fpi_acceleration = false` gives the dissertation's FPI (Sec. 5.2.5, Matrix Norm
+/// inner relaxation); the default the project's, with the full-matrix Theta; the
+/// full-matrix rule is inner-only like the other Jacobian rules.
+#[test]
+fn fpi_options_from_the_mission() {
+    use ascent::endo::fpi::FpiOptions;
+    use ascent::junction::fpi_options;
+    let plain = common::mission("ch6-m3", &["endo.fpi_acceleration=false"]);
+    assert_eq!(fpi_options(&plain), FpiOptions::dissertation());
+    let fast = common::mission("ch6-m3", &[]);
+    assert_eq!(
+        fpi_options(&fast),
+        FpiOptions {
+            guess_start: true,
+            ..FpiOptions::default()
+        }
+    );
+    let chosen = common::mission(
+        "ch6-m3",
+        &[
+            "endo.fpi_acceleration=false",
+            "endo.inner_relaxation=full_matrix",
+        ],
+    );
+    assert_eq!(
+        fpi_options(&chosen).inner,
+        ascent::endo::relax::Relaxation::FullMatrix
+    );
+    let path = common::mission_path("ch6-m3");
+    let err = ascent::mission::load_mission(&path, &["endo.outer_relaxation=full_matrix".into()])
+        .expect_err("outer full matrix");
+    assert!(err.to_string().contains("endo.outer_relaxation"), "{err}");
 }
