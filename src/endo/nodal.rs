@@ -186,7 +186,7 @@ pub(crate) fn iterate(
 }
 
 /// Theta of Eq. 5.52: diagonal (scalar and diagonal rules) or full ([`Relaxation::FullMatrix`]).
-/// (One per node sweep, on the stack: the size difference of the variants is harmless.)
+/// A short-lived value, one per nodal iteration: the size difference does not matter.
 #[allow(clippy::large_enum_variant)]
 enum Theta {
     Diag(Half),
@@ -281,13 +281,9 @@ fn relaxed(
         // Reuse: a stored G that no longer contracts by REUSE_RATIO is taken afresh, at the
         // previous iterate when the step made things worse.
         let mut fresh = need;
-        // Negated comparisons on purpose: a NaN residual counts as "worse".
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let stale = reuse && !need && l > 0 && !(residual <= REUSE_RATIO * previous);
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let worse = !(residual < previous);
-        if stale {
-            if worse {
+        let (contracted, improved) = (residual <= REUSE_RATIO * previous, residual < previous);
+        if reuse && !need && l > 0 && !contracted {
+            if !improved {
                 (z, r, residual) = (last.0, last.1, previous);
             }
             jac = g(&z, true).1;
@@ -371,7 +367,8 @@ fn full_matrix(
 
 /// Forward sweep (Eq. 5.12): x[0] = x0, then x[i] = zeta_i(x[i]) for i = 1..N with p
 /// given. On entry x[i] is the nodal start when `warm`, else x[i-1] is (the dissertation's
-/// choice). `k` receives K per node i (index i - 1) when given.
+/// choice). `cache` holds the stored G per node ([`ThetaUpdate::Reuse`]). `k` receives K
+/// per node i (index i - 1) when given.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn state_sweep<R: Rhs + ?Sized>(
     rhs: &R,
