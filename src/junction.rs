@@ -37,7 +37,15 @@ use std::time::Instant;
 /// and off, fewest right-hand sides).
 pub const FPI_REDUCTION: f64 = 0.1;
 
-/// How finely one junction iteration solves the FPI problem ([`FPI_REDUCTION`]).
+/// The same for FD (not in the dissertation): junction iteration k > 0 stops Newton once
+/// |E|_inf and the last correction are below FD_REDUCTION times the last jump (at least
+/// the defaults of [`FdOptions`]); the solve whose jump meets the tolerance is repeated
+/// tight unless it already was. The first solve (no jump known) is tight. Newton's
+/// quadratic convergence makes the saving about one iteration in four.
+pub const FD_REDUCTION: f64 = 1e-2;
+
+/// How finely one junction iteration solves the FPI (or FD) problem ([`FPI_REDUCTION`],
+/// [`FD_REDUCTION`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Accuracy {
     /// To the mission's outer tolerance.
@@ -246,10 +254,18 @@ fn run_solver(
         outer_reduction,
         ..base
     };
+    let fd = match accuracy {
+        Accuracy::Jump(jump) => FdOptions {
+            residual_tol: fd.residual_tol.max(FD_REDUCTION * jump),
+            step_tol: fd.step_tol.max(FD_REDUCTION * jump),
+            ..*fd
+        },
+        Accuracy::Tight | Accuracy::Relative => *fd,
+    };
     match solver {
         EndoSolver::Fd => {
             let t = Instant::now();
-            let out = solve_fd(model, bc, guess, fd);
+            let out = solve_fd(model, bc, guess, &fd);
             if std::env::var("ASCENT_DEBUG").is_ok() {
                 match &out {
                     Ok((_, r)) => eprintln!(
@@ -564,7 +580,8 @@ fn plan_leg(
             ..FdOptions::default()
         };
         let accuracy = match last_jump {
-            _ if tight || !mission.endo.fpi_acceleration => Accuracy::Tight,
+            _ if tight => Accuracy::Tight,
+            _ if solver == EndoSolver::Fpi && !mission.endo.fpi_acceleration => Accuracy::Tight,
             None => Accuracy::Relative,
             Some(j) => Accuracy::Jump(j),
         };
@@ -582,10 +599,13 @@ fn plan_leg(
                 plan.report.iterations
             );
         }
-        // An inexact FPI solve (FPI_REDUCTION) is repeated tight before the plan is accepted.
+        // An inexact solve (FPI_REDUCTION, FD_REDUCTION) is repeated tight before the plan
+        // is accepted.
         let precise = accuracy == Accuracy::Tight
-            || solver == EndoSolver::Fd
-            || res <= fpi_options(mission).outer_tol;
+            || match solver {
+                EndoSolver::Fd => res <= FdOptions::default().residual_tol,
+                EndoSolver::Fpi => res <= fpi_options(mission).outer_tol,
+            };
         tight |= jump <= opts.tolerance;
         last_jump = Some(jump);
         if jump <= opts.tolerance && precise {

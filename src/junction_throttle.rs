@@ -31,6 +31,12 @@ pub const MAX_THROTTLE_UPDATES: usize = 60;
 pub const MAX_THROTTLE_STEP: f64 = 0.1;
 /// Smallest throttle step before the continuation gives up.
 pub const MIN_THROTTLE_STEP: f64 = 0.1 / 64.0;
+/// Junction tolerance of an intermediate re-plan per unit of the throttle step it follows
+/// (never below the mission's tolerance): a plan whose throttle history is about to move
+/// by d needs its junction closed only to ~1e-3 d (the next throttle samples move by far
+/// less than the step). The plan returned at convergence is re-solved to the mission's
+/// tolerance if it was looser, so the result is the same to that tolerance.
+pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 1e-3;
 
 /// Throttle samples (tau_i, eta_i) the laws give when the plan's atmospheric steering is
 /// flown: the truth model with nominal settings (no off-nominal scales, no wind) flies the
@@ -115,11 +121,20 @@ pub fn plan_with_path_constraints(
     mission: &Mission,
     opts: &JunctionOptions,
 ) -> Result<(AscentPlan, usize), JunctionError> {
-    let plan = plan_from_liftoff(mission, opts)?;
     if !mission.endo.q_limit {
-        return Ok((plan, 0));
+        return Ok((plan_from_liftoff(mission, opts)?, 0));
     }
-    settle(mission, opts, plan, None)
+    // The full-throttle plan only gives the first throttle samples, and the first update
+    // moves them by up to MAX_THROTTLE_STEP: its junction is closed to that step's
+    // tolerance.
+    let first = JunctionOptions {
+        tolerance: opts
+            .tolerance
+            .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * MAX_THROTTLE_STEP),
+        ..*opts
+    };
+    let plan = plan_from_liftoff(mission, &first)?;
+    settle(mission, opts, plan, first.tolerance, None)
 }
 
 /// Re-plan the rest of the ascent from the in-flight state `now` (Sec. 6.3), before tau_1,
@@ -180,15 +195,22 @@ fn rebase(
 
 /// The throttle fixed point: fly `plan`'s steering under the laws (from lift-off, or from
 /// the in-flight state), step the prescribed throttle towards what they give, re-plan,
-/// until it settles.
+/// until it settles. `plan_tolerance` is the junction tolerance `plan` was solved to;
+/// intermediate re-plans are solved to [`REPLAN_TOLERANCE_PER_THROTTLE_STEP`] times the
+/// throttle step, and the plan returned to the mission's tolerance.
 fn settle(
     mission: &Mission,
     opts: &JunctionOptions,
     mut plan: AscentPlan,
+    mut plan_tolerance: f64,
     in_flight: Option<(&TruthState, &InFlightStart)>,
 ) -> Result<(AscentPlan, usize), JunctionError> {
     let mut last: Option<Vec<f64>> = None;
     let mut max_step = MAX_THROTTLE_STEP;
+    let replan = |plan: &AscentPlan, hist: ThrustHistory, opts: &JunctionOptions| match in_flight {
+        Some((_, start)) => plan_in_flight(mission, hist, opts, plan, start),
+        None => plan_with_history(mission, hist, opts, Some(plan)),
+    };
     let mut k = 0;
     while k < MAX_THROTTLE_UPDATES {
         let (taus, etas) = match in_flight {
@@ -207,6 +229,14 @@ fn settle(
                 && in_flight.is_none()
                 && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal))
         {
+            if plan_tolerance
+                > opts
+                    .tolerance
+                    .min(REPLAN_TOLERANCE_PER_THROTTLE_STEP * THROTTLE_TOLERANCE)
+            {
+                let hist = plan.model.history().clone();
+                plan = replan(&plan, hist, opts)?;
+            }
             return Ok((plan, k));
         }
         // The throttle the current plan flies at the samples, moved towards the laws' value.
@@ -230,17 +260,32 @@ fn settle(
                     .0
             }
         };
+        let applied = taus
+            .iter()
+            .zip(&stepped)
+            .map(|(&t, s)| (s - plan.model.history().throttle(t)).abs())
+            .fold(0.0, f64::max);
+        // Below the mission's tolerance near the end: the throttle samples move by ~400
+        // times the error of x(tau_1) (the q law's gain), so settling them to
+        // THROTTLE_TOLERANCE needs plans closed to about 1e-3 of it.
+        let floor = opts
+            .tolerance
+            .min(REPLAN_TOLERANCE_PER_THROTTLE_STEP * THROTTLE_TOLERANCE);
+        let loose = JunctionOptions {
+            tolerance: floor.max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * applied),
+            ..*opts
+        };
         k += 1;
         if std::env::var("ASCENT_DEBUG").is_ok() {
-            eprintln!("throttle update {k}: change {change:.3e}, step {max_step:.4}");
+            eprintln!(
+                "throttle update {k}: change {change:.3e}, step {max_step:.4}, junction tolerance {:.1e}",
+                loose.tolerance
+            );
         }
-        let next = match in_flight {
-            Some((_, start)) => plan_in_flight(mission, hist, opts, &plan, start),
-            None => plan_with_history(mission, hist, opts, Some(&plan)),
-        };
-        match next {
+        match replan(&plan, hist, &loose) {
             Ok(next) => {
                 plan = next;
+                plan_tolerance = loose.tolerance;
                 last = Some(etas);
                 max_step = (2.0 * max_step).min(MAX_THROTTLE_STEP);
             }

@@ -15,14 +15,14 @@ use std::time::Instant;
 /// cold plan, throttle updates). Every guess converges; Table 7.2 has FD working from 5
 /// and 8 only.
 const M1_FD: [(u32, Pass, usize, usize, usize); 8] = [
-    (1, Pass::Ascending, 7, 29, 6),
-    (2, Pass::Ascending, 7, 42, 6),
-    (3, Pass::Ascending, 8, 37, 6),
-    (4, Pass::Ascending, 8, 37, 6),
-    (5, Pass::Descending, 8, 47, 6),
-    (6, Pass::Ascending, 8, 38, 6),
-    (7, Pass::Descending, 7, 32, 6),
-    (8, Pass::Ascending, 8, 41, 6),
+    (1, Pass::Ascending, 7, 26, 6),
+    (2, Pass::Ascending, 7, 38, 6),
+    (3, Pass::Ascending, 8, 34, 7),
+    (4, Pass::Ascending, 8, 33, 6),
+    (5, Pass::Descending, 8, 42, 6),
+    (6, Pass::Ascending, 8, 34, 6),
+    (7, Pass::Descending, 7, 29, 6),
+    (8, Pass::Ascending, 8, 37, 6),
 ];
 
 /// m(tau_f) of the two optima (kg): the free node admits a northbound and a southbound

@@ -98,8 +98,9 @@ impl RationalAero {
         } else {
             0.0
         };
+        let x = self.power_table(m);
         let fit = |f: &RationalFit| {
-            let (v, s) = f.value_and_slope(m);
+            let (v, s) = f.value_and_slope_at(&x);
             (v, s * inside)
         };
         let (ca, ca_mach, ca_alpha, ca_alpha2, ca_mach_alpha) =
@@ -118,6 +119,34 @@ impl RationalAero {
             ca_mach_alpha,
             cn_mach_alpha,
         }
+    }
+
+    /// (C_A, C_N, C_N,alpha at alpha = 0) at Mach `mach` (clamped as in
+    /// [`RationalAero::coefficients`]) and `alpha_rad`, without the slopes: what the truth
+    /// model's forces need, bitwise equal to the same entries of `coefficients`.
+    pub fn forces(&self, mach: f64, alpha_rad: f64) -> (f64, f64, f64) {
+        let m = if mach.is_nan() {
+            mach
+        } else {
+            mach.max(0.0).min(self.mach_clamp)
+        };
+        let x = self.power_table(m);
+        let c = |f0: &RationalFit, f1: &RationalFit, f2: &RationalFit| {
+            let (c0, c1, c2) = (f0.value_at(&x), f1.value_at(&x), f2.value_at(&x));
+            (c0 + (c1 + c2 * alpha_rad) * alpha_rad, c1)
+        };
+        let (ca, _) = c(&self.ca0, &self.ca1, &self.ca2);
+        let (cn, cn_alpha_at_zero) = c(&self.cn0, &self.cn1, &self.cn2);
+        (ca, cn, cn_alpha_at_zero)
+    }
+
+    /// The powers of `mach` that the six fits use (one table for all of them).
+    pub(crate) fn power_table(&self, mach: f64) -> rational::PowerTable {
+        let fits = [
+            &self.ca0, &self.ca1, &self.ca2, &self.cn0, &self.cn1, &self.cn2,
+        ];
+        let max = fits.iter().map(|f| f.max_power()).max().unwrap_or(0);
+        rational::PowerTable::new(mach, max)
     }
 
     /// Checks `mach_clamp` (finite, > 0) and each fit on [0, `mach_clamp`]
@@ -144,6 +173,18 @@ impl RationalAero {
 }
 
 impl AeroModel {
+    /// (C_A, C_N, C_N,alpha at alpha = 0): [`RationalAero::forces`]; for `DragOnly`
+    /// (cd cos(alpha), cd sin(alpha), cd), as [`AeroModel::coefficients`] gives them.
+    pub fn forces(&self, mach: f64, alpha_rad: f64) -> (f64, f64, f64) {
+        match self {
+            AeroModel::Rational(r) => r.forces(mach, alpha_rad),
+            &AeroModel::DragOnly { cd } => {
+                let (s, c) = alpha_rad.sin_cos();
+                (cd * c, cd * s, cd)
+            }
+        }
+    }
+
     /// Body-axis coefficients at Mach `mach` and angle of attack `alpha_rad`.
     ///
     /// `DragOnly { cd }`: the drag q S cd acts along -1_Vr. With

@@ -383,3 +383,28 @@ fn validate_rejects_bad_fits() {
     // A NaN Mach number propagates instead of reading as Mach 0.
     assert!(appendix_b().coefficients(f64::NAN, 0.0).ca.is_nan());
 }
+
+/// The truth model's [`AeroModel::forces`] is bitwise the (C_A, C_N) of
+/// [`AeroModel::coefficients`] and its C_N,alpha at alpha = 0, for both models, at Mach
+/// numbers inside and beyond the clamp and angles of either sign.
+#[test]
+fn forces_equal_coefficients_bitwise() {
+    let models = [
+        AeroModel::Rational(appendix_b()),
+        AeroModel::DragOnly { cd: 0.3 },
+    ];
+    let mut machs = mach_grid();
+    machs.extend([0.0, 12.0, 30.0]);
+    for model in &models {
+        for &m in &machs {
+            for alpha in [-0.3, -0.01, 0.0, 0.02, 0.2] {
+                let c = model.coefficients(m, alpha);
+                let (ca, cn, cn_alpha0) = model.forces(m, alpha);
+                assert_eq!(ca.to_bits(), c.ca.to_bits(), "ca at Ma {m}, alpha {alpha}");
+                assert_eq!(cn.to_bits(), c.cn.to_bits(), "cn at Ma {m}, alpha {alpha}");
+                let z = model.coefficients(m, 0.0).cn_alpha;
+                assert_eq!(cn_alpha0.to_bits(), z.to_bits(), "cn_alpha(0) at Ma {m}");
+            }
+        }
+    }
+}

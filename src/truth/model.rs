@@ -275,14 +275,14 @@ impl TruthModel {
         // heads-up adds the side force q S C_Y 1_y of the sideslip (frames, "aero").
         let aero_accel = if seg.atmospheric {
             let aero = &self.vehicle.aero;
-            let c = aero.coefficients(mach, geo.alpha_rad);
+            let (ca, cn, cn_alpha_at_zero) = aero.forces(mach, geo.alpha_rad);
             let qs = q_pa * self.vehicle.reference_area_m2 * self.truth.aero_scale / m;
             let cy = if geo.sideslip_rad == 0.0 {
                 0.0
             } else {
-                side_force_coefficient(aero.coefficients(mach, 0.0).cn_alpha, geo.sideslip_rad)
+                side_force_coefficient(cn_alpha_at_zero, geo.sideslip_rad)
             };
-            ub * (-qs * c.ca) + geo.un * (qs * c.cn) + geo.uy * (qs * cy)
+            ub * (-qs * ca) + geo.un * (qs * cn) + geo.uy * (qs * cy)
         } else {
             Vector3::zeros()
         };

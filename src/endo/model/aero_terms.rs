@@ -74,8 +74,9 @@ impl MachFits {
         } else {
             0.0
         };
+        let x = r.power_table(m);
         let fit = |f: &crate::aero::RationalFit| {
-            let (v, s) = f.value_and_slope(m);
+            let (v, s) = f.value_and_slope_at(&x);
             (v, s * inside)
         };
         Some(Self {
