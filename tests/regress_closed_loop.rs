@@ -1,97 +1,186 @@
 //! Closed-loop flights of Missions 3, 4, 5 at 185.2-485.2 km with the q-limit (issue 5 item
-//! 4; the dissertation's Tables 6.13-6.15), FD, first stage re-planned every second.
+//! 4; the dissertation's Tables 6.13-6.15), first stage re-planned every second, each flown
+//! twice: with FD and with FPI as the atmospheric solver (AMS in vacuum either way).
 //!
-//! Asserted, and why:
-//! - every cycle converges and the insertion is within Table 6.12's precision;
+//! Asserted for both solvers, and why:
+//! - every cycle converges, the first stage was re-planned by the solver asked for, and the
+//!   insertion is within Table 6.12's precision;
+//! - tau_1, coast, stage-3 burn and tau_f are pinned to the measured values within 0.01 s (the
+//!   tables' resolution) and tau_meco - tau_1 is the tables' 202.74 s; m(tau_f) is pinned
+//!   within 0.1 kg. FD (a Jacobian by finite differences) and FPI (the fixed-point iteration)
+//!   are different algorithms converging to the same optimality conditions; they agree to
+//!   2e-5 kg and 7e-6 s on every row (measured), so rounding differences between platforms,
+//!   which perturb each cycle's converged solution less than switching solvers does, sit
+//!   well inside both tolerances;
+//! - FPI against FD: |dm(tau_f)| < 0.01 kg and every time within 1e-3 s (measured: at most
+//!   1.8e-5 kg, 6.2e-6 s). The dissertation's FPI and FD flights differ by -30..+20 kg and
+//!   its tau_1 by -0.26..+0.55 s (its Table 6.9 open-loop plans by 0.6 kg): ours reach the same
+//!   extremal at every cycle, so the flights coincide;
 //! - tau_1 is the q-limited first stage's, 164.2-164.3 s (the tables: 171.8-172.6 s);
-//! - m(tau_f) is pinned to the measured value (1 kg; the flights agree with the q-limited
-//!   open-loop plans of README within 6 kg: re-planning from the flown state costs almost
-//!   nothing when the truth differs from the plan only in gravity and the exact atmosphere);
-//! - against the dissertation's FD column m(tau_f) is 2.5-4.2 % higher (measured: Mission 3
-//!   +2.7..+3.0 %, Mission 4 +3.8..+4.1 %, Mission 5 +2.6..+2.9 %). Our q-limited plans end
-//!   ~100 kg heavier than the unthrottled ones, the dissertation's closed-loop flights ~850 kg
-//!   lighter than its open-loop plans; README ("From lift-off") discusses what we can and
-//!   cannot explain. The bound documents the gap; it is not a tolerance on a match.
+//! - the flights agree with the q-limited open-loop plans of README within 6 kg: re-planning
+//!   from the flown state costs almost nothing when the truth differs from the plan only in
+//!   gravity and the exact atmosphere;
+//! - against the dissertation m(tau_f) is 2.5-4.3 % higher (measured against its FD column:
+//!   Mission 3 +2.7..+3.0 %, Mission 4 +3.8..+4.1 %, Mission 5 +2.5..+2.9 %; against its FPI
+//!   column: Mission 3 +2.8..+3.1 %, Mission 4 +3.8..+4.2 %, Mission 5 +2.6..+3.0 %). Our
+//!   q-limited plans end ~100 kg heavier than the unthrottled ones, the dissertation's
+//!   closed-loop flights ~850 kg lighter than its open-loop plans; README ("From lift-off")
+//!   discusses what we can and cannot explain. The bounds document the gap; they are not
+//!   tolerances on a match.
+//!
+//! One test per row (FD then FPI, ~10 s), so libtest's threads balance the 24 flights over
+//! the cores.
 
 mod common;
 
+use ascent::output::flight::FlightSummary;
 use ascent::run::fly::fly;
 
-/// (altitude km, Table 6.13-6.15 FD m(tau_f), measured m(tau_f)).
-type Row = (f64, f64, f64);
+/// One table row: the dissertation's m(tau_f) and our measured flight.
+struct Row {
+    mission: &'static str,
+    altitude_km: f64,
+    /// Tables 6.13-6.15, m(tau_f) (kg): FD, FPI.
+    diss_fd_kg: f64,
+    diss_fpi_kg: f64,
+    /// Measured (both solvers): tau_1, coast, stage-3 burn, tau_f (s).
+    times_s: [f64; 4],
+    /// Measured m(tau_f) (kg).
+    mass_kg: f64,
+}
 
-fn check(name: &str, rows: &[Row]) {
-    for &(alt, diss, ours) in rows {
-        let m = common::mission(
-            name,
-            &[
-                "endo.solver=fd",
-                &format!("target.insertion_altitude_km={alt}"),
-            ],
-        );
-        let out = fly(&m).unwrap_or_else(|e| panic!("{name} {alt} km: {e}"));
-        let s = &out.summary;
-        let e = &s.errors;
-        assert_eq!(s.cycles.failures, 0, "{name} {alt}");
+/// Tolerance of the pinned times (s) and mass (kg).
+const TIME_TOL_S: f64 = 0.01;
+const MASS_TOL_KG: f64 = 0.1;
+/// FPI against FD.
+const AGREE_TIME_S: f64 = 1e-3;
+const AGREE_MASS_KG: f64 = 0.01;
+
+fn times(s: &FlightSummary) -> [f64; 4] {
+    [
+        s.events.tau1_s.unwrap_or(f64::NAN),
+        s.coast_s,
+        s.stage3_burn_s,
+        s.events.final_s,
+    ]
+}
+
+/// Fly `row` with `solver`; assert what both solvers share; return the summary.
+fn fly_row(row: &Row, solver: &str) -> FlightSummary {
+    let tag = format!("{} {} km {solver}", row.mission, row.altitude_km);
+    let m = common::mission(
+        row.mission,
+        &[
+            &format!("endo.solver={solver}"),
+            &format!("target.insertion_altitude_km={}", row.altitude_km),
+        ],
+    );
+    let out = fly(&m).unwrap_or_else(|e| panic!("{tag}: {e}"));
+    let s = out.summary;
+    assert_eq!(s.cycles.failures, 0, "{tag}: {:?}", s.cycles.failed_cycles);
+    let by_solver = out
+        .flight
+        .cycles
+        .iter()
+        .filter(|c| c.phase == "stage1")
+        .inspect(|c| assert_eq!(c.solver, format!("{solver}+ams"), "{tag}"))
+        .count();
+    assert!(by_solver > 100, "{tag}: {by_solver} first-stage cycles");
+    let e = &s.errors;
+    assert!(
+        e.delta_r_m.abs() < 10.0
+            && e.delta_v_mps.abs() < 0.5
+            && e.delta_gamma_deg.abs() < 0.01
+            && e.delta_i_deg.abs() < 1e-3
+            && e.delta_e.abs() < 1e-4,
+        "{tag}: {e:?}"
+    );
+    let t = times(&s);
+    assert!((164.1..164.4).contains(&t[0]), "{tag}: tau_1 {}", t[0]);
+    let stage2 = s.events.meco_s.unwrap_or(f64::NAN) - t[0];
+    assert!(
+        (stage2 - 202.74).abs() < TIME_TOL_S,
+        "{tag}: stage 2 {stage2}"
+    );
+    for (i, name) in ["tau_1", "coast", "burn 3", "tau_f"].iter().enumerate() {
         assert!(
-            e.delta_r_m.abs() < 10.0
-                && e.delta_v_mps.abs() < 0.5
-                && e.delta_gamma_deg.abs() < 0.01
-                && e.delta_i_deg.abs() < 1e-3
-                && e.delta_e.abs() < 1e-4,
-            "{name} {alt}: {e:?}"
+            (t[i] - row.times_s[i]).abs() < TIME_TOL_S,
+            "{tag}: {name} {:.4}, pinned {}",
+            t[i],
+            row.times_s[i]
         );
-        let tau1 = s.events.tau1_s.unwrap();
-        assert!((164.1..164.4).contains(&tau1), "{name} {alt}: tau_1 {tau1}");
-        let mf = s.final_mass_kg;
+    }
+    let mf = s.final_mass_kg;
+    assert!(
+        (mf - row.mass_kg).abs() < MASS_TOL_KG,
+        "{tag}: m(tau_f) {mf:.3}, pinned {}",
+        row.mass_kg
+    );
+    s
+}
+
+fn check(row: &Row) {
+    let fd = fly_row(row, "fd");
+    let fpi = fly_row(row, "fpi");
+    let tag = format!("{} {} km", row.mission, row.altitude_km);
+    let dm = fpi.final_mass_kg - fd.final_mass_kg;
+    assert!(dm.abs() < AGREE_MASS_KG, "{tag}: FPI - FD m(tau_f) {dm:e}");
+    for (a, b) in times(&fpi).iter().zip(times(&fd)) {
+        assert!((a - b).abs() < AGREE_TIME_S, "{tag}: FPI {a} FD {b}");
+    }
+    for (solver, s, diss, band) in [
+        ("FD", &fd, row.diss_fd_kg, 0.025..0.042),
+        ("FPI", &fpi, row.diss_fpi_kg, 0.025..0.043),
+    ] {
+        let rel = common::rel(s.final_mass_kg, diss);
         assert!(
-            (mf - ours).abs() < 1.0,
-            "{name} {alt}: m(tau_f) {mf:.2}, pinned {ours}"
-        );
-        let rel = mf / diss - 1.0;
-        assert!(
-            (0.025..0.042).contains(&rel),
-            "{name} {alt}: {:.2} % from the table",
+            band.contains(&rel),
+            "{tag}: {:.2} % from the table's {solver} column",
             rel * 100.0
         );
     }
 }
 
-#[test]
-fn mission_3_closed_loop_table_6_13() {
-    check(
-        "ch6-m3",
-        &[
-            (185.2, 39163.60, 40227.97),
-            (285.2, 38692.19, 39775.57),
-            (385.2, 38169.48, 39330.87),
-            (485.2, 37738.53, 38888.25),
-        ],
-    );
+macro_rules! rows {
+    ($($test:ident: $m:literal, $alt:literal, $dfd:literal, $dfpi:literal,
+       [$t1:literal, $co:literal, $b3:literal, $tf:literal], $mf:literal;)*) => {$(
+        #[test]
+        fn $test() {
+            check(&Row {
+                mission: $m,
+                altitude_km: $alt,
+                diss_fd_kg: $dfd,
+                diss_fpi_kg: $dfpi,
+                times_s: [$t1, $co, $b3, $tf],
+                mass_kg: $mf,
+            });
+        }
+    )*};
 }
 
-#[test]
-fn mission_4_closed_loop_table_6_14() {
-    check(
-        "ch6-m4",
-        &[
-            (185.2, 39455.65, 40938.78),
-            (285.2, 38987.78, 40507.37),
-            (385.2, 38532.66, 40077.41),
-            (485.2, 38075.95, 39646.42),
-        ],
-    );
-}
-
-#[test]
-fn mission_5_closed_loop_table_6_15() {
-    check(
-        "ch6-m5",
-        &[
-            (185.2, 39136.60, 40134.35),
-            (285.2, 38666.68, 39709.90),
-            (385.2, 38202.04, 39279.98),
-            (485.2, 37736.83, 38846.78),
-        ],
-    );
+rows! {
+    m3_185_table_6_13: "ch6-m3", 185.2, 39163.60, 39145.00,
+        [164.233, 387.868, 128.875, 883.716], 40227.969;
+    m3_285_table_6_13: "ch6-m3", 285.2, 38692.19, 38661.76,
+        [164.236, 493.187, 161.777, 1021.940], 39775.568;
+    m3_385_table_6_13: "ch6-m3", 385.2, 38169.48, 38189.75,
+        [164.239, 551.360, 194.119, 1112.458], 39330.867;
+    m3_485_table_6_13: "ch6-m3", 485.2, 37738.53, 37723.09,
+        [164.242, 587.051, 226.309, 1180.342], 38888.254;
+    m4_185_table_6_14: "ch6-m4", 185.2, 39455.65, 39441.82,
+        [164.241, 612.985, 77.180, 1057.146], 40938.778;
+    m4_285_table_6_14: "ch6-m4", 285.2, 38987.78, 38963.08,
+        [164.243, 700.710, 108.555, 1176.249], 40507.366;
+    m4_385_table_6_14: "ch6-m4", 385.2, 38532.66, 38509.04,
+        [164.246, 740.432, 139.825, 1247.243], 40077.410;
+    m4_485_table_6_14: "ch6-m4", 485.2, 38075.95, 38054.12,
+        [164.250, 760.316, 171.169, 1298.475], 39646.420;
+    m5_185_table_6_15: "ch6-m5", 185.2, 39136.60, 39116.17,
+        [164.241, 399.090, 135.683, 901.755], 40134.353;
+    m5_285_table_6_15: "ch6-m5", 285.2, 38666.68, 38644.27,
+        [164.239, 495.921, 166.553, 1029.453], 39709.902;
+    m5_385_table_6_15: "ch6-m5", 385.2, 38202.04, 38181.67,
+        [164.241, 551.563, 197.819, 1116.364], 39279.982;
+    m5_485_table_6_15: "ch6-m5", 485.2, 37736.83, 37712.82,
+        [164.243, 586.274, 229.325, 1182.583], 38846.777;
 }
