@@ -1,7 +1,7 @@
 //! Benchmarks of closed-loop flights (`ascent fly`): Mission 1 from its vacuum start
 //! state (AMS every second, 602 re-plans, truth integration at 1e-10), and Missions 6, 7, 8
 //! from lift-off (Table 7.1) with the mission defaults: q-limit on, first stage re-planned
-//! every second (FD + AMS + junction on [t, tau_1]), then AMS every second. Run with
+//! every second (FD or FPI + AMS + junction on [t, tau_1]), then AMS every second. Run with
 //! `cargo bench --bench fly`; README quotes the medians.
 
 use ascent::mission::load_mission;
@@ -22,12 +22,14 @@ fn bench(c: &mut Criterion) {
     });
     let mut g = c.benchmark_group("liftoff");
     g.sample_size(10);
-    for name in ["ch6-m6", "ch6-m7", "ch6-m8"] {
-        let m = mission(name, &["endo.solver=fd"]);
-        g.bench_function(
-            format!("fly_{}_fd_closed_loop", name.replace('-', "_")),
-            |b| b.iter(|| fly(&m).expect("flies")),
-        );
+    for solver in ["fd", "fpi"] {
+        for name in ["ch6-m6", "ch6-m7", "ch6-m8"] {
+            let m = mission(name, &[&format!("endo.solver={solver}")]);
+            g.bench_function(
+                format!("fly_{}_{solver}_closed_loop", name.replace('-', "_")),
+                |b| b.iter(|| fly(&m).expect("flies")),
+            );
+        }
     }
     g.finish();
 }

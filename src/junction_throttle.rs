@@ -27,8 +27,10 @@ pub const MAX_THROTTLE_UPDATES: usize = 60;
 /// Largest change of any throttle sample in one update: the history moves towards what
 /// the laws give in steps (a continuation), so each re-plan starts near the last one.
 /// A re-plan that fails is retried from the last plan with half the step, down to
-/// [`MIN_THROTTLE_STEP`]; a success doubles it again, up to this.
-pub const MAX_THROTTLE_STEP: f64 = 0.1;
+/// [`MIN_THROTTLE_STEP`]; a success doubles it again, up to this. 0.3 measured best of
+/// 0.1, 0.3 and 1 (no limit) on Missions 3-5 at 185.2 and 485.2 km (FD Newton iterations
+/// of the whole plan: 587, 483, 495).
+pub const MAX_THROTTLE_STEP: f64 = 0.3;
 /// Smallest throttle step before the continuation gives up.
 pub const MIN_THROTTLE_STEP: f64 = 0.1 / 64.0;
 /// Junction tolerance of an intermediate re-plan per unit of the throttle step it follows
