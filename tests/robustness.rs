@@ -93,6 +93,61 @@ fn regress_ch7_m1_fd_matrix() {
     eprintln!("Mission 1 FD matrix: {:.1} s", t.elapsed().as_secs_f64());
 }
 
+/// m(tau_f) of the two optima without the q-limit (kg); FD and FPI both reach them.
+const M1_NO_Q_ASCENDING_KG: f64 = 39232.860;
+const M1_NO_Q_DESCENDING_KG: f64 = 39264.038;
+
+/// The Mission 1 matrix without the q-limit (the cold plan is the whole plan): every
+/// guess converges, each to its pass's optimum; the junction iterations of the cold
+/// plan are those of `M1_FD` (the cold plan flies full throttle either way).
+fn check_no_q_matrix(solver: EndoSolver, iterations: Option<[usize; 8]>) {
+    let m = common::mission("ch7-m1", &["endo.q_limit=false"]);
+    let cs = cases(&m.robustness, &[solver]);
+    let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let rows = run_matrix(&cs, jobs, |c| run_case_guarded(&m, c), &|| {}).unwrap();
+    for (k, (r, &(id, pass, junction, _, _))) in rows.iter().zip(&M1_FD).enumerate() {
+        assert_eq!(r.status, Status::Converged, "guess {id}: {:?}", r.detail);
+        assert_eq!(
+            (r.guess, r.pass, r.junction_iterations, r.throttle_updates),
+            (id, Some(pass), Some(junction), Some(0)),
+            "guess {id}"
+        );
+        if let Some(its) = iterations {
+            assert_eq!(
+                r.solver_iterations,
+                Some(its[k]),
+                "guess {id}: solver iterations"
+            );
+        }
+    }
+    let of = |p: Pass| {
+        rows.iter()
+            .filter(|r| r.pass == Some(p))
+            .collect::<Vec<_>>()
+    };
+    assert_same_optimum(&of(Pass::Ascending), M1_NO_Q_ASCENDING_KG);
+    assert_same_optimum(&of(Pass::Descending), M1_NO_Q_DESCENDING_KG);
+}
+
+#[test]
+fn regress_ch7_m1_fd_matrix_without_q_limit() {
+    check_no_q_matrix(EndoSolver::Fd, Some([34, 43, 56, 47, 54, 44, 35, 50]));
+}
+
+/// FPI from lift-off takes 4-5 min of CPU per case here (the cold plan only; with the
+/// q-limit each throttle re-plan adds to it), ~20 min for the matrix on 2 cores: run
+/// with `cargo test --release --test robustness -- --ignored`. Measured: every guess
+/// converges (Table 7.2: all but 6), to the FD optima within 1e-7 kg. The outer-iteration
+/// counts are pinned so the FPI speed-up under way shows here.
+#[test]
+#[ignore = "FPI from lift-off: ~5 min CPU per case; run with --ignored"]
+fn regress_ch7_m1_fpi_matrix_without_q_limit() {
+    check_no_q_matrix(
+        EndoSolver::Fpi,
+        Some([2218, 2189, 1926, 1724, 1478, 1240, 661, 1091]),
+    );
+}
+
 #[test]
 fn mission_files_hold_the_builtin_tables() {
     for name in ["ch7-m1", "ch7-m2", "ch7-m3"] {
