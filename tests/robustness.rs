@@ -1,68 +1,128 @@
-//! Cold-start robustness (Sec. 7.3, Tables 7.2-7.4): the work/fail matrix of Ch. 7
-//! Mission 1 with FD is kept here, and `ascent robustness` is checked end to end (time
-//! cap, failure rows, bad input).
+//! Cold-start robustness (Sec. 7.3, Tables 7.2-7.4): the work/fail matrices of the three
+//! Ch. 7 missions with FD and with FPI (and of Mission 1 without the q-limit) are kept
+//! here, and `ascent robustness` is checked end to end (time cap, failure rows, bad input).
 
 mod common;
-use ascent::mission::EndoSolver;
+use ascent::mission::{EndoSolver, JunctionGuess, Mission};
 use ascent::run::robustness::{
     builtin_guesses, cases, run_case_guarded, run_matrix, MatrixRow, Pass, Status, Verdict,
 };
+use ascent::vacuum::{guess, liftoff};
+use nalgebra::Vector3;
 use std::process::Command;
 use std::time::Instant;
 
-/// Measured FD matrix of Mission 1 (mission as shipped: q-limit on), per guess:
-/// (id, pass at tau_1, junction iterations of the cold plan, FD Newton iterations of the
-/// cold plan, throttle updates). Every guess converges; Table 7.2 has FD working from 5
-/// and 8 only.
-const M1_FD: [(u32, Pass, usize, usize, usize); 8] = [
-    (1, Pass::Ascending, 7, 29, 6),
-    (2, Pass::Ascending, 7, 42, 6),
-    (3, Pass::Ascending, 8, 37, 6),
-    (4, Pass::Ascending, 8, 37, 6),
-    (5, Pass::Descending, 8, 47, 6),
-    (6, Pass::Ascending, 8, 38, 6),
-    (7, Pass::Descending, 7, 32, 6),
-    (8, Pass::Ascending, 8, 41, 6),
+/// One measured row: (guess id, pass at tau_1, junction iterations of the cold plan,
+/// solver iterations of the cold plan (FD: Newton; FPI: outer), throttle updates).
+type Pin = (u32, Pass, usize, usize, usize);
+
+use Pass::{Ascending as A, Descending as D};
+
+/// Mission 1 (free node), as shipped (q-limit on). Every guess converges with either
+/// solver; Table 7.2 has FD working from 5 and 8 only, FPI from all but 6.
+const M1_FD: [Pin; 8] = [
+    (1, A, 7, 29, 6),
+    (2, A, 7, 42, 6),
+    (3, A, 8, 37, 6),
+    (4, A, 8, 37, 6),
+    (5, D, 8, 47, 6),
+    (6, A, 8, 38, 6),
+    (7, D, 7, 32, 6),
+    (8, A, 8, 41, 6),
+];
+const M1_FPI: [Pin; 8] = [
+    (1, A, 9, 39, 6),
+    (2, A, 10, 38, 7),
+    (3, A, 9, 39, 7),
+    (4, A, 10, 40, 6),
+    (5, D, 9, 40, 8),
+    (6, A, 9, 40, 6),
+    (7, D, 9, 34, 6),
+    (8, A, 9, 40, 7),
 ];
 
-/// m(tau_f) of the two optima (kg): the free node admits a northbound and a southbound
-/// launch, and the guess decides which one the junction iteration finds.
-const M1_ASCENDING_KG: f64 = 39334.556;
-const M1_DESCENDING_KG: f64 = 39361.812;
+/// Mission 2 (node fixed at -104 deg, reached northbound): every guess converges on the
+/// ascending pass with either solver (the lift-off guess starts in the plane whose node is
+/// nearer the target's, `vacuum::liftoff::guess_plane`). Table 7.3: FD works from all but
+/// 5 and 6, FPI from all but 6.
+const M2_FD: [Pin; 8] = [
+    (1, A, 7, 34, 7),
+    (2, A, 8, 50, 6),
+    (3, A, 8, 37, 7),
+    (4, A, 8, 72, 6),
+    (5, A, 8, 38, 9),
+    (6, A, 8, 37, 6),
+    (7, A, 8, 36, 9),
+    (8, A, 8, 34, 7),
+];
+const M2_FPI: [Pin; 8] = [
+    (1, A, 9, 39, 6),
+    (2, A, 11, 42, 7),
+    (3, A, 11, 46, 7),
+    (4, A, 9, 39, 6),
+    (5, A, 10, 48, 6),
+    (6, A, 9, 39, 7),
+    (7, A, 10, 42, 7),
+    (8, A, 10, 41, 6),
+];
 
-fn assert_same_optimum(rows: &[&MatrixRow], reference_kg: f64) {
-    let masses: Vec<f64> = rows.iter().filter_map(|r| r.final_mass_kg).collect();
-    assert_eq!(masses.len(), rows.len());
-    let (lo, hi) = masses
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &m| {
-            (a.min(m), b.max(m))
-        });
-    // 0.05 %: the same optimum reached from different guesses (Table 7.5 agrees to 0.013 %
-    // closed loop); measured spread ~1e-9 relative.
-    assert!(
-        (hi - lo) / lo < 5e-4,
-        "m(tau_f) spread {lo:.3}..{hi:.3} kg over guesses {:?}",
-        rows.iter().map(|r| r.guess).collect::<Vec<_>>()
-    );
-    // Pinned to 0.01 kg (2.5e-7): a changed model or solver shows here.
-    assert!(
-        (lo - reference_kg).abs() < 0.01 && (hi - reference_kg).abs() < 0.01,
-        "m(tau_f) {lo:.4}..{hi:.4} kg, pinned {reference_kg} kg"
-    );
-}
+/// Mission 3 (free node, guesses 9-16): every guess converges with either solver;
+/// Table 7.4 has FD working from 9 and 12 only, FPI from all eight.
+const M3_FD: [Pin; 8] = [
+    (9, D, 7, 35, 6),
+    (10, A, 8, 56, 7),
+    (11, D, 7, 44, 7),
+    (12, A, 8, 40, 11),
+    (13, A, 8, 45, 6),
+    (14, D, 7, 29, 7),
+    (15, A, 8, 41, 7),
+    (16, D, 8, 34, 6),
+];
+const M3_FPI: [Pin; 8] = [
+    (9, D, 9, 35, 6),
+    (10, A, 9, 40, 8),
+    (11, D, 10, 39, 8),
+    (12, A, 10, 41, 6),
+    (13, A, 10, 41, 6),
+    (14, D, 10, 40, 6),
+    (15, A, 9, 41, 7),
+    (16, D, 10, 42, 7),
+];
 
-#[test]
-fn regress_ch7_m1_fd_matrix() {
+/// m(tau_f) of each pass's optimum (kg), FD and FPI alike: a free node admits a
+/// northbound and a southbound launch, and the guess decides which one the junction
+/// iteration finds.
+const M1_KG: [(Pass, f64); 2] = [(A, 39334.5564), (D, 39361.8124)];
+const M1_NO_Q_KG: [(Pass, f64); 2] = [(A, 39232.8601), (D, 39264.0384)];
+const M2_KG: [(Pass, f64); 1] = [(A, 39090.6087)];
+const M3_KG: [(Pass, f64); 2] = [(A, 39002.3640), (D, 39022.7650)];
+
+/// Run one mission's matrix with one solver (the cases in parallel, as `ascent
+/// robustness` does) and check every row against `pins`, every m(tau_f) against its
+/// pass's optimum in `optima`, and the guesses the source table says work.
+fn check_matrix(
+    mission: &str,
+    set: &[&str],
+    solver: EndoSolver,
+    pins: &[Pin],
+    optima: &[(Pass, f64)],
+    table_works: &[u32],
+) {
     let t = Instant::now();
-    let m = common::mission("ch7-m1", &[]);
-    let cs = cases(&m.robustness, &[EndoSolver::Fd]);
-    assert_eq!(cs.len(), 8);
+    let m = common::mission(mission, set);
+    let cs = cases(&m.robustness, &[solver]);
+    assert_eq!(cs.len(), pins.len(), "{mission}");
     let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
     let rows = run_matrix(&cs, jobs, |c| run_case_guarded(&m, c), &|| {}).unwrap();
-    for (r, &(id, pass, junction, newton, updates)) in rows.iter().zip(&M1_FD) {
-        assert_eq!(r.guess, id);
-        assert_eq!(r.status, Status::Converged, "guess {id}: {:?}", r.detail);
+    let label = format!("{mission} {solver:?} {set:?}");
+    for (r, &(id, pass, junction, iterations, updates)) in rows.iter().zip(pins) {
+        assert_eq!(r.guess, id, "{label}");
+        assert_eq!(
+            r.status,
+            Status::Converged,
+            "{label} guess {id}: {:?}",
+            r.detail
+        );
         assert_eq!(
             (
                 r.pass,
@@ -70,82 +130,148 @@ fn regress_ch7_m1_fd_matrix() {
                 r.solver_iterations,
                 r.throttle_updates
             ),
-            (Some(pass), Some(junction), Some(newton), Some(updates)),
-            "guess {id}: pass, junction iterations, FD iterations, throttle updates"
+            (Some(pass), Some(junction), Some(iterations), Some(updates)),
+            "{label} guess {id}: pass, junction iterations, solver iterations, throttle updates"
         );
+        assert_on_optimum(r, optima, &label);
     }
-    let of = |p: Pass| {
-        rows.iter()
-            .filter(|r| r.pass == Some(p))
-            .collect::<Vec<_>>()
-    };
-    assert_same_optimum(&of(Pass::Ascending), M1_ASCENDING_KG);
-    assert_same_optimum(&of(Pass::Descending), M1_DESCENDING_KG);
-    // The two optima are 0.069 % apart: not the same optimum, so not held to 0.05 %.
-    assert!(((M1_DESCENDING_KG - M1_ASCENDING_KG) / M1_ASCENDING_KG - 6.93e-4).abs() < 1e-5);
-    // Against Table 7.2: FD converges from all eight, the table from two (5 and 8).
-    let table_works: Vec<u32> = rows
+    let works: Vec<u32> = rows
         .iter()
         .filter(|r| r.table == Some(Verdict::Works))
         .map(|r| r.guess)
         .collect();
-    assert_eq!(table_works, [5, 8]);
-    eprintln!("Mission 1 FD matrix: {:.1} s", t.elapsed().as_secs_f64());
+    assert_eq!(works, table_works, "{label}: the table's verdicts");
+    eprintln!("{label}: {:.1} s", t.elapsed().as_secs_f64());
 }
 
-/// m(tau_f) of the two optima without the q-limit (kg); FD and FPI both reach them.
-const M1_NO_Q_ASCENDING_KG: f64 = 39232.860;
-const M1_NO_Q_DESCENDING_KG: f64 = 39264.038;
-
-/// The Mission 1 matrix without the q-limit (the cold plan is the whole plan): every
-/// guess converges, each to its pass's optimum; the junction iterations of the cold
-/// plan are those of `M1_FD` (the cold plan flies full throttle either way).
-fn check_no_q_matrix(solver: EndoSolver, iterations: Option<[usize; 8]>) {
-    let m = common::mission("ch7-m1", &["endo.q_limit=false"]);
-    let cs = cases(&m.robustness, &[solver]);
-    let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let rows = run_matrix(&cs, jobs, |c| run_case_guarded(&m, c), &|| {}).unwrap();
-    for (k, (r, &(id, pass, junction, _, _))) in rows.iter().zip(&M1_FD).enumerate() {
-        assert_eq!(r.status, Status::Converged, "guess {id}: {:?}", r.detail);
-        assert_eq!(
-            (r.guess, r.pass, r.junction_iterations, r.throttle_updates),
-            (id, Some(pass), Some(junction), Some(0)),
-            "guess {id}"
+/// m(tau_f) within 1 g (2.5e-8) of the optimum of the row's pass: the same optimum from
+/// every guess and with either solver (measured spread < 3e-5 kg), and a changed model or
+/// solver shows here. The optima of the two passes are 0.05-0.08 % apart.
+fn assert_on_optimum(r: &MatrixRow, optima: &[(Pass, f64)], label: &str) {
+    let reference = optima.iter().find(|(p, _)| Some(*p) == r.pass);
+    let (Some(&(_, kg)), Some(m)) = (reference, r.final_mass_kg) else {
+        panic!(
+            "{label} guess {}: pass {:?}, no optimum pinned",
+            r.guess, r.pass
         );
-        if let Some(its) = iterations {
-            assert_eq!(
-                r.solver_iterations,
-                Some(its[k]),
-                "guess {id}: solver iterations"
-            );
-        }
-    }
-    let of = |p: Pass| {
-        rows.iter()
-            .filter(|r| r.pass == Some(p))
-            .collect::<Vec<_>>()
     };
-    assert_same_optimum(&of(Pass::Ascending), M1_NO_Q_ASCENDING_KG);
-    assert_same_optimum(&of(Pass::Descending), M1_NO_Q_DESCENDING_KG);
+    assert!(
+        (m - kg).abs() < 1e-3,
+        "{label} guess {}: m(tau_f) {m:.5} kg, pinned {kg} kg ({:?})",
+        r.guess,
+        r.pass
+    );
+}
+
+/// Every guess but 6 (Table 7.2 and 7.3, FPI).
+const ALL_BUT_6: [u32; 7] = [1, 2, 3, 4, 5, 7, 8];
+
+#[test]
+fn regress_ch7_m1_fd_matrix() {
+    check_matrix("ch7-m1", &[], EndoSolver::Fd, &M1_FD, &M1_KG, &[5, 8]);
+}
+
+#[test]
+fn regress_ch7_m1_fpi_matrix() {
+    check_matrix("ch7-m1", &[], EndoSolver::Fpi, &M1_FPI, &M1_KG, &ALL_BUT_6);
+}
+
+#[test]
+fn regress_ch7_m2_fd_matrix() {
+    let works = [1, 2, 3, 4, 7, 8];
+    check_matrix("ch7-m2", &[], EndoSolver::Fd, &M2_FD, &M2_KG, &works);
+}
+
+#[test]
+fn regress_ch7_m2_fpi_matrix() {
+    check_matrix("ch7-m2", &[], EndoSolver::Fpi, &M2_FPI, &M2_KG, &ALL_BUT_6);
+}
+
+#[test]
+fn regress_ch7_m3_fd_matrix() {
+    check_matrix("ch7-m3", &[], EndoSolver::Fd, &M3_FD, &M3_KG, &[9, 12]);
+}
+
+#[test]
+fn regress_ch7_m3_fpi_matrix() {
+    let all = [9, 10, 11, 12, 13, 14, 15, 16];
+    check_matrix("ch7-m3", &[], EndoSolver::Fpi, &M3_FPI, &M3_KG, &all);
+}
+
+/// Without the q-limit the cold plan is the whole plan: the same rows as with it (the
+/// cold plan flies full throttle either way), no throttle update, and lighter optima.
+fn no_q(pins: &[Pin; 8]) -> Vec<Pin> {
+    pins.iter()
+        .map(|&(id, p, j, s, _)| (id, p, j, s, 0))
+        .collect()
 }
 
 #[test]
 fn regress_ch7_m1_fd_matrix_without_q_limit() {
-    check_no_q_matrix(EndoSolver::Fd, Some([34, 43, 56, 47, 54, 44, 35, 50]));
+    let set = ["endo.q_limit=false"];
+    check_matrix(
+        "ch7-m1",
+        &set,
+        EndoSolver::Fd,
+        &no_q(&M1_FD),
+        &M1_NO_Q_KG,
+        &[5, 8],
+    );
 }
 
-/// FPI from lift-off takes 4-5 min of CPU per case here (the cold plan only; with the
-/// q-limit each throttle re-plan adds to it), ~20 min for the matrix on 2 cores: run
-/// with `cargo test --release --test robustness -- --ignored`. Measured: every guess
-/// converges (Table 7.2: all but 6), to the FD optima within 1e-7 kg. The outer-iteration
-/// counts are pinned so the FPI speed-up under way shows here.
 #[test]
-#[ignore = "FPI from lift-off: ~5 min CPU per case; run with --ignored"]
 fn regress_ch7_m1_fpi_matrix_without_q_limit() {
-    check_no_q_matrix(
+    let (set, pins) = (["endo.q_limit=false"], no_q(&M1_FPI));
+    check_matrix(
+        "ch7-m1",
+        &set,
         EndoSolver::Fpi,
-        Some([2218, 2189, 1926, 1724, 1478, 1240, 661, 1091]),
+        &pins,
+        &M1_NO_Q_KG,
+        &ALL_BUT_6,
     );
+}
+
+/// Northbound or southbound at the end of the lift-off guess of `g`.
+fn liftoff_pass(m: &Mission, g: &JunctionGuess) -> Pass {
+    let sol = liftoff::solve(m, g).unwrap_or_else(|e| panic!("{}: {e}", m.name));
+    let x = sol.state_at_fraction(1.0);
+    let (r, v) = (
+        Vector3::new(x[0], x[1], x[2]),
+        Vector3::new(x[3], x[4], x[5]),
+    );
+    let up = r.normalize();
+    let north = Vector3::z() - up * up.z;
+    if v.dot(&north) >= 0.0 {
+        A
+    } else {
+        D
+    }
+}
+
+/// The plane the lift-off guess starts in (`liftoff::guess_plane`). The two planes of
+/// inclination i through the pad contain it, have inclination i and send a prograde
+/// motion north (Eq. 3.9) and south (Eq. 3.10). Mission 2 fixes the node (-104 deg,
+/// reached northbound): every guess ends northbound (guesses 5 and 7 ended southbound
+/// before the rule, and the junction iteration failed from them). Mission 1 (free node)
+/// keeps the plane nearest the pad's angular momentum, which ties between the two and
+/// leaves 5 and 7 southbound.
+#[test]
+fn liftoff_guess_pass_follows_a_fixed_node() {
+    let m2 = common::mission("ch7-m2", &[]);
+    let m1 = common::mission("ch7-m1", &[]);
+    let r0 = m2.site.position_m(&m2.planet).normalize();
+    for (g, &(id, m1_pass, ..)) in m2.robustness.iter().zip(&M1_FD) {
+        let i = g.guess.inclination_deg.to_radians();
+        let planes = guess::planes_through(&r0, i).unwrap();
+        for (n, northbound) in planes.iter().zip([true, false]) {
+            assert!(n.dot(&r0).abs() < 1e-12, "guess {id}: {n}");
+            assert!((n.norm() - 1.0).abs() < 1e-12 && (n.z - i.cos()).abs() < 1e-12);
+            assert_eq!(n.cross(&r0).z > 0.0, northbound, "guess {id}");
+        }
+        assert_eq!(liftoff_pass(&m2, &g.guess), A, "Mission 2 guess {id}");
+        assert_eq!(liftoff_pass(&m1, &g.guess), m1_pass, "Mission 1 guess {id}");
+    }
 }
 
 #[test]
@@ -178,13 +304,16 @@ fn rows_of(jsonl: &str) -> Vec<MatrixRow> {
 
 #[test]
 fn cli_failures_and_timeouts_are_rows() {
-    // Mission 2 fixes the node; guess 5 ends on the southbound pass, from which the cold
-    // AMS solve does not reach it: a failure in milliseconds, for both solvers.
+    // Guess 5 of Mission 2 slowed to v1 = 500 m/s at 50 km: the lift-off guess
+    // converges, the cold AMS solve from its end does not reach the orbit: a failure in
+    // milliseconds, for both solvers.
     let (code, out, err) = ascent(&[
         "robustness",
         "missions/ch7-m2.toml",
         "--guess",
         "5",
+        "--set",
+        "robustness.guesses[4].v1_mps=500",
         "--format",
         "jsonl",
     ]);
@@ -207,8 +336,8 @@ fn cli_failures_and_timeouts_are_rows() {
         .as_deref()
         .is_some_and(|d| d.contains("LineSearchFailed")));
     assert_eq!(rows[1].table, Some(Verdict::Fails));
-    // A whole plan from guess 1 takes seconds (FD, with its throttle re-plans) to minutes
-    // (FPI): a 50 ms cap stops both, and they are killed, not waited for.
+    // A whole plan from guess 1 takes about a second (either solver, with its throttle
+    // re-plans): a 50 ms cap stops both, and they are killed, not waited for.
     let t = Instant::now();
     let (code, out, err) = ascent(&[
         "robustness",

@@ -44,19 +44,38 @@ pub fn target_plane_normal(problem: &Problem) -> Vector3<f64> {
     {
         return h0;
     }
-    let (si, ci) = t.inclination_rad.sin_cos();
+    planes_through(&r0, t.inclination_rad)
+        .and_then(|[n_asc, n_desc]| {
+            [n_asc, n_desc]
+                .into_iter()
+                .max_by(|a, b| a.dot(&h0).total_cmp(&b.dot(&h0)))
+        })
+        .unwrap_or(h0)
+}
+
+/// Unit normals of the two planes of inclination `inclination_rad` through `r0`, as
+/// [ascending pass, descending pass]: the plane in which a prograde motion through `r0`
+/// heads north (launch azimuth of Eq. 3.9 from a pad at `r0`) and the one in which it
+/// heads south (Eq. 3.10). Their nodes are Omega = phi + a and phi + pi - a, with phi the
+/// right ascension of `r0` and sin a = -tan(lat) cot(i). `None` when no such plane exists
+/// (|lat| > i, or i = 0).
+pub fn planes_through(r0: &Vector3<f64>, inclination_rad: f64) -> Option<[Vector3<f64>; 2]> {
+    let (si, ci) = inclination_rad.sin_cos();
     let rho = r0.x.hypot(r0.y);
     let phi = r0.y.atan2(r0.x);
     let arg = -r0.z * ci / (rho * si);
     if !(-1.0..=1.0).contains(&arg) || si.abs() < 1e-9 {
-        return h0;
+        return None;
     }
     let a = arg.asin();
-    [phi + a, phi + std::f64::consts::PI - a]
-        .iter()
-        .map(|&om| Vector3::new(om.sin() * si, -om.cos() * si, ci))
-        .max_by(|a, b| a.dot(&h0).total_cmp(&b.dot(&h0)))
-        .unwrap_or(h0)
+    let normal = |om: f64| Vector3::new(om.sin() * si, -om.cos() * si, ci);
+    Some([normal(phi + a), normal(phi + std::f64::consts::PI - a)])
+}
+
+/// Longitude of the ascending node of the plane with unit normal `n` (rad, in (-pi, pi]):
+/// n = (sin Omega sin i, -cos Omega sin i, cos i).
+pub fn node_of_normal(n: &Vector3<f64>) -> f64 {
+    n.x.atan2(-n.y)
 }
 
 /// Time for the ballistic orbit from (r, v) to reach radius `r_target` going up, or its
@@ -81,8 +100,16 @@ fn time_to_radius(r: &Vector3<f64>, v: &Vector3<f64>, r_target: f64) -> f64 {
 
 /// A full initial z for one primer elevation `theta0_rad` (steps 2-4).
 pub fn guess(problem: &Problem, theta0_rad: f64) -> Option<DVector<f64>> {
+    guess_in_plane(problem, &target_plane_normal(problem), theta0_rad)
+}
+
+/// [`guess`] with the target plane of step 1 given: unit normal `n`.
+pub fn guess_in_plane(
+    problem: &Problem,
+    n: &Vector3<f64>,
+    theta0_rad: f64,
+) -> Option<DVector<f64>> {
     let r0 = Vector3::new(problem.x0[0], problem.x0[1], problem.x0[2]);
-    let n = target_plane_normal(problem);
     let ur = r0.normalize();
     let uh = n.cross(&ur).normalize();
     // Durations, found by flying the guessed steering arc by arc.

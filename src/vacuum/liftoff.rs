@@ -13,9 +13,9 @@ use super::quadrature::Milne;
 use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
-use crate::mission::{CoastMethod, JunctionGuess, Mission};
+use crate::mission::{CoastMethod, JunctionGuess, Mission, OrbitElement, TargetKind};
 use crate::units::Scales;
-use nalgebra::DVector;
+use nalgebra::{DVector, Vector3};
 
 /// Primer elevations (deg above the start horizontal) tried in turn: a lift-off primer
 /// points far above the horizontal.
@@ -30,6 +30,49 @@ pub fn default_guess(mission: &Mission) -> JunctionGuess {
         v1_mps: 2300.0,
         gamma1_deg: 20.0,
         inclination_deg: mission.target.inclination_deg,
+    }
+}
+
+/// The plane the lift-off guess starts in (step 1 of [`guess`]): one of the two planes
+/// of inclination i through the pad, the ascending pass (launch azimuth of Eq. 3.9) or the
+/// descending pass (Eq. 3.10).
+///
+/// - The mission's target fixes the node Omega* (five constraints, or `Elements` with
+///   `Raan`): the pass whose node is nearer Omega*. The target plane itself crosses the
+///   pad's latitude once northbound and once southbound, and the insertion, not far
+///   downrange, is on the crossing near the pad. The other pass's node is pi - 2a further
+///   round ([`guess::planes_through`]; 126 deg for i = 47 deg from latitude 28.5 deg): from
+///   a guess there the cold vacuum solve of the junction iteration (Sec. 5.1) has to turn
+///   the plane round, and fails (Mission 2, guesses 5 and 7 of Table 7.3, before this
+///   rule).
+/// - Otherwise the node is free and both passes lead to optima (Missions 1 and 3,
+///   Tables 7.2 and 7.4): the plane of [`guess::target_plane_normal`], unchanged. From the
+///   pad that rule ties (the pad's angular momentum lies in its meridian plane, and the two
+///   planes are mirror images across it; the dot products differ by 1e-16), so rounding
+///   picks the pass, guess by guess.
+pub fn guess_plane(mission: &Mission, problem: &Problem) -> Vector3<f64> {
+    let t = &mission.target;
+    let fixes_node = match t.kind {
+        TargetKind::Five => true,
+        TargetKind::Elements => t.elements.contains(&OrbitElement::Raan),
+        TargetKind::Four => false,
+    };
+    let r0 = Vector3::new(problem.x0[0], problem.x0[1], problem.x0[2]);
+    let planes = guess::planes_through(&r0, problem.target.inclination_rad);
+    match (fixes_node, t.raan_deg, planes) {
+        (true, Some(raan_deg), Some(planes)) => {
+            let off = |n: &Vector3<f64>| {
+                let d = guess::node_of_normal(n) - raan_deg.to_radians();
+                d.sin().atan2(d.cos()).abs()
+            };
+            let [asc, desc] = planes;
+            if off(&desc) < off(&asc) {
+                desc
+            } else {
+                asc
+            }
+        }
+        _ => guess::target_plane_normal(problem),
     }
 }
 
@@ -121,9 +164,10 @@ pub fn solve(
         coast_method: CoastMethod::Universal,
     };
     problem.validate()?;
+    let plane = guess_plane(mission, &problem);
     let mut best: Option<newton::NewtonReport> = None;
     for th in LIFTOFF_ELEVATION_LADDER_DEG {
-        let Some(z0) = guess::guess(&problem, th.to_radians()) else {
+        let Some(z0) = guess::guess_in_plane(&problem, &plane, th.to_radians()) else {
             continue;
         };
         let (z, report) = newton::solve(
