@@ -81,6 +81,11 @@ pub fn throttle_samples_from(
     .map_err(fail)?
     .with_aero_frame(mission.aero_frame);
     let sc = plan.model.scales();
+    let law = law.with_breakpoints(
+        (0..plan.nodes.len())
+            .map(|i| sc.time_s(plan.boundary.tau(i)))
+            .collect(),
+    );
     let rows: Vec<(f64, Vector3<f64>, f64)> = plan
         .nodes
         .iter()
@@ -103,6 +108,9 @@ pub fn throttle_samples_from(
         })
         .collect();
     let flight = law.fly(from, &phases, &mut steer).map_err(fail)?;
+    if std::env::var("ASCENT_DEBUG").is_ok() {
+        eprintln!("throttle flight: {:?}", flight.stats);
+    }
     let mut taus: Vec<f64> = Vec::with_capacity(flight.samples.len());
     let mut etas: Vec<f64> = Vec::with_capacity(flight.samples.len());
     for s in &flight.samples {

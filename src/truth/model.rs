@@ -107,6 +107,10 @@ pub struct TruthModel {
     pub settings: TruthSettings,
     /// One engine per segment with the truth thrust and flow scales applied.
     engines: Vec<Engine>,
+    /// Times (s, ascending) where the steering flown has a kink (the knots of a linearly
+    /// interpolated [`super::SteeringTable`]); the integrator lands on each of them, so no
+    /// step straddles one ([`TruthModel::with_breakpoints`]). Empty by default.
+    breakpoints_s: Vec<f64>,
 }
 
 /// Y_G for a mission: row 2 of T_EG (Eq. 3.17) at the launch site with the launch azimuth
@@ -141,6 +145,26 @@ impl TruthModel {
     /// The same model with another convention for alpha and 1_n.
     pub fn with_aero_frame(self, aero_frame: AeroFrame) -> Self {
         Self { aero_frame, ..self }
+    }
+
+    /// The model with steering breakpoints: times (s) where the commanded body axis is
+    /// continuous but its rate jumps. A Dormand-Prince step across such a kink is rejected
+    /// until it is short (the error estimate sees the jump); stopping on each one instead
+    /// keeps every step on a smooth arc. Non-finite times are dropped, the rest sorted.
+    pub fn with_breakpoints(self, mut breakpoints_s: Vec<f64>) -> Self {
+        breakpoints_s.retain(|t| t.is_finite());
+        breakpoints_s.sort_by(f64::total_cmp);
+        Self {
+            breakpoints_s,
+            ..self
+        }
+    }
+
+    /// The first breakpoint after `t_s` (by more than a relative 1e-12), if any.
+    pub(crate) fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
+        let slack = 1e-12 * (1.0 + t_s.abs());
+        let i = self.breakpoints_s.partition_point(|&b| b <= t_s + slack);
+        self.breakpoints_s.get(i).copied()
     }
 
     /// The model from its parts, in the default (heads-up) aerodynamic frame. Thrust (with its DeltaT table) is multiplied by
@@ -205,6 +229,7 @@ impl TruthModel {
             aero_frame: AeroFrame::default(),
             settings,
             engines,
+            breakpoints_s: Vec::new(),
         })
     }
 

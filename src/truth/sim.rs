@@ -255,8 +255,13 @@ impl TruthModel {
             Ok(ode) => ode,
             Err(e) => return Err(fail(e, &mut sys)),
         };
-        if let Some(te) = t_end {
-            ode.set_stop_time(te)
+        // The next stop: the phase's end or the next steering breakpoint before it.
+        let stop_after = |t: f64| match (self.next_breakpoint_s(t), t_end) {
+            (Some(b), Some(te)) => Some(b.min(te)),
+            (b, te) => b.or(te),
+        };
+        if let Some(ts) = stop_after(st.t_s) {
+            ode.set_stop_time(ts)
                 .map_err(|source| TruthError::Integrate { phase, source })?;
         }
         rec.samples.push(sys.sample(st.t_s, &y0)?);
@@ -292,7 +297,14 @@ impl TruthModel {
                     ..
                 } => return Err(TruthError::Impact { phase, t_s: t }),
                 StopReason::Event { .. } => {}
-                StopReason::TStop => break End::Stopped,
+                StopReason::TStop if t_end.is_some_and(|te| ode.t() >= te) => break End::Stopped,
+                StopReason::TStop => {
+                    // A steering breakpoint: go on to the next stop.
+                    if let Some(ts) = stop_after(ode.t()) {
+                        ode.set_stop_time(ts)
+                            .map_err(|source| TruthError::Integrate { phase, source })?;
+                    }
+                }
             }
         };
         let (t, y) = (ode.t(), *ode.y());
