@@ -35,10 +35,13 @@ pub const MAX_THROTTLE_STEP: f64 = 0.3;
 pub const MIN_THROTTLE_STEP: f64 = 0.1 / 64.0;
 /// Junction tolerance of an intermediate re-plan per unit of the throttle step it follows
 /// (never below the mission's tolerance): a plan whose throttle history is about to move
-/// by d needs its junction closed only to ~1e-3 d (the next throttle samples move by far
-/// less than the step). The plan returned at convergence is re-solved to the mission's
-/// tolerance if it was looser, so the result is the same to that tolerance.
-pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 1e-3;
+/// by d needs its junction closed only to ~0.1 d, so the throttle and junction fixed
+/// points converge together instead of one inside the other. The plan returned at
+/// convergence is re-solved to the mission's tolerance if it was looser, so the result is
+/// the same to that tolerance. Measured on Missions 3-5 at 185.2 and 485.2 km (FD Newton
+/// iterations of the six plans): 1e-3: 455, 1e-2: 384, 1e-1: 363, 1: 355 with more
+/// throttle flights; final masses within 1e-5 kg of each other.
+pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 1e-1;
 
 /// Throttle samples (tau_i, eta_i) the laws give when the plan's atmospheric steering is
 /// flown: the truth model with nominal settings (no off-nominal scales, no wind) flies the
@@ -275,9 +278,9 @@ fn settle(
             .zip(&stepped)
             .map(|(&t, s)| (s - plan.model.history().throttle(t)).abs())
             .fold(0.0, f64::max);
-        // Below the mission's tolerance near the end: the throttle samples move by ~400
-        // times the error of x(tau_1) (the q law's gain), so settling them to
-        // THROTTLE_TOLERANCE needs plans closed to about 1e-3 of it.
+        // Below the mission's tolerance near the end: the throttle samples move by far
+        // more than the error of x(tau_1) (the q law's gain), so settling them to
+        // THROTTLE_TOLERANCE needs plans closed to a fraction of it.
         let floor = opts
             .tolerance
             .min(REPLAN_TOLERANCE_PER_THROTTLE_STEP * THROTTLE_TOLERANCE);

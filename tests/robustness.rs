@@ -21,23 +21,23 @@ use Pass::{Ascending as A, Descending as D};
 /// Mission 1 (free node), as shipped (q-limit on). Every guess converges with either
 /// solver; Table 7.2 has FD working from 5 and 8 only, FPI from all but 6.
 const M1_FD: [Pin; 8] = [
-    (1, A, 7, 26, 8),
+    (1, A, 7, 26, 5),
     (2, A, 7, 38, 5),
     (3, A, 8, 34, 5),
     (4, A, 8, 33, 5),
-    (5, D, 8, 42, 4),
+    (5, D, 8, 42, 5),
     (6, A, 8, 34, 5),
-    (7, D, 7, 29, 4),
+    (7, D, 7, 29, 5),
     (8, A, 8, 37, 5),
 ];
 const M1_FPI: [Pin; 8] = [
-    (1, A, 9, 39, 9),
+    (1, A, 9, 39, 5),
     (2, A, 10, 38, 5),
     (3, A, 9, 39, 5),
-    (4, A, 10, 40, 5),
-    (5, D, 9, 40, 4),
+    (4, A, 10, 40, 8),
+    (5, D, 9, 40, 5),
     (6, A, 9, 40, 5),
-    (7, D, 9, 34, 4),
+    (7, D, 9, 34, 5),
     (8, A, 9, 40, 5),
 ];
 
@@ -46,9 +46,9 @@ const M1_FPI: [Pin; 8] = [
 /// nearer the target's, `vacuum::liftoff::guess_plane`). Table 7.3: FD works from all but
 /// 5 and 6, FPI from all but 6.
 const M2_FD: [Pin; 8] = [
-    (1, A, 7, 30, 5),
+    (1, A, 7, 30, 9),
     (2, A, 8, 46, 5),
-    (3, A, 8, 31, 6),
+    (3, A, 8, 31, 5),
     (4, A, 8, 68, 5),
     (5, A, 8, 36, 5),
     (6, A, 8, 33, 5),
@@ -57,8 +57,8 @@ const M2_FD: [Pin; 8] = [
 ];
 const M2_FPI: [Pin; 8] = [
     (1, A, 9, 39, 5),
-    (2, A, 11, 42, 5),
-    (3, A, 11, 46, 5),
+    (2, A, 11, 42, 6),
+    (3, A, 11, 46, 6),
     (4, A, 9, 39, 5),
     (5, A, 10, 48, 5),
     (6, A, 9, 39, 5),
@@ -71,12 +71,12 @@ const M2_FPI: [Pin; 8] = [
 const M3_FD: [Pin; 8] = [
     (9, D, 7, 31, 5),
     (10, A, 8, 52, 5),
-    (11, D, 7, 40, 5),
-    (12, A, 8, 35, 5),
-    (13, A, 8, 39, 5),
-    (14, D, 7, 26, 7),
+    (11, D, 7, 40, 4),
+    (12, A, 8, 35, 6),
+    (13, A, 8, 39, 6),
+    (14, D, 7, 26, 5),
     (15, A, 8, 37, 5),
-    (16, D, 8, 30, 5),
+    (16, D, 8, 30, 6),
 ];
 const M3_FPI: [Pin; 8] = [
     (9, D, 9, 35, 5),
@@ -86,7 +86,7 @@ const M3_FPI: [Pin; 8] = [
     (13, A, 10, 41, 5),
     (14, D, 10, 40, 5),
     (15, A, 9, 41, 5),
-    (16, D, 10, 42, 6),
+    (16, D, 10, 42, 5),
 ];
 
 /// m(tau_f) of each pass's optimum (kg), FD and FPI alike: a free node admits a

@@ -27,7 +27,10 @@ pub fn truth_check(
         q_limit: mission.endo.q_limit,
         ..TruthSettings::default()
     };
-    let model = TruthModel::from_mission(mission, settings).map_err(fail)?;
+    // The table's knots are the breakpoints of its linear interpolation.
+    let model = TruthModel::from_mission(mission, settings)
+        .map_err(fail)?
+        .with_breakpoints(steering.iter().map(|p| p.t_s).collect());
     let rows: Vec<_> = steering.iter().map(|p| (p.t_s, p.body_axis, 1.0)).collect();
     let table = SteeringTable::new(&rows).map_err(fail)?;
     let nominal = mission.vehicle.limits.nominal;
