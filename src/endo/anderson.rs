@@ -103,9 +103,7 @@ impl Anderson {
                 dr.set_column(j, &self.dr[j]);
                 dz.set_column(j, &self.dz[j]);
             }
-            let svd = dr.clone().svd(true, true);
-            let tol = RCOND * svd.singular_values.max();
-            if let Ok(gamma) = svd.solve(&rv, tol) {
+            if let Some(gamma) = least_squares(&dr, &rv) {
                 next = &plain - (dz + dr * kappa) * gamma;
             }
         }
@@ -117,6 +115,21 @@ impl Anderson {
             .map(Half::from_column_slice)
             .collect()
     }
+}
+
+/// min |A gamma - b| for a tall A (n x m, m <= depth), singular values below RCOND times
+/// the largest dropped: A = Q R (Householder), then the truncated SVD of the m x m R on
+/// Q^T b. The same solution as the truncated SVD of A itself (the singular values and
+/// right vectors of R are those of A), for about a third of the work at n = 1212, m = 10.
+fn least_squares(a: &DMatrix<f64>, b: &DVector<f64>) -> Option<DVector<f64>> {
+    let qr = a.clone().qr();
+    let mut qtb = b.clone();
+    qr.q_tr_mul(&mut qtb);
+    let m = a.ncols();
+    let r = qr.r();
+    let svd = r.svd(true, true);
+    let tol = RCOND * svd.singular_values.max();
+    svd.solve(&qtb.rows(0, m).into_owned(), tol).ok()
 }
 
 #[cfg(test)]
@@ -147,6 +160,30 @@ mod tests {
             .chunks(6)
             .map(Half::from_column_slice)
             .collect()
+    }
+
+    /// The QR route gives the truncated-SVD least-squares solution of the tall matrix
+    /// itself, full rank and rank deficient (a repeated column: the minimum-norm solution),
+    /// to 1e-12 relative.
+    #[test]
+    fn least_squares_equals_the_svd_of_the_tall_matrix() {
+        let a = DMatrix::from_fn(60, 5, |i, j| {
+            ((i * 13 + j * 7) % 11) as f64 - 5.0 + 0.1 * j as f64
+        });
+        let b = DVector::from_fn(60, |i, _| (i as f64 * 0.37).sin());
+        let mut deficient = a.clone();
+        let c1 = a.column(1).into_owned();
+        deficient.set_column(3, &c1);
+        for a in [a, deficient] {
+            let svd = a.clone().svd(true, true);
+            let tol = RCOND * svd.singular_values.max();
+            let want = svd.solve(&b, tol).unwrap();
+            let got = least_squares(&a, &b).unwrap();
+            assert!(
+                (&got - &want).norm() <= 1e-12 * want.norm(),
+                "{got} vs {want}"
+            );
+        }
     }
 
     #[test]
@@ -194,7 +231,8 @@ mod tests {
 
     /// A neighbouring problem, f'(z) = A z + b', started from the solution of f: the
     /// differences kept from f (same A) make the first steps on f' secant steps, where a
-    /// fresh history starts over with plain steps. Counts pinned.
+    /// fresh history starts over with plain steps. Counts pinned (carried: 16 with the SVD
+    /// of the tall matrix, 15 by the QR route of [`least_squares`]: rounding).
     #[test]
     fn differences_carry_over_to_a_neighbouring_problem() {
         let (a, b) = map();
@@ -219,6 +257,6 @@ mod tests {
         let (_, carried) = solve(&mut kept, &b2, z1.clone());
         let (_, fresh) = solve(&mut Anderson::new(6), &b2, z1);
         println!("first {first}, then carried {carried}, fresh {fresh}");
-        assert_eq!((first, carried, fresh), (29, 16, 27));
+        assert_eq!((first, carried, fresh), (29, 15, 27));
     }
 }
