@@ -87,7 +87,13 @@ impl Replanner for ClosedLoopFirstStage {
                     now.state.t_s
                 )))
             }
-            Some(flown) => replan_in_flight(m, &opts, flown, &now.state),
+            Some(flown) => {
+                let in_flight = JunctionOptions {
+                    tolerance: m.guidance.junction_tolerance,
+                    ..opts
+                };
+                replan_in_flight(m, &in_flight, flown, &now.state)
+            }
         }
         .map_err(|e| fail(e.to_string()))?;
         let plan = guidance_plan(&ap, m, now.state.t_s, now.state.segment).map_err(fail)?;

@@ -292,6 +292,9 @@ pub struct GuidanceOptions {
     /// Re-planning stops at the first cycle whose planned time to go is at most this
     /// (s); the last plan is flown to cut-off.
     pub endgame_s: f64,
+    /// Junction tolerance delta (Eq. 5.1, nondimensional) of the in-flight first-stage
+    /// re-plans; the plan on the pad uses `endo.junction_tolerance`.
+    pub junction_tolerance: f64,
     pub cutoff: CutoffRule,
     pub first_stage: FirstStageGuidance,
 }

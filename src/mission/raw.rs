@@ -350,6 +350,7 @@ pub struct RawTruth {
 pub struct RawGuidance {
     pub cycle_s: Option<f64>,
     pub endgame_s: Option<f64>,
+    pub junction_tolerance: Option<f64>,
     pub cutoff: Option<RawCutoff>,
     pub first_stage: Option<RawFirstStage>,
 }

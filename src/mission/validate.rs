@@ -31,6 +31,12 @@ pub const DEFAULT_GUIDANCE_CYCLE_S: f64 = 1.0;
 
 /// Default end-game threshold (s): see `crate::fly` ("End game").
 pub const DEFAULT_GUIDANCE_ENDGAME_S: f64 = 2.0;
+/// Junction tolerance of the in-flight re-plans: 1e-7 of the Earth radius and of the
+/// circular speed (0.6 m, 0.8 mm/s at tau_1), far inside the plan's own discretisation
+/// error; each cycle re-plans from the flown state, so the error does not build up.
+/// Measured on Mission 7 (FD): 501 junction iterations over the 162 first-stage cycles
+/// against 763 at 1e-9, the same m(tau_f) to 1 g and insertion errors to 1e-8 m.
+pub const DEFAULT_GUIDANCE_JUNCTION_TOLERANCE: f64 = 1e-7;
 
 /// Check a raw mission against its vehicle and build the domain type.
 pub(crate) fn validate_mission(
@@ -570,6 +576,12 @@ fn validate_guidance(raw: &RawGuidance) -> Checked<GuidanceOptions> {
             "guidance.endgame_s",
             raw.endgame_s.unwrap_or(DEFAULT_GUIDANCE_ENDGAME_S),
             "s",
+        )?,
+        junction_tolerance: positive(
+            "guidance.junction_tolerance",
+            raw.junction_tolerance
+                .unwrap_or(DEFAULT_GUIDANCE_JUNCTION_TOLERANCE),
+            "",
         )?,
         cutoff: match raw.cutoff {
             None | Some(RawCutoff::Energy) => CutoffRule::Energy,
