@@ -1,6 +1,7 @@
 //! The problem both atmospheric solvers see: y' = f(tau, y) (Eq. 5.2) with the control
 //! already eliminated through the optimality condition.
 
+use super::model::Control;
 use nalgebra::{SMatrix, SVector};
 
 /// y = (r, V, p_r, p_V).
@@ -20,6 +21,26 @@ pub trait Rhs {
     fn jacobian(&self, tau: f64, y: &Y) -> Jac {
         central_difference_jacobian(|y| self.rhs(tau, y), y)
     }
+    /// f(tau, y) with what [`Rhs::jacobian_memo`] at the same (tau, y) can reuse. The
+    /// default remembers nothing.
+    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
+        (self.rhs(tau, y), Memo::default())
+    }
+    /// df/dy at (tau, y), given the `memo` that [`Rhs::rhs_memo`] returned at the same
+    /// (tau, y) (bitwise; the result is then the same as [`Rhs::jacobian`]'s). The default
+    /// ignores it.
+    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Memo) -> Jac {
+        let _ = memo;
+        self.jacobian(tau, y)
+    }
+}
+
+/// What a right-hand side found at one (tau, y) that its Jacobian there can reuse: the
+/// atmospheric model's optimal control (the search of Eqs. 3.28-3.33 is the dearest part
+/// of both). Empty by default.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Memo {
+    pub(crate) control: Option<Control>,
 }
 
 /// df/dy by central differences of `f` with a relative step of 1e-7, jump-aware: where the

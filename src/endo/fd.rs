@@ -16,7 +16,7 @@
 //! ([`FdError::Stalled`]; off by default).
 
 use super::block::{Block, SingularBlock, Staircase};
-use super::bvp::{split, Boundary, Half, Rhs, Y};
+use super::bvp::{split, Boundary, Half, Memo, Rhs, Y};
 use super::grid::{self, Counted, SetupError};
 use std::time::Instant;
 use thiserror::Error;
@@ -141,11 +141,14 @@ pub enum FdError {
 
 /// Residuals E (N + 2 blocks: E_0 in rows 0..6 of e[0], E_1..E_N, E_{N+1} in rows 6..12
 /// of e[N+1]) and phi = |E|_2^2; returns (phi, |E|_inf) or the first non-finite interval.
+/// `memo[i - 1]` keeps what the right-hand side at the midpoint of interval i found, for
+/// the Jacobian there in the next Newton iteration ([`Rhs::jacobian_memo`]).
 fn residual<R: Rhs + ?Sized>(
     rhs: &R,
     bc: &Boundary,
     y: &[Y],
     e: &mut [Y],
+    memo: &mut [Memo],
 ) -> Result<(f64, f64), usize> {
     let h = bc.h();
     let n = bc.n;
@@ -155,7 +158,9 @@ fn residual<R: Rhs + ?Sized>(
     e[n + 1] = super::bvp::join(&Half::zeros(), &(p_last - bc.p1));
     for i in 1..=n {
         let mid = (y[i] + y[i - 1]) * 0.5;
-        e[i] = y[i] - y[i - 1] - rhs.rhs(grid::tau_mid(bc, i), &mid) * h;
+        let (f, m) = rhs.rhs_memo(grid::tau_mid(bc, i), &mid);
+        memo[i - 1] = m;
+        e[i] = y[i] - y[i - 1] - f * h;
         if !e[i].iter().all(|v| v.is_finite()) {
             return Err(i);
         }
@@ -183,7 +188,10 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     let mut e = vec![Y::zeros(); n + 2];
     let mut dy = vec![Y::zeros(); n + 1];
     let mut ws = Staircase::new(n);
-    let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e)
+    // The memos of the residual at y and at the trial profile (swapped with them).
+    let mut memo = vec![Memo::default(); n];
+    let mut memo_trial = memo.clone();
+    let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e, &mut memo)
         .map_err(|interval| FdError::NonFiniteResidual { interval })?;
     let mut history = vec![res];
     let (mut halvings, mut step, mut stalled) = (0, f64::INFINITY, 0);
@@ -193,7 +201,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
         ws.start(&(-e[0].fixed_rows::<6>(0)));
         for i in 1..=n {
             let mid = (y[i] + y[i - 1]) * 0.5;
-            let jh = rhs.jacobian(grid::tau_mid(bc, i), &mid) * (0.5 * h);
+            let jh = rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &memo[i - 1]) * (0.5 * h);
             ws.push(&(-eye - jh), &(eye - jh), &(-e[i])).map_err(
                 |SingularBlock { interval }| FdError::SingularBlock {
                     interval,
@@ -209,7 +217,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             for (t, (a, d)) in trial.iter_mut().zip(y.iter().zip(&dy)) {
                 *t = a + d * lambda;
             }
-            if let Ok((phi_t, res_t)) = residual(&rhs, bc, &trial, &mut e) {
+            if let Ok((phi_t, res_t)) = residual(&rhs, bc, &trial, &mut e, &mut memo_trial) {
                 let small = res <= opts.residual_tol && full <= opts.step_tol;
                 if small || phi_t <= (1.0 - 2e-4 * lambda) * phi {
                     (phi, res) = (phi_t, res_t);
@@ -227,6 +235,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             });
         }
         std::mem::swap(&mut y, &mut trial);
+        std::mem::swap(&mut memo, &mut memo_trial);
         step = full * lambda;
         history.push(res);
         stalled = if lambda < STALL_LAMBDA {

@@ -2,7 +2,7 @@
 //! tau_{i-1/2} = tau_i - h/2), the checks of a [`Boundary`] and of an initial profile, and
 //! evaluation counting.
 
-use super::bvp::{Boundary, Jac, Rhs, Y};
+use super::bvp::{Boundary, Jac, Memo, Rhs, Y};
 use std::cell::Cell;
 use thiserror::Error;
 
@@ -107,6 +107,14 @@ impl<R: Rhs + ?Sized> Rhs for Counted<'_, R> {
     fn jacobian(&self, tau: f64, y: &Y) -> Jac {
         self.jacobian_calls.set(self.jacobian_calls.get() + 1);
         self.inner.jacobian(tau, y)
+    }
+    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
+        self.rhs_calls.set(self.rhs_calls.get() + 1);
+        self.inner.rhs_memo(tau, y)
+    }
+    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Memo) -> Jac {
+        self.jacobian_calls.set(self.jacobian_calls.get() + 1);
+        self.inner.jacobian_memo(tau, y, memo)
     }
 }
 

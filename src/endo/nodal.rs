@@ -103,9 +103,10 @@ fn zeta<R: Rhs + ?Sized>(
     need: bool,
 ) -> (Half, Mat6) {
     let y = join(&((z + x_prev) * 0.5), pm);
-    let (f1, _) = split(&rhs.rhs(tau, &y));
+    let (f, memo) = rhs.rhs_memo(tau, &y);
+    let (f1, _) = split(&f);
     let jac = if need {
-        rhs.jacobian(tau, &y).fixed_view::<6, 6>(0, 0) * (0.5 * h)
+        rhs.jacobian_memo(tau, &y, &memo).fixed_view::<6, 6>(0, 0) * (0.5 * h)
     } else {
         Mat6::zeros()
     };
@@ -124,9 +125,10 @@ fn eta<R: Rhs + ?Sized>(
     need: bool,
 ) -> (Half, Mat6) {
     let y = join(xm, &((z + p_next) * 0.5));
-    let (_, f2) = split(&rhs.rhs(tau, &y));
+    let (f, memo) = rhs.rhs_memo(tau, &y);
+    let (_, f2) = split(&f);
     let jac = if need {
-        rhs.jacobian(tau, &y).fixed_view::<6, 6>(6, 6) * (-0.5 * h)
+        rhs.jacobian_memo(tau, &y, &memo).fixed_view::<6, 6>(6, 6) * (-0.5 * h)
     } else {
         Mat6::zeros()
     };

@@ -76,7 +76,7 @@ use self::aero_terms::{AlphaSlice, Forces, Local, MachFits};
 use self::control::{optimal_axis, Plane};
 use crate::aero::AeroModel;
 use crate::atmosphere::Atmosphere;
-use crate::endo::bvp::{Half, Jac, Rhs, Y};
+use crate::endo::bvp::{Half, Jac, Memo, Rhs, Y};
 use crate::frames::{AeroFrame, FrameError};
 use crate::mission::Mission;
 use crate::propulsion::Engine;
@@ -445,13 +445,13 @@ impl EndoModel {
     }
 }
 
-impl Rhs for EndoModel {
-    /// Eq. 5.2: f = (f1, f2) with the optimal body axis substituted.
-    fn rhs(&self, tau: f64, y: &Y) -> Y {
+impl EndoModel {
+    /// Eq. 5.2 and the optimal control it substituted.
+    fn rhs_control(&self, tau: f64, y: &Y) -> (Y, Control) {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);
-        let ub = self.control_at(tau, &local, &pr, &pv).body_axis;
-        let f = self.forces(&local, &ub);
+        let control = self.control_at(tau, &local, &pr, &pv);
+        let f = self.forces(&local, &control.body_axis);
         let a = f.acceleration(&local);
         let (hr, hv) = f.hamiltonian_gradient(&local, &pr, &pv, &self.omega);
         let mut out = Y::zeros();
@@ -461,7 +461,30 @@ impl Rhs for EndoModel {
             out[6 + k] = -hr[k];
             out[9 + k] = -hv[k];
         }
-        out
+        (out, control)
+    }
+}
+
+impl Rhs for EndoModel {
+    /// Eq. 5.2: f = (f1, f2) with the optimal body axis substituted.
+    fn rhs(&self, tau: f64, y: &Y) -> Y {
+        self.rhs_control(tau, y).0
+    }
+
+    /// f with its optimal control, which [`Rhs::jacobian_memo`] then need not search again.
+    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
+        let (f, control) = self.rhs_control(tau, y);
+        (
+            f,
+            Memo {
+                control: Some(control),
+            },
+        )
+    }
+
+    /// [`Rhs::jacobian`] with the control of the memo (a fresh search without one).
+    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Memo) -> Jac {
+        self.analytic_jacobian_from(tau, y, memo.control)
     }
 
     /// df/dy of Eq. 5.2 by [`EndoModel::analytic_jacobian`] (forward-mode AD through the

@@ -39,10 +39,17 @@ impl EndoModel {
     /// The optimal control at (tau, y) ([`EndoModel::control`]) with, for a heads-up
     /// stationary optimum, its coordinates and the inverse of the Hessian of H there
     /// ([`HeadsUpH::eval`]; none if that Hessian is singular, then 1_b is held).
+    #[cfg(test)]
     pub(crate) fn optimum(&self, tau: f64, y: &Y) -> Optimum {
+        self.optimum_from(tau, y, None)
+    }
+
+    /// [`EndoModel::optimum`], the search skipped when `known` is the control at (tau, y)
+    /// (from the right-hand side there: the same bits).
+    pub(crate) fn optimum_from(&self, tau: f64, y: &Y, known: Option<Control>) -> Optimum {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);
-        let control = self.control_at(tau, &local, &pr, &pv);
+        let control = known.unwrap_or_else(|| self.control_at(tau, &local, &pr, &pv));
         let stationary_heads_up =
             self.aero_frame == AeroFrame::HeadsUp && control.case == ControlCase::Stationary;
         let heads_up = stationary_heads_up

@@ -52,7 +52,7 @@ pub(crate) use self::axis::Optimum;
 pub(crate) use self::scalar::Num;
 
 use self::scalar::{cross, dot, lift, lin, norm, re, scale, unit, Coefficients, Taylor, V3};
-use super::EndoModel;
+use super::{Control, EndoModel};
 use crate::endo::bvp::{Jac, Y};
 use crate::frames::{
     aero_geometry, heads_up_normal, AeroFrame, ALPHA_ZERO_RAD, CROSS_RANGE_AXIS_SIN,
@@ -101,8 +101,14 @@ impl EndoModel {
     /// p_r: it enters H as p_r.V alone), so the p_r columns are (0, 0, 0, -I) and the dual
     /// numbers carry the 9 directions of r, V and p_V.
     pub fn analytic_jacobian(&self, tau: f64, y: &Y) -> Jac {
+        self.analytic_jacobian_from(tau, y, None)
+    }
+
+    /// [`EndoModel::analytic_jacobian`] with the optimal control at (tau, y) given when
+    /// known (`Some`: it must be [`EndoModel::control`]'s at the same (tau, y)).
+    pub(crate) fn analytic_jacobian_from(&self, tau: f64, y: &Y, known: Option<Control>) -> Jac {
         type D = DualSVec64<9>;
-        let opt = self.optimum(tau, y);
+        let opt = self.optimum_from(tau, y, known);
         let yd: [D; 12] = std::array::from_fn(|k| match k {
             0..=5 => D::from_re(y[k]).derivative(k),
             6..=8 => D::from_re(y[k]),
