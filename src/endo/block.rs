@@ -85,11 +85,12 @@ impl Staircase {
             .copy_from(&(r - s_a * self.ca));
         rhs.fixed_view_mut::<12, 6>(0, 1)
             .copy_from(&t.fixed_view::<12, 6>(0, 6));
-        if !m.iter().chain(rhs.iter()).all(|v| v.is_finite()) {
+        let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+        if !(finite(m.as_slice()) && finite(rhs.as_slice())) {
             return Err(SingularBlock { interval });
         }
         let sol = m.lu().solve(&rhs).ok_or(SingularBlock { interval })?;
-        if !sol.iter().all(|v| v.is_finite()) {
+        if !finite(sol.as_slice()) {
             return Err(SingularBlock { interval });
         }
         let c: SVector<f64, 12> = sol.fixed_view::<12, 1>(0, 0).into_owned();
