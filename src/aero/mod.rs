@@ -140,13 +140,12 @@ impl RationalAero {
         (ca, cn, cn_alpha_at_zero)
     }
 
-    /// The powers of `mach` that the six fits use (one table for all of them).
+    /// The powers of `mach` that the six fits use (one table for all of them): every power
+    /// up to [`MAX_POWER`], the most a valid fit uses. Filling the whole table (one
+    /// multiplication per entry) is cheaper than scanning the fits for their largest power
+    /// on each call, and its entries do not depend on where it stops.
     pub(crate) fn power_table(&self, mach: f64) -> rational::PowerTable {
-        let fits = [
-            &self.ca0, &self.ca1, &self.ca2, &self.cn0, &self.cn1, &self.cn2,
-        ];
-        let max = fits.iter().map(|f| f.max_power()).max().unwrap_or(0);
-        rational::PowerTable::new(mach, max)
+        rational::PowerTable::new(mach, MAX_POWER)
     }
 
     /// Checks `mach_clamp` (finite, > 0) and each fit on [0, `mach_clamp`]
