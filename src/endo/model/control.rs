@@ -242,16 +242,22 @@ fn heads_up_search(
     n: usize,
 ) -> (Vector3<f64>, ControlCase) {
     let beta = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
-    let samples: Vec<f64> = (0..=n).map(|i| hu.value(&axis(beta(i)))).collect();
-    let mut best = (axis(lo), samples[0], ControlCase::BracketEnd);
+    let sample = |i: usize| hu.value(&axis(beta(i)));
+    // The candidates in the order of the full scan: the lower end, the upper end, then the
+    // interior local maxima of the samples by increasing beta (the order decides ties).
+    let (first, last) = (sample(0), sample(n));
+    let mut best = (axis(lo), first, ControlCase::BracketEnd);
     let mut consider = |b: Vector3<f64>, h: f64, case: ControlCase| {
         if h > best.1 || (best.1.is_nan() && !h.is_nan()) {
             best = (b, h, case);
         }
     };
-    consider(axis(hi), samples[n], ControlCase::BracketEnd);
+    consider(axis(hi), last, ControlCase::BracketEnd);
+    // Samples i - 1, i, i + 1, sliding (no allocation).
+    let (mut before, mut here) = (first, if n > 1 { sample(1) } else { last });
     for i in 1..n {
-        if samples[i] >= samples[i - 1] && samples[i] > samples[i + 1] {
+        let after = if i + 1 == n { last } else { sample(i + 1) };
+        if here >= before && here > after {
             let (b, converged) = hu.refine(&axis(beta(i)));
             let case = if converged {
                 ControlCase::Stationary
@@ -260,6 +266,7 @@ fn heads_up_search(
             };
             consider(b, hu.value(&b), case);
         }
+        (before, here) = (here, after);
     }
     (best.0, best.2)
 }
