@@ -1,7 +1,7 @@
 //! The problem both atmospheric solvers see: y' = f(tau, y) (Eq. 5.2) with the control
 //! already eliminated through the optimality condition.
 
-use super::model::Control;
+use super::model::Found;
 use nalgebra::{SMatrix, SVector};
 
 /// y = (r, V, p_r, p_V).
@@ -37,10 +37,10 @@ pub trait Rhs {
 
 /// What a right-hand side found at one (tau, y) that its Jacobian there can reuse: the
 /// atmospheric model's optimal control (the search of Eqs. 3.28-3.33 is the dearest part
-/// of both). Empty by default.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// of both) and the local atmosphere, Mach fits and thrust. Empty by default.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Memo {
-    pub(crate) control: Option<Control>,
+    pub(crate) found: Option<Found>,
 }
 
 /// df/dy by central differences of `f` with a relative step of 1e-7, jump-aware: where the

@@ -26,7 +26,7 @@
 //! tolerance are the same; a node where all of this fails is still an error. K then counts
 //! the evaluations of all attempts.
 
-use super::bvp::{join, split, Boundary, Half, Rhs};
+use super::bvp::{join, split, Boundary, Half, Jac, Rhs, Y};
 use super::grid::tau_mid;
 use super::relax::{
     direct_proportion_theta, matrix_norm_theta, spectral_radius_theta, Mat6, Relaxation,
@@ -91,6 +91,16 @@ pub(crate) struct NodeFailure {
     pub residual: f64,
 }
 
+/// f at (tau, y) and, when `need`, df/dy there (reusing what f found, [`Rhs::rhs_memo`]).
+fn rhs_and_jacobian<R: Rhs + ?Sized>(rhs: &R, tau: f64, y: &Y, need: bool) -> (Y, Option<Jac>) {
+    if need {
+        let (f, memo) = rhs.rhs_memo(tau, y);
+        (f, Some(rhs.jacobian_memo(tau, y, &memo)))
+    } else {
+        (rhs.rhs(tau, y), None)
+    }
+}
+
 /// The nodal map of Eq. 5.6, zeta_i(z) = x_{i-1} + h f1(tau, (z + x_{i-1})/2, pm) with
 /// pm = (p_i + p_{i-1})/2, and, when `need`, G = (h/2) df1/dx (Eq. 5.15).
 fn zeta<R: Rhs + ?Sized>(
@@ -103,12 +113,11 @@ fn zeta<R: Rhs + ?Sized>(
     need: bool,
 ) -> (Half, Mat6) {
     let y = join(&((z + x_prev) * 0.5), pm);
-    let (f, memo) = rhs.rhs_memo(tau, &y);
+    let (f, jac) = rhs_and_jacobian(rhs, tau, &y, need);
     let (f1, _) = split(&f);
-    let jac = if need {
-        rhs.jacobian_memo(tau, &y, &memo).fixed_view::<6, 6>(0, 0) * (0.5 * h)
-    } else {
-        Mat6::zeros()
+    let jac = match jac {
+        Some(j) => j.fixed_view::<6, 6>(0, 0) * (0.5 * h),
+        None => Mat6::zeros(),
     };
     (x_prev + f1 * h, jac)
 }
@@ -125,12 +134,11 @@ fn eta<R: Rhs + ?Sized>(
     need: bool,
 ) -> (Half, Mat6) {
     let y = join(xm, &((z + p_next) * 0.5));
-    let (f, memo) = rhs.rhs_memo(tau, &y);
+    let (f, jac) = rhs_and_jacobian(rhs, tau, &y, need);
     let (_, f2) = split(&f);
-    let jac = if need {
-        rhs.jacobian_memo(tau, &y, &memo).fixed_view::<6, 6>(6, 6) * (-0.5 * h)
-    } else {
-        Mat6::zeros()
+    let jac = match jac {
+        Some(j) => j.fixed_view::<6, 6>(6, 6) * (-0.5 * h),
+        None => Mat6::zeros(),
     };
     (p_next - f2 * h, jac)
 }

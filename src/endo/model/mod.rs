@@ -446,14 +446,12 @@ impl EndoModel {
 }
 
 impl EndoModel {
-    /// Eq. 5.2 and the optimal control it substituted.
-    fn rhs_control(&self, tau: f64, y: &Y) -> (Y, Control) {
-        let [r, v, pr, pv] = parts(y);
-        let local = self.local(tau, &r, &v);
-        let control = self.control_at(tau, &local, &pr, &pv);
-        let f = self.forces(&local, &control.body_axis);
-        let a = f.acceleration(&local);
-        let (hr, hv) = f.hamiltonian_gradient(&local, &pr, &pv, &self.omega);
+    /// Eq. 5.2 at (tau, y) from its local data and optimal control.
+    fn rhs_at(&self, y: &Y, local: &Local, control: &Control) -> Y {
+        let [_, v, pr, pv] = parts(y);
+        let f = self.forces(local, &control.body_axis);
+        let a = f.acceleration(local);
+        let (hr, hv) = f.hamiltonian_gradient(local, &pr, &pv, &self.omega);
         let mut out = Y::zeros();
         for k in 0..3 {
             out[k] = v[k];
@@ -461,30 +459,45 @@ impl EndoModel {
             out[6 + k] = -hr[k];
             out[9 + k] = -hv[k];
         }
-        (out, control)
+        out
     }
+}
+
+/// The optimal control at one (tau, y) and what it was found from, [`EndoModel::local`]
+/// (kept by [`Memo`] for the Jacobian at the same (tau, y)).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Found {
+    pub control: Control,
+    pub(crate) local: Local,
 }
 
 impl Rhs for EndoModel {
     /// Eq. 5.2: f = (f1, f2) with the optimal body axis substituted.
     fn rhs(&self, tau: f64, y: &Y) -> Y {
-        self.rhs_control(tau, y).0
+        let [r, v, pr, pv] = parts(y);
+        let local = self.local(tau, &r, &v);
+        let control = self.control_at(tau, &local, &pr, &pv);
+        self.rhs_at(y, &local, &control)
     }
 
-    /// f with its optimal control, which [`Rhs::jacobian_memo`] then need not search again.
+    /// f with its optimal control and local data, which [`Rhs::jacobian_memo`] then need
+    /// not compute again.
     fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
-        let (f, control) = self.rhs_control(tau, y);
+        let [r, v, pr, pv] = parts(y);
+        let local = self.local(tau, &r, &v);
+        let control = self.control_at(tau, &local, &pr, &pv);
+        let f = self.rhs_at(y, &local, &control);
         (
             f,
             Memo {
-                control: Some(control),
+                found: Some(Found { control, local }),
             },
         )
     }
 
     /// [`Rhs::jacobian`] with the control of the memo (a fresh search without one).
     fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Memo) -> Jac {
-        self.analytic_jacobian_from(tau, y, memo.control)
+        self.analytic_jacobian_from(tau, y, memo.found.as_ref())
     }
 
     /// df/dy of Eq. 5.2 by [`EndoModel::analytic_jacobian`] (forward-mode AD through the

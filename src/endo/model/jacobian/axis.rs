@@ -9,7 +9,7 @@ use crate::endo::bvp::Y;
 use crate::endo::model::aero_terms::AlphaSlice;
 use crate::endo::model::control::{Control, ControlCase, BRACKET_MARGIN_RAD, PHI_PARALLEL_RAD};
 use crate::endo::model::heads_up::HeadsUpH;
-use crate::endo::model::{parts, EndoModel};
+use crate::endo::model::{parts, EndoModel, Found};
 use crate::frames::{AeroFrame, PAD_SPEED_THRESHOLD};
 use nalgebra::{Matrix2, Vector2, Vector3};
 use std::f64::consts::PI;
@@ -44,12 +44,18 @@ impl EndoModel {
         self.optimum_from(tau, y, None)
     }
 
-    /// [`EndoModel::optimum`], the search skipped when `known` is the control at (tau, y)
-    /// (from the right-hand side there: the same bits).
-    pub(crate) fn optimum_from(&self, tau: f64, y: &Y, known: Option<Control>) -> Optimum {
+    /// [`EndoModel::optimum`], the local data and the search skipped when `known` holds them
+    /// at (tau, y) (from the right-hand side there: the same bits).
+    pub(crate) fn optimum_from(&self, tau: f64, y: &Y, known: Option<&Found>) -> Optimum {
         let [r, v, pr, pv] = parts(y);
-        let local = self.local(tau, &r, &v);
-        let control = known.unwrap_or_else(|| self.control_at(tau, &local, &pr, &pv));
+        let (local, control) = match known {
+            Some(f) => (f.local, f.control),
+            None => {
+                let local = self.local(tau, &r, &v);
+                let control = self.control_at(tau, &local, &pr, &pv);
+                (local, control)
+            }
+        };
         let stationary_heads_up =
             self.aero_frame == AeroFrame::HeadsUp && control.case == ControlCase::Stationary;
         let heads_up = stationary_heads_up

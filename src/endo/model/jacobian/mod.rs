@@ -52,7 +52,7 @@ pub(crate) use self::axis::Optimum;
 pub(crate) use self::scalar::Num;
 
 use self::scalar::{cross, dot, lift, lin, norm, re, scale, unit, Coefficients, Taylor, V3};
-use super::{Control, EndoModel};
+use super::{EndoModel, Found};
 use crate::endo::bvp::{Jac, Y};
 use crate::frames::{
     aero_geometry, heads_up_normal, AeroFrame, ALPHA_ZERO_RAD, CROSS_RANGE_AXIS_SIN,
@@ -104,9 +104,9 @@ impl EndoModel {
         self.analytic_jacobian_from(tau, y, None)
     }
 
-    /// [`EndoModel::analytic_jacobian`] with the optimal control at (tau, y) given when
-    /// known (`Some`: it must be [`EndoModel::control`]'s at the same (tau, y)).
-    pub(crate) fn analytic_jacobian_from(&self, tau: f64, y: &Y, known: Option<Control>) -> Jac {
+    /// [`EndoModel::analytic_jacobian`] with the optimal control at (tau, y) and its local
+    /// data given when known (`Some`: from the right-hand side at the same (tau, y)).
+    pub(crate) fn analytic_jacobian_from(&self, tau: f64, y: &Y, known: Option<&Found>) -> Jac {
         type D = DualSVec64<9>;
         let opt = self.optimum_from(tau, y, known);
         let yd: [D; 12] = std::array::from_fn(|k| match k {
