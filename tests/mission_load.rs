@@ -194,6 +194,7 @@ fn defaults_are_applied() {
         (1e-10, 1e-12, true)
     );
     assert_eq!(m.guidance.cycle_s, 1.0);
+    assert_eq!(m.guidance.junction_tolerance, 1e-7);
     assert_eq!(m.aero_frame, AeroFrame::HeadsUp);
     assert!(!m.target.descending);
     assert!(m.file.ends_with("missions/ch6-m3.toml"));
