@@ -157,7 +157,11 @@ fn bad_guidance_input_exits_2() {
         err.contains("guidance.endgame_s: expected a finite value >= 0 s, got -1"),
         "{err}"
     );
-    let (_, st) = fly("bad", "ch6-m1.toml", &["--set", "guidance.junction_tolerance=0"]);
+    let (_, st) = fly(
+        "bad",
+        "ch6-m1.toml",
+        &["--set", "guidance.junction_tolerance=0"],
+    );
     assert_eq!(st.status.code(), Some(2));
     let err = String::from_utf8_lossy(&st.stderr);
     assert!(err.contains("guidance.junction_tolerance"), "{err}");
