@@ -319,9 +319,12 @@ fn run_solver(
 /// Consecutive stalled FD iterations (accepted step below [`crate::endo::fd::STALL_LAMBDA`])
 /// after which the direct FD solve from the cold start gives up for the continuations.
 /// From the lift-off vacuum guess a direct solve that fails stalls first (Mission 3 at
-/// 185.2 km: steps of 4e-3 ... 2e-9 from iteration 9, line search failure at 20, ~2/3 of
-/// the whole plan's work); of the 12 Table 6.9-6.11 cases whose direct solve converges,
-/// none has two stalled iterations in a row, so those solves are unchanged.
+/// 185.2 km: |E|_inf stuck at 1.26-1.42 from iteration 4 with steps 1/64 ... 1/2048, line
+/// search failure at 20 without the limit; with it the solve stops at iteration 9, and
+/// with [`crate::endo::fd::STALL_LAMBDA`] = 1/64 it stopped at 11, a third of the whole
+/// q-limited plan's work); the direct solves that converge (the 12 Table 6.9-6.11 cases,
+/// the Ch. 7 robustness matrices, whose pinned counts did not move when STALL_LAMBDA went
+/// from 1/64 to 1/32) have no three stalled iterations in a row.
 pub const COLD_START_MAX_STALLED: usize = 3;
 
 /// The atmospheric solve of one junction iteration: directly from `guess` (FD with

@@ -38,8 +38,8 @@ pub struct FdOptions {
     pub max_stalled_iterations: usize,
 }
 
-/// An accepted step length below this (7 or more halvings) counts as a stalled iteration.
-pub const STALL_LAMBDA: f64 = 1.0 / 64.0;
+/// An accepted step length below this (6 or more halvings) counts as a stalled iteration.
+pub const STALL_LAMBDA: f64 = 1.0 / 32.0;
 
 impl Default for FdOptions {
     fn default() -> Self {
@@ -127,7 +127,7 @@ pub enum FdError {
     },
     #[error("FD step halving failed in Newton iteration {iteration}: residual {residual:e} not decreased")]
     LineSearchFailed { iteration: usize, residual: f64 },
-    #[error("FD stalled: {stalled} Newton iterations in a row up to {iteration} took steps below 1/64 (residual {residual:e})")]
+    #[error("FD stalled: {stalled} Newton iterations in a row up to {iteration} took steps below 1/32 (residual {residual:e})")]
     Stalled {
         iteration: usize,
         stalled: usize,
