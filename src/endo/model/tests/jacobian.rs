@@ -536,11 +536,12 @@ fn generic_rhs_reproduces_the_rhs_in(frame: AeroFrame) {
 /// costate held at p1 at every node. FD with the analytic Jacobian takes the same
 /// Newton iterations and step halvings as with the default one and lands on the same
 /// nodes (1e-9), in both conventions (heads-up: also with p_V tilted 0.01 towards Y_G, so the
-/// optimum leaves the plane of p_V and V_r). The iteration counts are pinned.
+/// optimum leaves the plane of p_V and V_r). The iteration counts are pinned (zero
+/// sideslip: 13 before the chord iterations of `fd::CHORD_STEP`, 14 with them).
 #[test]
 fn fd_converges_as_with_the_default_jacobian() {
     for (frame, tilt, iterations) in [
-        (AeroFrame::ZeroSideslip, 0.0, 13),
+        (AeroFrame::ZeroSideslip, 0.0, 14),
         (AeroFrame::HeadsUp, 0.0, 11),
         (AeroFrame::HeadsUp, 0.01, 12),
     ] {
