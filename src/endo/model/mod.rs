@@ -83,6 +83,8 @@ use crate::propulsion::Engine;
 use crate::truth::{guidance_y_axis, TruthError};
 use crate::units::Scales;
 use nalgebra::Vector3;
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU64, Ordering};
 use thiserror::Error;
 
 /// Why the atmospheric model could not be built.
@@ -179,6 +181,24 @@ pub struct EndoModel {
     /// (tau at the end of the vertical rise, the pad's unit vertical in ECI): before it
     /// the body axis is that vertical (`endo.vertical_rise_s`, MODEL.md open point).
     vertical_rise: (f64, Vector3<f64>),
+    /// Identity of this model's data for [`LOCAL_CACHE`] (a clone keeps it: same data).
+    id: u64,
+}
+
+/// Source of [`EndoModel`] identities.
+static NEXT_MODEL_ID: AtomicU64 = AtomicU64::new(0);
+
+fn next_model_id() -> u64 {
+    NEXT_MODEL_ID.fetch_add(1, Ordering::Relaxed)
+}
+
+thread_local! {
+    /// The last [`EndoModel::local`] evaluated on this thread, keyed by the model's id and
+    /// the bits of (tau, r, V): the FPI costate sweep (Sec. 5.2.3) iterates the costate at
+    /// a node with its state fixed, so every inner iteration there asks for the same local
+    /// data (atmosphere, Mach fits, thrust). A hit returns what a fresh evaluation would
+    /// give, bit for bit.
+    static LOCAL_CACHE: Cell<Option<(u64, [u64; 7], Local)>> = const { Cell::new(None) };
 }
 
 /// (r, V, p_r, p_V) of y.
@@ -234,6 +254,7 @@ impl EndoModel {
                 let t = scales.time_nd(mission.endo.vertical_rise_s);
                 ((t / h).round() * h, up)
             },
+            id: next_model_id(),
         })
     }
 
@@ -243,6 +264,7 @@ impl EndoModel {
     pub fn with_aero_scale(&self, s: f64) -> Self {
         Self {
             aero_scale: s,
+            id: next_model_id(),
             ..self.clone()
         }
     }
@@ -286,6 +308,18 @@ impl EndoModel {
     }
 
     fn local(&self, tau: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Local {
+        let key = [tau, r.x, r.y, r.z, v.x, v.y, v.z].map(f64::to_bits);
+        if let Some((id, k, local)) = LOCAL_CACHE.get() {
+            if id == self.id && k == key {
+                return local;
+            }
+        }
+        let local = self.local_uncached(tau, r, v);
+        LOCAL_CACHE.set(Some((self.id, key, local)));
+        local
+    }
+
+    fn local_uncached(&self, tau: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Local {
         let rn = r.norm();
         let r0 = self.scales.length_m;
         let altitude_m = self.scales.len_m(rn - 1.0);

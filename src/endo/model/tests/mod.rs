@@ -136,3 +136,24 @@ impl Rng {
         )
     }
 }
+
+/// The thread's cache of [`EndoModel::local`] keeps models apart: two models at the same
+/// (tau, r, V), asked in turn, each get their own local data, equal to a fresh evaluation.
+#[test]
+fn local_cache_keeps_models_apart() {
+    let a = model();
+    let b = a.with_aero_scale(0.5);
+    let (tau, r, v) = (
+        0.01,
+        Vector3::new(1.01, 0.02, 0.3),
+        Vector3::new(0.1, 0.05, 0.02),
+    );
+    for _ in 0..2 {
+        for m in [&a, &b] {
+            let (hit, fresh) = (m.local(tau, &r, &v), m.local_uncached(tau, &r, &v));
+            assert_eq!(hit.k.to_bits(), fresh.k.to_bits());
+            assert_eq!(hit.thrust.to_bits(), fresh.thrust.to_bits());
+        }
+    }
+    assert_eq!(b.local(tau, &r, &v).k, 0.5 * a.local(tau, &r, &v).k);
+}
