@@ -150,19 +150,20 @@ fn no_plan_at_the_first_cycle_exits_1_naming_it_and_writes_nothing() {
 
 #[test]
 fn bad_guidance_input_exits_2() {
-    let (_, st) = fly("bad", "ch6-m1.toml", &["--set", "guidance.endgame_s=-1"]);
-    assert_eq!(st.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&st.stderr);
-    assert!(
-        err.contains("guidance.endgame_s: expected a finite value >= 0 s, got -1"),
-        "{err}"
-    );
-    let (_, st) = fly(
-        "bad",
-        "ch6-m1.toml",
-        &["--set", "guidance.junction_tolerance=0"],
-    );
-    assert_eq!(st.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&st.stderr);
-    assert!(err.contains("guidance.junction_tolerance"), "{err}");
+    let cases = [
+        (
+            "guidance.endgame_s=-1",
+            "guidance.endgame_s: expected a finite value >= 0 s, got -1",
+        ),
+        (
+            "guidance.junction_tolerance=0",
+            "guidance.junction_tolerance",
+        ),
+    ];
+    for (set, message) in cases {
+        let (_, st) = fly("bad", "ch6-m1.toml", &["--set", set]);
+        assert_eq!(st.status.code(), Some(2), "{set}");
+        let err = String::from_utf8_lossy(&st.stderr);
+        assert!(err.contains(message), "{set}: {err}");
+    }
 }

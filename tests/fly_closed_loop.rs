@@ -52,14 +52,7 @@ fn off_nominal(set: &str) {
     let m = common::mission("ch6-m6", &["endo.solver=fd", set]);
     let out = fly(&m).unwrap_or_else(|e| panic!("{set}: {e}"));
     let e = &out.summary.errors;
-    assert!(
-        e.delta_r_m.abs() < 10.0
-            && e.delta_v_mps.abs() < 0.5
-            && e.delta_gamma_deg.abs() < 0.01
-            && e.delta_i_deg.abs() < 1e-3
-            && e.delta_e.abs() < 1e-4,
-        "{set}: {e:?}"
-    );
+    common::assert_table_6_12_precision(e, set);
     // Failed cycles are counted and flown through; a handful at most.
     assert!(
         out.summary.cycles.failures <= 5,

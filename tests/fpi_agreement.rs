@@ -45,14 +45,7 @@ fn mission_7_closed_loop_fpi_reaches_its_orbit() {
     let m = common::mission("ch6-m7", &["endo.solver=fpi"]);
     let out = fly(&m).unwrap_or_else(|e| panic!("{e}"));
     let e = &out.summary.errors;
-    assert!(
-        e.delta_r_m.abs() < 10.0
-            && e.delta_v_mps.abs() < 0.5
-            && e.delta_gamma_deg.abs() < 0.01
-            && e.delta_i_deg.abs() < 1e-3
-            && e.delta_e.abs() < 1e-4,
-        "{e:?}"
-    );
+    common::assert_table_6_12_precision(e, "ch6-m7 FPI");
     assert!(out.flight.cycles.iter().any(|c| c.solver == "fpi+ams"));
     assert_eq!(out.summary.cycles.failures, 0);
 }

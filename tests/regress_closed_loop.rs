@@ -87,14 +87,7 @@ fn fly_row(row: &Row, solver: &str) -> FlightSummary {
         .count();
     assert!(by_solver > 100, "{tag}: {by_solver} first-stage cycles");
     let e = &s.errors;
-    assert!(
-        e.delta_r_m.abs() < 10.0
-            && e.delta_v_mps.abs() < 0.5
-            && e.delta_gamma_deg.abs() < 0.01
-            && e.delta_i_deg.abs() < 1e-3
-            && e.delta_e.abs() < 1e-4,
-        "{tag}: {e:?}"
-    );
+    common::assert_table_6_12_precision(e, &tag);
     let t = times(&s);
     assert!((164.1..164.4).contains(&t[0]), "{tag}: tau_1 {}", t[0]);
     let stage2 = s.events.meco_s.unwrap_or(f64::NAN) - t[0];

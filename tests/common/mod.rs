@@ -30,3 +30,16 @@ pub fn plan_at(name: &str, altitude_km: f64, extra: &[&str]) -> PlanOutput {
 pub fn rel(a: f64, b: f64) -> f64 {
     a / b - 1.0
 }
+
+/// Issue 5 item 3: the insertion at least as precise as Table 6.12 (|dr| < 10 m,
+/// |dV| < 0.5 m/s, |dgamma| < 0.01 deg, |di| < 1e-3 deg, |de| < 1e-4).
+pub fn assert_table_6_12_precision(e: &ascent::output::flight::InsertionPrecision, tag: &str) {
+    assert!(
+        e.delta_r_m.abs() < 10.0
+            && e.delta_v_mps.abs() < 0.5
+            && e.delta_gamma_deg.abs() < 0.01
+            && e.delta_i_deg.abs() < 1e-3
+            && e.delta_e.abs() < 1e-4,
+        "{tag}: {e:?}"
+    );
+}
