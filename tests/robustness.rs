@@ -25,9 +25,9 @@ const M1_FD: [Pin; 8] = [
     (2, A, 7, 38, 5),
     (3, A, 8, 34, 8),
     (4, A, 8, 33, 6),
-    (5, D, 8, 42, 5),
+    (5, A, 8, 37, 7),
     (6, A, 8, 34, 6),
-    (7, D, 7, 29, 5),
+    (7, A, 8, 30, 5),
     (8, A, 8, 37, 6),
 ];
 const M1_FPI: [Pin; 8] = [
@@ -35,9 +35,9 @@ const M1_FPI: [Pin; 8] = [
     (2, A, 10, 38, 5),
     (3, A, 9, 39, 5),
     (4, A, 10, 40, 5),
-    (5, D, 9, 40, 5),
+    (5, A, 9, 50, 5),
     (6, A, 9, 40, 5),
-    (7, D, 9, 34, 5),
+    (7, A, 9, 37, 5),
     (8, A, 9, 40, 5),
 ];
 
@@ -69,33 +69,33 @@ const M2_FPI: [Pin; 8] = [
 /// Mission 3 (free node, guesses 9-16): every guess converges with either solver;
 /// Table 7.4 has FD working from 9 and 12 only, FPI from all eight.
 const M3_FD: [Pin; 8] = [
-    (9, D, 7, 31, 5),
+    (9, A, 8, 41, 5),
     (10, A, 8, 58, 5),
-    (11, D, 7, 40, 5),
+    (11, A, 7, 31, 5),
     (12, A, 8, 35, 6),
     (13, A, 8, 39, 6),
-    (14, D, 7, 26, 5),
+    (14, A, 9, 37, 6),
     (15, A, 8, 37, 5),
-    (16, D, 8, 30, 5),
+    (16, A, 8, 29, 5),
 ];
 const M3_FPI: [Pin; 8] = [
-    (9, D, 9, 35, 5),
+    (9, A, 9, 38, 5),
     (10, A, 9, 40, 5),
-    (11, D, 10, 39, 5),
+    (11, A, 9, 37, 5),
     (12, A, 10, 41, 5),
     (13, A, 10, 41, 5),
-    (14, D, 10, 40, 5),
+    (14, A, 13, 49, 5),
     (15, A, 9, 41, 5),
-    (16, D, 10, 42, 5),
+    (16, A, 9, 40, 5),
 ];
 
-/// m(tau_f) of each pass's optimum (kg), FD and FPI alike: a free node admits a
-/// northbound and a southbound launch, and the guess decides which one the junction
-/// iteration finds.
-const M1_KG: [(Pass, f64); 2] = [(A, 39334.5564), (D, 39361.8124)];
-const M1_NO_Q_KG: [(Pass, f64); 2] = [(A, 39232.8601), (D, 39264.0384)];
+/// m(tau_f) of the optimum (kg), FD and FPI alike, every guess on the ascending pass: a
+/// free node admits a northbound and a southbound launch, and the lift-off guess starts on
+/// the one `target.descending` names (northbound as shipped).
+const M1_KG: [(Pass, f64); 1] = [(A, 39334.5564)];
+const M1_NO_Q_KG: [(Pass, f64); 1] = [(A, 39232.8601)];
 const M2_KG: [(Pass, f64); 1] = [(A, 39090.6087)];
-const M3_KG: [(Pass, f64); 2] = [(A, 39002.3640), (D, 39022.7650)];
+const M3_KG: [(Pass, f64); 1] = [(A, 39002.3640)];
 
 /// Run one mission's matrix with one solver (the cases in parallel, as `ascent
 /// robustness` does) and check every row against `pins`, every m(tau_f) against its
@@ -254,12 +254,14 @@ fn liftoff_pass(m: &Mission, g: &JunctionGuess) -> Pass {
 /// motion north (Eq. 3.9) and south (Eq. 3.10). Mission 2 fixes the node (-104 deg,
 /// reached northbound): every guess ends northbound (guesses 5 and 7 ended southbound
 /// before the rule, and the junction iteration failed from them). Mission 1 (free node)
-/// keeps the plane nearest the pad's angular momentum, which ties between the two and
-/// leaves 5 and 7 southbound.
+/// takes the pass of `target.descending`: northbound as shipped, southbound with it set
+/// (before, the plane nearest the pad's angular momentum, a tie that left 5 and 7
+/// southbound).
 #[test]
-fn liftoff_guess_pass_follows_a_fixed_node() {
+fn liftoff_guess_pass_follows_the_node_or_the_descending_flag() {
     let m2 = common::mission("ch7-m2", &[]);
     let m1 = common::mission("ch7-m1", &[]);
+    let m1_south = common::mission("ch7-m1", &["target.descending=true"]);
     let r0 = m2.site.position_m(&m2.planet).normalize();
     for (g, &(id, m1_pass, ..)) in m2.robustness.iter().zip(&M1_FD) {
         let i = g.guess.inclination_deg.to_radians();
@@ -271,6 +273,9 @@ fn liftoff_guess_pass_follows_a_fixed_node() {
         }
         assert_eq!(liftoff_pass(&m2, &g.guess), A, "Mission 2 guess {id}");
         assert_eq!(liftoff_pass(&m1, &g.guess), m1_pass, "Mission 1 guess {id}");
+        // A free node: the pass `target.descending` names.
+        assert_eq!(liftoff_pass(&m1, &g.guess), A, "Mission 1 guess {id}");
+        assert_eq!(liftoff_pass(&m1_south, &g.guess), D, "Mission 1 guess {id}");
     }
 }
 

@@ -2,23 +2,15 @@
 //! the initial guesses 3, 5 and 8 of Table 7.2, FD, first stage in closed loop.
 //!
 //! Measured (`ascent fly missions/ch7-m1.toml --set endo.solver=fd --set guess.r1_km=...`):
+//! all three fly to one extremal, m(tau_f) 39330.87 kg (tau_1 164.24 s, coast 551.36 s,
+//! stage-3 burn 194.12 s, tau_f 1112.46 s; the Mission 3 385.2 km row), agreeing to 0.01 kg.
+//! The dissertation's three FPI flights agree within 5 kg (38190.85-38195.69 kg).
 //!
-//! | guess | tau_1 | meco - tau_1 | coast | stage-3 burn | tau_f | m(tau_f) kg |
-//! |---|---|---|---|---|---|---|
-//! | 3 (50 km, 2200 m/s, 25 deg, 51 deg) | 164.24 | 202.74 | 551.36 | 194.12 | 1112.46 | 39330.87 |
-//! | 5 (50 km, 2400 m/s, 30 deg, 47 deg) | 164.20 | 202.74 | 557.97 | 192.12 | 1117.04 | 39358.29 |
-//! | 8 (60 km, 2400 m/s, 25 deg, 45 deg) | 164.24 | 202.74 | 551.36 | 194.12 | 1112.46 | 39330.87 |
-//!
-//! Guesses 3 and 8 lead to one extremal (they agree to 0.01 kg); guess 5 to a second one,
-//! 27.4 kg (0.07 %) heavier: with the node free, the 51.6 deg orbit can be entered on its
-//! ascending (northeast launch) or descending (southeast launch) pass, and guess 5 finds the
-//! descending one (`ascent robustness` classifies every guess so). The two differ in mass
-//! because the heads-up roll is tied to the mission's Y_G (the ascending plane) and the fits
-//! are not symmetric in alpha (its angle of attack at tau_1: -0.1 deg against 6.6 deg). The
-//! open-loop plans from the same guesses show the same two extremals (39334.56 and
-//! 39361.81 kg), so the closed loop keeps the extremal its first plan found. The
-//! dissertation's three FPI flights agree within 5 kg (38190.85-38195.69 kg); it reports no
-//! second extremal. This test keeps both facts.
+//! With the node free, the 51.6 deg orbit can be entered on its ascending (northeast
+//! launch) or descending (southeast launch) pass, both optima. The lift-off guess starts on
+//! the pass `target.descending` names (`vacuum::liftoff::guess_plane`; ascending here).
+//! Before that rule the pass came from a rounding tie, guess 5 started southbound, and its
+//! flight found the descending extremal, 27.4 kg heavier (39358.29 kg, coast 557.97 s).
 
 mod common;
 
@@ -42,11 +34,19 @@ fn flight(r1_km: f64, v1_mps: f64, gamma1_deg: f64, i_deg: f64) -> (f64, f64) {
 }
 
 #[test]
-fn guesses_3_and_8_fly_to_one_extremal_and_guess_5_to_a_heavier_one() {
+fn guesses_3_5_and_8_fly_to_one_extremal() {
     let g3 = flight(50.0, 2200.0, 25.0, 51.0);
     let g5 = flight(50.0, 2400.0, 30.0, 47.0);
     let g8 = flight(60.0, 2400.0, 25.0, 45.0);
-    assert!((g3.0 - g8.0).abs() < 0.05, "guess 3 {g3:?}, guess 8 {g8:?}");
+    for (id, g) in [(5, g5), (8, g8)] {
+        assert!(
+            (g.0 - g3.0).abs() < 0.05,
+            "guess 3 {g3:?}, guess {id} {g:?}"
+        );
+        assert!(
+            (g.1 - g3.1).abs() < 0.01,
+            "coast: guess 3 {g3:?}, guess {id} {g:?}"
+        );
+    }
     assert!((g3.0 - 39330.87).abs() < 0.5, "guess 3 {g3:?}");
-    assert!((g5.0 - 39358.29).abs() < 0.5, "guess 5 {g5:?}");
 }

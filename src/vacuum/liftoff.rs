@@ -46,10 +46,15 @@ pub fn default_guess(mission: &Mission) -> JunctionGuess {
 ///   the plane round, and fails (Mission 2, guesses 5 and 7 of Table 7.3, before this
 ///   rule).
 /// - Otherwise the node is free and both passes lead to optima (Missions 1 and 3,
-///   Tables 7.2 and 7.4): the plane of [`guess::target_plane_normal`], unchanged. From the
-///   pad that rule ties (the pad's angular momentum lies in its meridian plane, and the two
-///   planes are mirror images across it; the dot products differ by 1e-16), so rounding
-///   picks the pass, guess by guess.
+///   Tables 7.2 and 7.4): the pass the mission asks for with `target.descending` (Eqs.
+///   3.9-3.10), the pass whose launch azimuth also fixes the guidance frame Y_G of the
+///   plan and the truth model. (The nearest-normal rule of
+///   [`guess::target_plane_normal`] ties from the pad, because the pad's angular momentum
+///   lies in its meridian plane and the two planes are mirror images across it, so
+///   rounding picked the pass guess by guess: guesses 5 and 7 of Table 7.2 ended
+///   southbound, and the closed-loop flight from guess 5 of Table 7.5 found the
+///   southbound optimum, 27 kg heavier. It remains the fallback where no plane of
+///   inclination i passes through the pad.)
 pub fn guess_plane(mission: &Mission, problem: &Problem) -> Vector3<f64> {
     let t = &mission.target;
     let fixes_node = match t.kind {
@@ -70,6 +75,17 @@ pub fn guess_plane(mission: &Mission, problem: &Problem) -> Vector3<f64> {
                 desc
             } else {
                 asc
+            }
+        }
+        (_, _, Some([asc, desc])) if !fixes_node => {
+            let wanted = if t.descending { desc } else { asc };
+            // Where the old rule already lands on that pass (or the passes coincide, as
+            // for i = latitude), its normal as it was.
+            let nearest = guess::target_plane_normal(problem);
+            if (nearest - wanted).norm() < 1e-6 {
+                nearest
+            } else {
+                wanted
             }
         }
         _ => guess::target_plane_normal(problem),
