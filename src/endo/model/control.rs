@@ -67,8 +67,13 @@ use std::f64::consts::PI;
 
 /// How far the bracket extends beyond [0, Phi] (rad).
 pub const BRACKET_MARGIN_RAD: f64 = 0.25;
-/// Largest spacing of the samples of h' in the bracket (rad).
-pub const GRID_STEP_RAD: f64 = 0.05;
+/// Largest spacing of the samples of h' in the bracket (rad). The samples only seed the
+/// search (each local maximum among them is refined); H along beta is the thrust term's
+/// cosine of width pi plus aerodynamic terms quadratic in alpha, so two maxima closer than
+/// this do not arise on the missions here. 0.1 (from 0.05): the same plans on every
+/// pinned row (Tables 6.9-6.15, the 48 robustness cases, the flights; m(tau_f) to 1e-6 kg),
+/// the FPI plan 10 % and the FD plan 5 % fewer instructions.
+pub const GRID_STEP_RAD: f64 = 0.1;
 /// Phi below which p_V counts as parallel to V_r (rad).
 pub const PHI_PARALLEL_RAD: f64 = 1e-9;
 /// pi - Phi below which p_V counts as antiparallel to V_r (rad).
