@@ -147,7 +147,21 @@ pub fn plan_with_path_constraints(
         ..*opts
     };
     let plan = plan_from_liftoff(mission, &first)?;
-    settle(mission, opts, plan, first.tolerance, None)
+    settle(mission, opts, plan, first.tolerance)
+}
+
+/// [`plan_with_path_constraints`] from a full-throttle plan already made
+/// ([`plan_from_liftoff`] with `opts`), so a caller that needs that plan as well (the
+/// cold-start matrix of `ascent robustness`) does not solve it twice.
+pub fn constrain_cold_plan(
+    mission: &Mission,
+    opts: &JunctionOptions,
+    cold: AscentPlan,
+) -> Result<(AscentPlan, usize), JunctionError> {
+    if !mission.endo.q_limit {
+        return Ok((cold, 0));
+    }
+    settle(mission, opts, cold, opts.tolerance)
 }
 
 /// Re-plan the rest of the ascent from the in-flight state `now` (Sec. 6.3), before tau_1,
@@ -206,86 +220,71 @@ fn rebase(
     .map_err(|e| JunctionError::Model(e.to_string()))
 }
 
-/// The throttle fixed point: fly `plan`'s steering under the laws (from lift-off, or from
-/// the in-flight state), step the prescribed throttle towards what they give, re-plan,
-/// until it settles. `plan_tolerance` is the junction tolerance `plan` was solved to;
-/// intermediate re-plans are solved to [`REPLAN_TOLERANCE_PER_THROTTLE_STEP`] times the
-/// throttle step, and the plan returned to the mission's tolerance.
+/// The throttle fixed point from lift-off: fly `plan`'s steering under the laws, step the
+/// prescribed throttle towards what they give, re-plan, until it settles.
+/// `plan_tolerance` is the junction tolerance `plan` was solved to; intermediate re-plans
+/// are solved to [`REPLAN_TOLERANCE_PER_THROTTLE_STEP`] times the throttle step (never
+/// below `last`, the tolerance of the plan returned).
 fn settle(
     mission: &Mission,
     opts: &JunctionOptions,
     mut plan: AscentPlan,
     mut plan_tolerance: f64,
-    in_flight: Option<(&TruthState, &InFlightStart)>,
 ) -> Result<(AscentPlan, usize), JunctionError> {
-    let mut last: Option<Vec<f64>> = None;
-    let mut max_step = MAX_THROTTLE_STEP;
-    let replan = |plan: &AscentPlan, hist: ThrustHistory, opts: &JunctionOptions| match in_flight {
-        Some((_, start)) => plan_in_flight(mission, hist, opts, plan, start),
-        None => plan_with_history(mission, hist, opts, Some(plan)),
+    // Below the mission's tolerance if need be: the throttle samples move by far more than
+    // the error of x(tau_1) (the q law's gain), so settling them to THROTTLE_TOLERANCE
+    // needs plans closed to a fraction of it.
+    let last = JunctionOptions {
+        tolerance: opts
+            .tolerance
+            .min(REPLAN_TOLERANCE_PER_THROTTLE_STEP * THROTTLE_TOLERANCE),
+        ..*opts
     };
+    let mut updated = false;
+    let mut max_step = MAX_THROTTLE_STEP;
     let mut k = 0;
     while k < MAX_THROTTLE_UPDATES {
-        let (taus, etas) = match in_flight {
-            Some((now, _)) => throttle_samples_from(mission, &plan, now)?,
-            None => throttle_samples(mission, &plan)?,
-        };
-        // Change from the history the plan flew, at the new samples.
-        let change = last.as_ref().map_or(f64::INFINITY, |_: &Vec<f64>| {
-            taus.iter()
+        let (taus, etas) = throttle_samples(mission, &plan)?;
+        // The throttle the plan flew, at the new samples.
+        let flown: Vec<f64> = taus
+            .iter()
+            .map(|&t| plan.model.history().throttle(t))
+            .collect();
+        let change = if updated {
+            flown
+                .iter()
                 .zip(&etas)
-                .map(|(&t, e)| (plan.model.history().throttle(t) - e).abs())
+                .map(|(f, e)| (f - e).abs())
                 .fold(0.0, f64::max)
-        });
+        } else {
+            f64::INFINITY
+        };
         if change < THROTTLE_TOLERANCE
-            || (last.is_none()
-                && in_flight.is_none()
-                && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal))
+            || (!updated && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal))
         {
-            if plan_tolerance
-                > opts
-                    .tolerance
-                    .min(REPLAN_TOLERANCE_PER_THROTTLE_STEP * THROTTLE_TOLERANCE)
-            {
+            if plan_tolerance > last.tolerance {
                 let hist = plan.model.history().clone();
-                plan = replan(&plan, hist, opts)?;
+                plan = plan_with_history(mission, hist, &last, Some(&plan))?;
             }
             return Ok((plan, k));
         }
-        // The throttle the current plan flies at the samples, moved towards the laws' value.
-        let stepped: Vec<f64> = taus
+        // The flown throttle moved towards the laws' value.
+        let stepped: Vec<f64> = flown
             .iter()
             .zip(&etas)
-            .map(|(&t, &e)| {
-                let f = plan.model.history().throttle(t);
-                f + (e - f).clamp(-max_step, max_step)
-            })
+            .map(|(&f, &e)| f + (e - f).clamp(-max_step, max_step))
             .collect();
-        let hist = match in_flight {
-            Some((now, start)) => {
-                let later: Vec<(f64, f64)> =
-                    taus.iter().copied().zip(stepped.iter().copied()).collect();
-                rebase(mission, now, start.tau0, stepped[0], &later)?.0
-            }
-            None => {
-                ThrustHistory::from_samples(mission, &taus, &stepped)
-                    .map_err(|e| JunctionError::Model(e.to_string()))?
-                    .0
-            }
-        };
-        let applied = taus
+        let applied = flown
             .iter()
             .zip(&stepped)
-            .map(|(&t, s)| (s - plan.model.history().throttle(t)).abs())
+            .map(|(f, s)| (s - f).abs())
             .fold(0.0, f64::max);
-        // Below the mission's tolerance near the end: the throttle samples move by far
-        // more than the error of x(tau_1) (the q law's gain), so settling them to
-        // THROTTLE_TOLERANCE needs plans closed to a fraction of it.
-        let floor = opts
-            .tolerance
-            .min(REPLAN_TOLERANCE_PER_THROTTLE_STEP * THROTTLE_TOLERANCE);
+        let (hist, _) = ThrustHistory::from_samples(mission, &taus, &stepped)
+            .map_err(|e| JunctionError::Model(e.to_string()))?;
         let loose = JunctionOptions {
-            tolerance: floor.max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * applied),
+            tolerance: last
+                .tolerance
+                .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * applied),
             ..*opts
         };
         k += 1;
@@ -295,11 +294,11 @@ fn settle(
                 loose.tolerance
             );
         }
-        match replan(&plan, hist, &loose) {
+        match plan_with_history(mission, hist, &loose, Some(&plan)) {
             Ok(next) => {
                 plan = next;
                 plan_tolerance = loose.tolerance;
-                last = Some(etas);
+                updated = true;
                 max_step = (2.0 * max_step).min(MAX_THROTTLE_STEP);
             }
             Err(e) if max_step / 2.0 < MIN_THROTTLE_STEP => {

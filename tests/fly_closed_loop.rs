@@ -16,14 +16,7 @@ fn mission_7_closed_loop_fd_reaches_its_orbit() {
     let out = fly(&m).unwrap_or_else(|e| panic!("{e}"));
     let s = &out.summary;
     let e = &s.errors;
-    assert!(
-        e.delta_r_m.abs() < 10.0 && e.delta_v_mps.abs() < 0.5 && e.delta_gamma_deg.abs() < 0.01,
-        "{e:?}"
-    );
-    assert!(
-        e.delta_i_deg.abs() < 1e-3 && e.delta_e.abs() < 1e-4,
-        "{e:?}"
-    );
+    common::assert_table_6_12_precision(e, "");
     assert_eq!(s.cycles.failures, 0);
     let c = &out.flight.cycles;
     let tau1 = s.events.tau1_s.unwrap();

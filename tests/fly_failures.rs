@@ -76,14 +76,7 @@ fn failed_cycles_are_counted_and_the_flight_goes_on() {
     assert!(out.flight.cycles[6].converged);
     // A missed second or two changes nothing that matters: Table 6.12 precision.
     let e = &s.errors;
-    assert!(
-        e.delta_r_m.abs() < 10.0 && e.delta_v_mps.abs() < 0.5 && e.delta_gamma_deg.abs() < 0.01,
-        "{e:?}"
-    );
-    assert!(
-        e.delta_i_deg.abs() < 1e-3 && e.delta_e.abs() < 1e-4,
-        "{e:?}"
-    );
+    common::assert_table_6_12_precision(e, "");
 }
 
 #[test]

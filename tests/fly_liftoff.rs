@@ -23,14 +23,7 @@ fn check(name: &str) -> ascent::run::fly::FlyOutput {
     let s = &out.summary;
     // Table 6.12 precision (issue 5 item 3).
     let e = &s.errors;
-    assert!(
-        e.delta_r_m.abs() < 10.0 && e.delta_v_mps.abs() < 0.5 && e.delta_gamma_deg.abs() < 0.01,
-        "{name}: {e:?}"
-    );
-    assert!(
-        e.delta_i_deg.abs() < 1e-3 && e.delta_e.abs() < 1e-4,
-        "{name}: {e:?}"
-    );
+    common::assert_table_6_12_precision(e, name);
     assert_eq!(s.cutoff.reason, CutoffReason::Energy);
     assert_eq!(s.cycles.failures, 0, "{name}");
     // Cycle 0 is the lift-off plan; none in the atmospheric stage; AMS from the first

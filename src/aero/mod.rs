@@ -68,6 +68,27 @@ pub struct AeroCoefficients {
     pub cn_mach_alpha: f64,
 }
 
+impl AeroCoefficients {
+    /// The coefficients at `alpha_rad` from the fits' (value, d/dMa) of
+    /// [CA0, CA1, CA2] and [CN0, CN1, CN2] ([`RationalAero::fits_at`]).
+    pub(crate) fn from_fits(fits: &[[(f64, f64); 3]; 2], alpha_rad: f64) -> Self {
+        let (ca, ca_mach, ca_alpha, ca_alpha2, ca_mach_alpha) = quadratic(fits[0], alpha_rad);
+        let (cn, cn_mach, cn_alpha, cn_alpha2, cn_mach_alpha) = quadratic(fits[1], alpha_rad);
+        Self {
+            ca,
+            cn,
+            ca_mach,
+            cn_mach,
+            ca_alpha,
+            cn_alpha,
+            ca_alpha2,
+            cn_alpha2,
+            ca_mach_alpha,
+            cn_mach_alpha,
+        }
+    }
+}
+
 /// C = c0 + c1 alpha + c2 alpha^2 from fits `(value, d/dMa)`: (C, dC/dMa, dC/dalpha,
 /// d2C/dalpha2, d2C/dMa dalpha).
 fn quadratic(c: [(f64, f64); 3], alpha: f64) -> (f64, f64, f64, f64, f64) {
@@ -86,51 +107,44 @@ impl RationalAero {
     /// the fits are evaluated; the Mach derivatives are those of the fits inside that
     /// interval (end points included) and 0 outside it.
     pub fn coefficients(&self, mach: f64, alpha_rad: f64) -> AeroCoefficients {
-        // max/min rather than f64::clamp, which panics on a NaN or negative clamp; a NaN
-        // Mach number stays NaN (f64::max would turn it into 0).
-        let m = if mach.is_nan() {
+        AeroCoefficients::from_fits(&self.fits_at(mach), alpha_rad)
+    }
+
+    /// Mach number `mach` clamped to [0, `mach_clamp`]. max/min rather than f64::clamp,
+    /// which panics on a NaN or negative clamp; a NaN Mach number stays NaN (f64::max
+    /// would turn it into 0).
+    fn clamped(&self, mach: f64) -> f64 {
+        if mach.is_nan() {
             mach
         } else {
             mach.max(0.0).min(self.mach_clamp)
-        };
+        }
+    }
+
+    /// (value, d/dMa) of [CA0, CA1, CA2] and [CN0, CN1, CN2] at `mach`, clamped; the
+    /// slopes are 0 outside [0, `mach_clamp`] (end points included inside).
+    pub(crate) fn fits_at(&self, mach: f64) -> [[(f64, f64); 3]; 2] {
         let inside = if (0.0..=self.mach_clamp).contains(&mach) {
             1.0
         } else {
             0.0
         };
-        let x = self.power_table(m);
+        let x = self.power_table(self.clamped(mach));
         let fit = |f: &RationalFit| {
             let (v, s) = f.value_and_slope_at(&x);
             (v, s * inside)
         };
-        let (ca, ca_mach, ca_alpha, ca_alpha2, ca_mach_alpha) =
-            quadratic([fit(&self.ca0), fit(&self.ca1), fit(&self.ca2)], alpha_rad);
-        let (cn, cn_mach, cn_alpha, cn_alpha2, cn_mach_alpha) =
-            quadratic([fit(&self.cn0), fit(&self.cn1), fit(&self.cn2)], alpha_rad);
-        AeroCoefficients {
-            ca,
-            cn,
-            ca_mach,
-            cn_mach,
-            ca_alpha,
-            cn_alpha,
-            ca_alpha2,
-            cn_alpha2,
-            ca_mach_alpha,
-            cn_mach_alpha,
-        }
+        [
+            [fit(&self.ca0), fit(&self.ca1), fit(&self.ca2)],
+            [fit(&self.cn0), fit(&self.cn1), fit(&self.cn2)],
+        ]
     }
 
     /// (C_A, C_N, C_N,alpha at alpha = 0) at Mach `mach` (clamped as in
     /// [`RationalAero::coefficients`]) and `alpha_rad`, without the slopes: what the truth
     /// model's forces need, bitwise equal to the same entries of `coefficients`.
     pub fn forces(&self, mach: f64, alpha_rad: f64) -> (f64, f64, f64) {
-        let m = if mach.is_nan() {
-            mach
-        } else {
-            mach.max(0.0).min(self.mach_clamp)
-        };
-        let x = self.power_table(m);
+        let x = self.power_table(self.clamped(mach));
         let c = |f0: &RationalFit, f1: &RationalFit, f2: &RationalFit| {
             let (c0, c1, c2) = (f0.value_at(&x), f1.value_at(&x), f2.value_at(&x));
             (c0 + (c1 + c2 * alpha_rad) * alpha_rad, c1)

@@ -71,13 +71,7 @@ impl Replanner for ClosedLoopFirstStage {
         _last: Option<&GuidancePlan>,
     ) -> Result<Replan, ReplanFailure> {
         let m = &self.mission;
-        let fail = |message: String| ReplanFailure {
-            stats: SolveStats {
-                iterations: 0,
-                residual: f64::NAN,
-            },
-            message,
-        };
+        let fail = ReplanFailure::unsolved;
         let opts = JunctionOptions::from_mission(m);
         let (ap, _updates) = match &self.current {
             None if now.state.t_s == 0.0 => plan_with_path_constraints(m, &opts),

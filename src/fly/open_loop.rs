@@ -53,13 +53,7 @@ impl Replanner for OpenLoopFirstStage {
         _last: Option<&GuidancePlan>,
     ) -> Result<Replan, ReplanFailure> {
         let m = &self.mission;
-        let fail = |message: String| ReplanFailure {
-            stats: SolveStats {
-                iterations: 0,
-                residual: f64::NAN,
-            },
-            message,
-        };
+        let fail = ReplanFailure::unsolved;
         if now.state.t_s != 0.0 || now.state.segment_propellant_used_kg != 0.0 {
             return Err(fail(format!(
                 "the open-loop first stage plans from lift-off only (t = {} s)",

@@ -35,6 +35,19 @@ pub struct ReplanFailure {
     pub message: String,
 }
 
+impl ReplanFailure {
+    /// A failure before or outside any solver iteration (no iterations, no residual).
+    pub fn unsolved(message: String) -> Self {
+        Self {
+            stats: SolveStats {
+                iterations: 0,
+                residual: f64::NAN,
+            },
+            message,
+        }
+    }
+}
+
 /// Re-plans the rest of the ascent from the current state. The driver asks, at every
 /// guidance cycle before the end game, the first re-planner of its list that
 /// [`Replanner::handles`] the state; none handling it means no re-plan that cycle (the

@@ -7,14 +7,14 @@
 //! One case is: the cold plan from the guess ([`crate::junction::plan_from_liftoff`]: the
 //! junction iteration of Sec. 5.1 with the guess's profile as the first atmospheric
 //! profile), whose junction and solver iterations the row reports; then, when
-//! `endo.q_limit` is on, the whole plan with the path constraints
-//! ([`crate::junction_throttle::plan_with_path_constraints`], which starts by solving the
-//! same cold plan once more) for m(tau_f). Without the q-limit the cold plan is the plan.
+//! `endo.q_limit` is on, the whole plan with the path constraints from that cold plan
+//! ([`crate::junction_throttle::constrain_cold_plan`]) for m(tau_f). Without the q-limit the
+//! cold plan is the plan.
 
 use super::isolate::{run_capped, ChildOutcome};
 use crate::error::Error;
 use crate::junction::{plan_from_liftoff, AscentPlan, JunctionError, JunctionOptions};
-use crate::junction_throttle::plan_with_path_constraints;
+use crate::junction_throttle::constrain_cold_plan;
 use crate::mission::{EndoSolver, Mission, RobustnessGuess};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -207,19 +207,15 @@ pub fn run_case(mission: &Mission, case: &Case) -> MatrixRow {
         Err(e) => return failed(short_reason(&e), &e),
     };
     let (junction, endo) = (cold.junction_work.iterations, cold.endo_work.iterations);
-    let (plan, updates) = if m.endo.q_limit {
-        match plan_with_path_constraints(&m, &opts) {
-            Ok(done) => done,
-            Err(e) => {
-                return MatrixRow {
-                    junction_iterations: Some(junction),
-                    solver_iterations: Some(endo),
-                    ..failed(format!("path-constraint re-plan: {}", short_reason(&e)), &e)
-                }
+    let (plan, updates) = match constrain_cold_plan(&m, &opts, cold) {
+        Ok(done) => done,
+        Err(e) => {
+            return MatrixRow {
+                junction_iterations: Some(junction),
+                solver_iterations: Some(endo),
+                ..failed(format!("path-constraint re-plan: {}", short_reason(&e)), &e)
             }
         }
-    } else {
-        (cold, 0)
     };
     let (rows, _) = crate::vacuum::profile::sample(&plan.vacuum, &m, 1e6);
     let tau1 = plan.vacuum.setup.start.time_s;

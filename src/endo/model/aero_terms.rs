@@ -63,54 +63,13 @@ impl MachFits {
         let AeroModel::Rational(r) = aero else {
             return None;
         };
-        let mach_clamp = r.mach_clamp;
-        let m = if mach.is_nan() {
-            mach
-        } else {
-            mach.max(0.0).min(mach_clamp)
-        };
-        let inside = if (0.0..=mach_clamp).contains(&mach) {
-            1.0
-        } else {
-            0.0
-        };
-        let x = r.power_table(m);
-        let fit = |f: &crate::aero::RationalFit| {
-            let (v, s) = f.value_and_slope_at(&x);
-            (v, s * inside)
-        };
-        Some(Self {
-            ca: [fit(&r.ca0), fit(&r.ca1), fit(&r.ca2)],
-            cn: [fit(&r.cn0), fit(&r.cn1), fit(&r.cn2)],
-        })
+        let [ca, cn] = r.fits_at(mach);
+        Some(Self { ca, cn })
     }
 
     /// The coefficients at angle of attack `alpha_rad`.
     pub fn coefficients(&self, alpha_rad: f64) -> AeroCoefficients {
-        let q = |c: &[(f64, f64); 3]| {
-            let [(c0, d0), (c1, d1), (c2, d2)] = *c;
-            (
-                c0 + (c1 + c2 * alpha_rad) * alpha_rad,
-                d0 + (d1 + d2 * alpha_rad) * alpha_rad,
-                c1 + 2.0 * c2 * alpha_rad,
-                2.0 * c2,
-                d1 + 2.0 * d2 * alpha_rad,
-            )
-        };
-        let (ca, ca_mach, ca_alpha, ca_alpha2, ca_mach_alpha) = q(&self.ca);
-        let (cn, cn_mach, cn_alpha, cn_alpha2, cn_mach_alpha) = q(&self.cn);
-        AeroCoefficients {
-            ca,
-            cn,
-            ca_mach,
-            cn_mach,
-            ca_alpha,
-            cn_alpha,
-            ca_alpha2,
-            cn_alpha2,
-            ca_mach_alpha,
-            cn_mach_alpha,
-        }
+        AeroCoefficients::from_fits(&[self.ca, self.cn], alpha_rad)
     }
 }
 
