@@ -216,6 +216,25 @@ fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y>
         .collect()
 }
 
+/// `plan`'s nodes at the n + 1 nodes of [0, tau_1] of `history` (a new throttle history of
+/// the same vehicle from lift-off), each taken where `plan` had burned the same propellant
+/// ([`ThrustHistory::time_at_same_burn`]), interpolated linearly in time: a throttle change
+/// stretches the trajectory where it acts, not uniformly.
+fn resample_by_burn(plan: &AscentPlan, history: &ThrustHistory, n: usize) -> Vec<Y> {
+    let bc = &plan.boundary;
+    let old = plan.model.history();
+    let tau1 = history.tau1();
+    (0..=n)
+        .map(|i| {
+            let tau = old.time_at_same_burn(history, tau1 * i as f64 / n as f64);
+            let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, bc.n as f64);
+            let j = (s.floor() as usize).min(bc.n - 1);
+            let w = s - j as f64;
+            plan.nodes[j] * (1.0 - w) + plan.nodes[j + 1] * w
+        })
+        .collect()
+}
+
 /// The initial atmospheric profile from the lift-off guess: states rescaled in time onto
 /// the grid, costates by Eq. 5.66 run back from p1 (Schuler frequency at the pad).
 fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
@@ -473,7 +492,7 @@ fn plan_leg(
                     p[0] = join(&x0, &p0);
                     p
                 }
-                None => regrid(&w.nodes, n),
+                None => resample_by_burn(w, model.history(), n),
             };
             (
                 split(prof.last().expect("nodes")).0,

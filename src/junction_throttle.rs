@@ -13,6 +13,7 @@ use crate::junction::{
     plan_from_liftoff, plan_in_flight, plan_with_history, AscentPlan, InFlightStart, JunctionError,
     JunctionOptions,
 };
+use crate::junction_homotopy::COARSE_NODES;
 use crate::mission::{Mission, TruthOptions};
 use crate::truth::{
     guidance_y_axis, start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings,
@@ -20,8 +21,12 @@ use crate::truth::{
 };
 use nalgebra::Vector3;
 
-/// Largest change of the throttle samples at convergence.
-pub const THROTTLE_TOLERANCE: f64 = 1e-7;
+/// Largest change of the throttle samples at convergence. The throttle flights (truth
+/// model at `truth.rel_tol` = 1e-10) put a noise floor of about 2e-7 under the change
+/// (ch7-m1 guess 1 with FD stagnated at 1.2-2.7e-7 for five updates with 1e-7); settling
+/// to 1e-6 instead moves m(tau_f) by 2e-5 kg and tau_1 by 6e-6 s (Missions 3 and 5 at
+/// 185.2 km, against 1e-7) and saves one re-plan on most missions.
+pub const THROTTLE_TOLERANCE: f64 = 1e-6;
 /// Most re-plans with an updated throttle history.
 pub const MAX_THROTTLE_UPDATES: usize = 60;
 /// Largest change of any throttle sample in one update: the history moves towards what
@@ -139,14 +144,26 @@ pub fn plan_with_path_constraints(
     }
     // The full-throttle plan only gives the first throttle samples, and the first update
     // moves them by up to MAX_THROTTLE_STEP: its junction is closed to that step's
-    // tolerance.
+    // tolerance, and it is solved on the coarse grid of the mesh continuation
+    // (COARSE_NODES intervals; the grid moves x(tau_1) by far less than that tolerance:
+    // Mission 3's first junction jump is 7.535e-2 at 40 intervals, 7.541e-2 at 100). The cold start's direct solve converges there where on the mission's grid
+    // it may stall first (Mission 3 at 185.2 km with FD: 11 iterations at 40 intervals
+    // against a failed direct attempt and the mesh continuation at 100; the whole plan
+    // 35 % fewer instructions); the first update starts the mission's grid from it.
     let first = JunctionOptions {
         tolerance: opts
             .tolerance
             .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * MAX_THROTTLE_STEP),
         ..*opts
     };
-    let plan = plan_from_liftoff(mission, &first)?;
+    let coarse_nodes = COARSE_NODES.min(mission.endo.nodes / 2);
+    let plan = if coarse_nodes >= 2 {
+        let mut coarse = mission.clone();
+        coarse.endo.nodes = coarse_nodes;
+        plan_from_liftoff(&coarse, &first)?
+    } else {
+        plan_from_liftoff(mission, &first)?
+    };
     settle(mission, opts, plan, first.tolerance)
 }
 

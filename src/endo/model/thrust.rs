@@ -234,6 +234,20 @@ impl ThrustHistory {
             .map_or(0.0, |s| s.mass_end_kg - s.jettison_kg)
     }
 
+    /// The time at which this history has burned, in the same segment, the propellant that
+    /// `other` (a history of the same vehicle) has burned at `tau` (clamped to
+    /// [0, other's tau_1]): maps a trajectory planned under `other` onto this history by
+    /// propellant used instead of by time, so the mass at the mapped time is the same.
+    pub fn time_at_same_burn(&self, other: &ThrustHistory, tau: f64) -> f64 {
+        let tau = tau.clamp(0.0, other.tau1());
+        let k = other.spans.partition_point(|s| s.tau_end <= tau);
+        let k = k.min(other.spans.len() - 1).min(self.spans.len() - 1);
+        let (o, s) = (&other.spans[k], &self.spans[k]);
+        let burned = other.integral(tau) - other.integral(o.tau_start);
+        self.time_of_integral(self.integral(s.tau_start) + burned)
+            .clamp(s.tau_start, s.tau_end)
+    }
+
     /// F(tau) = integral of eta from tau[0] to tau (negative before tau[0]).
     fn integral(&self, tau: f64) -> f64 {
         let (t, e, c) = (&self.tau, &self.eta, &self.cum);

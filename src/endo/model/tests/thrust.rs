@@ -116,6 +116,40 @@ fn two_atmospheric_segments_with_a_jettison() {
     assert!((a.thrust_g0 - want).abs() < 1e-9, "{} {want}", a.thrust_g0);
 }
 
+/// The burn map between a throttled and the full-throttle history of two atmospheric
+/// segments: the mapped time has the same mass (same segment, same propellant used), the
+/// ends map to the ends, and before the throttle first changes the map is the identity.
+#[test]
+fn time_at_same_burn_keeps_the_mass() {
+    let mut m = mission();
+    m.vehicle.segments[0].jettison_kg = 5_000.0;
+    m.vehicle.segments[1].atmospheric = true;
+    let s = Scales::new(&m.planet);
+    let (full, _) = ThrustHistory::full_throttle(&m).unwrap();
+    let tau: Vec<f64> = [0.0, 40.0, 60.0, 90.0, 110.0, 170.0, 180.0]
+        .iter()
+        .map(|&t| s.time_nd(t))
+        .collect();
+    let eta = [1.0, 1.0, 0.6, 0.6, 1.0, 1.0, 0.7];
+    let (throttled, tau1) = ThrustHistory::from_samples(&m, &tau, &eta).unwrap();
+    assert!(tau1 > full.tau1());
+    for k in 0..=200 {
+        let t = tau1 * k as f64 / 200.0;
+        let mapped = full.time_at_same_burn(&throttled, t);
+        assert_eq!(full.segment(mapped), throttled.segment(t), "{k}");
+        let (a, b) = (full.mass_kg(mapped), throttled.mass_kg(t));
+        assert!((a - b).abs() < 1e-6, "{k}: {a} {b}");
+    }
+    let early = s.time_nd(30.0);
+    assert!((full.time_at_same_burn(&throttled, early) - early).abs() < 1e-12);
+    assert_eq!(full.time_at_same_burn(&throttled, 0.0), 0.0);
+    assert!((full.time_at_same_burn(&throttled, tau1) - full.tau1()).abs() < 1e-12);
+    // Back again: the map and its inverse compose to the identity.
+    let t = s.time_nd(75.0);
+    let there = full.time_at_same_burn(&throttled, t);
+    assert!((throttled.time_at_same_burn(&full, there) - t).abs() < 1e-12);
+}
+
 #[test]
 fn bad_throttle_samples_are_errors() {
     let m = mission();
