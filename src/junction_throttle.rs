@@ -61,6 +61,15 @@ pub fn throttle_samples(
     throttle_samples_from(mission, plan, &start_state(mission))
 }
 
+/// Relative tolerance of the throttle flights while the throttle is still far from settled
+/// (no change measured yet, or the last one above [`LOOSE_FLIGHT_CHANGE`]): their samples
+/// only set the next step. At 1e-8 (mission default 1e-10) a flight of Mission 3 needs
+/// half the right-hand sides, and the measured changes agree to 6e-8 with those of the
+/// flights at 1e-10.
+pub const LOOSE_FLIGHT_REL_TOL: f64 = 1e-8;
+/// A throttle change above which the next flight runs at [`LOOSE_FLIGHT_REL_TOL`].
+pub const LOOSE_FLIGHT_CHANGE: f64 = 1e-4;
+
 /// [`throttle_samples`] with the flight starting from `from` (an in-flight re-plan: the
 /// current state, on the plan's grid from its tau0).
 pub fn throttle_samples_from(
@@ -259,9 +268,17 @@ fn settle(
     };
     let mut updated = false;
     let mut max_step = MAX_THROTTLE_STEP;
+    let mut last_change = f64::INFINITY;
     let mut k = 0;
     while k < MAX_THROTTLE_UPDATES {
-        let (taus, etas) = throttle_samples(mission, &plan)?;
+        let loose_flight = last_change > LOOSE_FLIGHT_CHANGE;
+        let (taus, etas) = if loose_flight {
+            let mut loose = mission.clone();
+            loose.truth.rel_tol = loose.truth.rel_tol.max(LOOSE_FLIGHT_REL_TOL);
+            throttle_samples(&loose, &plan)?
+        } else {
+            throttle_samples(mission, &plan)?
+        };
         // The throttle the plan flew, at the new samples.
         let flown: Vec<f64> = taus
             .iter()
@@ -276,9 +293,15 @@ fn settle(
         } else {
             f64::INFINITY
         };
-        if change < THROTTLE_TOLERANCE
-            || (!updated && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal))
-        {
+        let settled = change < THROTTLE_TOLERANCE
+            || (!updated && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal));
+        // A loose flight does not decide convergence: fly again at the mission's tolerance.
+        if settled && loose_flight {
+            last_change = 0.0;
+            continue;
+        }
+        last_change = change;
+        if settled {
             if plan_tolerance > last.tolerance {
                 let hist = plan.model.history().clone();
                 plan = plan_with_history(mission, hist, &last, Some(&plan))?;

@@ -18,7 +18,7 @@
 //! Work and storage are linear in N: one 12x12 LU and a 12x6 block per interval.
 
 use super::bvp::{Half, Y};
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{Const, SMatrix, SVector, LU};
 
 /// A 12x12 block.
 pub type Block = SMatrix<f64, 12, 12>;
@@ -38,6 +38,9 @@ pub struct SingularBlock {
 pub struct Staircase {
     c: Vec<SVector<f64, 12>>,
     d: Vec<Couple>,
+    /// The factored reduced blocks and the S^a of each block, for [`Staircase::resolve`].
+    lu: Vec<LU<f64, Const<12>, Const<12>>>,
+    s_a: Vec<Couple>,
     /// c^a and A of the last pushed block.
     ca: Half,
     a: SMatrix<f64, 6, 6>,
@@ -50,6 +53,8 @@ impl Staircase {
         Self {
             c: Vec::with_capacity(n),
             d: Vec::with_capacity(n),
+            lu: Vec::with_capacity(n),
+            s_a: Vec::with_capacity(n),
             ca: Half::zeros(),
             a: SMatrix::zeros(),
             r0: Half::zeros(),
@@ -60,6 +65,8 @@ impl Staircase {
     pub fn start(&mut self, r0: &Half) {
         self.c.clear();
         self.d.clear();
+        self.lu.clear();
+        self.s_a.clear();
         self.ca = *r0;
         self.a = SMatrix::zeros();
         self.r0 = *r0;
@@ -89,7 +96,8 @@ impl Staircase {
         if !(finite(m.as_slice()) && finite(rhs.as_slice())) {
             return Err(SingularBlock { interval });
         }
-        let sol = m.lu().solve(&rhs).ok_or(SingularBlock { interval })?;
+        let lu = m.lu();
+        let sol = lu.solve(&rhs).ok_or(SingularBlock { interval })?;
         if !finite(sol.as_slice()) {
             return Err(SingularBlock { interval });
         }
@@ -99,6 +107,35 @@ impl Staircase {
         self.a = d.fixed_view::<6, 6>(6, 0).into_owned();
         self.c.push(c);
         self.d.push(d);
+        self.lu.push(lu);
+        self.s_a.push(s_a.into_owned());
+        Ok(())
+    }
+
+    /// The same blocks as the last solve (all pushed, none since changed) with new right
+    /// sides: `r0`, `r[k - 1]` for block k, then `rn`; only the right-hand column is
+    /// reduced again (the chord iterations of [`super::fd`] reuse the factorisation), and
+    /// the result is back-substituted into `dy` as by [`Staircase::finish`].
+    pub fn resolve(
+        &mut self,
+        r0: &Half,
+        r: &[SVector<f64, 12>],
+        rn: &Half,
+        dy: &mut [Y],
+    ) -> Result<(), SingularBlock> {
+        debug_assert_eq!(r.len(), self.c.len());
+        self.r0 = *r0;
+        let mut ca = *r0;
+        for (k, rk) in r.iter().enumerate() {
+            let rhs = rk - self.s_a[k] * ca;
+            let c = self.lu[k]
+                .solve(&rhs)
+                .filter(|c| c.iter().all(|v| v.is_finite()))
+                .ok_or(SingularBlock { interval: k + 1 })?;
+            ca = c.fixed_rows::<6>(6).into_owned();
+            self.c[k] = c;
+        }
+        self.finish(rn, dy);
         Ok(())
     }
 
@@ -178,6 +215,23 @@ mod tests {
             b[size - 6 + i] = rn[i];
         }
         let dense = m.lu().solve(&b).unwrap();
+        // New right sides on the kept factorisation: as a fresh elimination with them.
+        let rs: Vec<SVector<f64, 12>> = (0..n)
+            .map(|_| SVector::from_fn(|_, _| rnd(&mut st)))
+            .collect();
+        let (r0b, rnb) = (
+            Half::from_fn(|_, _| rnd(&mut st)),
+            Half::from_fn(|_, _| rnd(&mut st)),
+        );
+        let mut fresh = Staircase::new(n);
+        fresh.start(&r0b);
+        for ((s, t, _), r) in blocks.iter().zip(&rs) {
+            fresh.push(s, t, r).unwrap();
+        }
+        let (mut want, mut got) = (vec![Y::zeros(); n + 1], vec![Y::zeros(); n + 1]);
+        fresh.finish(&rnb, &mut want);
+        ws.resolve(&r0b, &rs, &rnb, &mut got).unwrap();
+        assert_eq!(got, want);
         for (i, y) in dy.iter().enumerate() {
             for c in 0..12 {
                 let e = (y[c] - dense[12 * i + c]).abs();

@@ -12,7 +12,8 @@
 //! phi(y + lambda dy) <= (1 - 2e-4 lambda) phi(y). Convergence: |E|_inf <= residual_tol
 //! and |dy|_inf <= step_tol at the same iterate (the final correction is applied).
 //! Chord iterations (not in the dissertation): after an accepted correction of at most
-//! [`CHORD_STEP`] the next iteration reuses the Jacobian blocks (the Jacobian then moves by
+//! [`CHORD_STEP`] the next iteration reuses the Jacobian blocks and their factorisation in
+//! the block elimination ([`Staircase::resolve`]; the Jacobian then moves by
 //! O(|dy|), the convergence stays superlinear in practice); on the lift-off plans this saves
 //! 6-14 % of the work at the cost of an occasional extra iteration.
 //! Stall: an iteration whose accepted lambda is below [`STALL_LAMBDA`] is stalled; after
@@ -204,27 +205,31 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     let mut history = vec![res];
     let (mut halvings, mut step, mut stalled) = (0, f64::INFINITY, 0);
     let eye = Block::identity();
-    // (h/2) J_i of the last evaluation, kept for the chord iterations.
-    let mut jhs = vec![Block::zeros(); n];
+    // The right sides of a chord iteration (its blocks are factored in `ws`).
+    let mut r_chord = vec![Y::zeros(); n];
     for iteration in 1..=opts.max_iterations {
         // Newton system: S_i = -I - (h/2) J_i, T_i = I - (h/2) J_i, right side -E.
-        ws.start(&(-e[0].fixed_rows::<6>(0)));
-        let chord = step <= CHORD_STEP;
-        for i in 1..=n {
-            if !chord {
-                let mid = (y[i] + y[i - 1]) * 0.5;
-                jhs[i - 1] =
-                    rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &memo[i - 1]) * (0.5 * h);
+        let singular = |SingularBlock { interval }| FdError::SingularBlock {
+            interval,
+            iteration,
+        };
+        let (r0, rn) = (-e[0].fixed_rows::<6>(0), -e[n + 1].fixed_rows::<6>(6));
+        if step <= CHORD_STEP {
+            // Chord: the blocks, so their factorisation, are those of the last iteration.
+            for (r, ei) in r_chord.iter_mut().zip(&e[1..=n]) {
+                *r = -ei;
             }
-            let jh = jhs[i - 1];
-            ws.push(&(-eye - jh), &(eye - jh), &(-e[i])).map_err(
-                |SingularBlock { interval }| FdError::SingularBlock {
-                    interval,
-                    iteration,
-                },
-            )?;
+            ws.resolve(&r0, &r_chord, &rn, &mut dy).map_err(singular)?;
+        } else {
+            ws.start(&r0);
+            for i in 1..=n {
+                let mid = (y[i] + y[i - 1]) * 0.5;
+                let jh = rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &memo[i - 1]) * (0.5 * h);
+                ws.push(&(-eye - jh), &(eye - jh), &(-e[i]))
+                    .map_err(singular)?;
+            }
+            ws.finish(&rn, &mut dy);
         }
-        ws.finish(&(-e[n + 1].fixed_rows::<6>(6)), &mut dy);
         let full = dy.iter().map(|v| v.amax()).fold(0.0, f64::max);
         let mut lambda = 1.0;
         let mut accepted = false;
