@@ -64,11 +64,13 @@ pub fn throttle_samples(
 /// Relative tolerance of the throttle flights while the throttle is still far from settled
 /// (no change measured yet, or the last one above [`LOOSE_FLIGHT_CHANGE`]): their samples
 /// only set the next step. At 1e-8 (mission default 1e-10) a flight of Mission 3 needs
-/// half the right-hand sides, and the measured changes agree to 6e-8 with those of the
-/// flights at 1e-10.
+/// half the right-hand sides. Their samples differ from those of a flight at 1e-10 by up
+/// to ~3e-6 (ch7-m3 guess 9 with FPI), so with a threshold of 1e-4 a loose flight's error
+/// survived into the last update and cost an extra one on all eight ch7-m3 FPI cases;
+/// at 1e-2 the robustness cases take the same 216 updates as with tight flights only.
 pub const LOOSE_FLIGHT_REL_TOL: f64 = 1e-8;
 /// A throttle change above which the next flight runs at [`LOOSE_FLIGHT_REL_TOL`].
-pub const LOOSE_FLIGHT_CHANGE: f64 = 1e-4;
+pub const LOOSE_FLIGHT_CHANGE: f64 = 1e-2;
 
 /// [`throttle_samples`] with the flight starting from `from` (an in-flight re-plan: the
 /// current state, on the plan's grid from its tau0).
