@@ -66,6 +66,12 @@ pub struct JunctionOptions {
     pub max_iterations: usize,
     /// Anderson depth of [`crate::junction_accel`]; 0 is the plain Eq. 5.1.
     pub anderson_depth: usize,
+    /// Least residual tolerance of the atmospheric solves (FD |E|_inf and correction, FPI
+    /// outer residual; nondimensional): 0 (default) leaves the solvers' own. A plan that
+    /// is an intermediate iterate of an outer fixed point (the throttle updates of
+    /// [`crate::junction_throttle`]) needs its atmospheric solves no finer than a fraction
+    /// of its loose junction tolerance.
+    pub endo_floor: f64,
 }
 
 impl JunctionOptions {
@@ -77,6 +83,7 @@ impl JunctionOptions {
             tolerance: e.junction_tolerance,
             max_iterations: Self::default().max_iterations,
             anderson_depth: e.junction_anderson_depth,
+            endo_floor: 0.0,
         }
     }
 }
@@ -126,6 +133,7 @@ impl Default for JunctionOptions {
             tolerance: 1e-9,
             max_iterations: 60,
             anderson_depth: 4,
+            endo_floor: 0.0,
         }
     }
 }
@@ -260,6 +268,7 @@ fn run_solver(
     guess: &[Y],
     fd: &FdOptions,
     accuracy: Accuracy,
+    floor: f64,
     work: &mut FpiWorkspace,
 ) -> crate::junction_homotopy::SolveResult {
     let base = fpi_options(mission);
@@ -268,6 +277,7 @@ fn run_solver(
         Accuracy::Relative => (base.outer_tol, FPI_REDUCTION),
         Accuracy::Jump(jump) => (base.outer_tol.max(FPI_REDUCTION * jump), 0.0),
     };
+    let outer_tol = outer_tol.max(floor);
     let fpi = FpiOptions {
         outer_tol,
         outer_reduction,
@@ -280,6 +290,11 @@ fn run_solver(
             ..*fd
         },
         Accuracy::Tight | Accuracy::Relative => *fd,
+    };
+    let fd = FdOptions {
+        residual_tol: fd.residual_tol.max(floor),
+        step_tol: fd.step_tol.max(floor),
+        ..fd
     };
     match solver {
         EndoSolver::Fd => {
@@ -360,6 +375,7 @@ fn solve_endo(
     iteration: usize,
     direct_fd: &FdOptions,
     accuracy: Accuracy,
+    floor: f64,
     work: &mut FpiWorkspace,
 ) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
     let fd = FdOptions::default();
@@ -372,11 +388,13 @@ fn solve_endo(
         iteration,
         message,
     };
-    match run_solver(mission, model, solver, bc, guess, direct_fd, accuracy, work) {
+    match run_solver(
+        mission, model, solver, bc, guess, direct_fd, accuracy, floor, work,
+    ) {
         Ok(done) => Ok(done),
         Err(direct) if mission.endo.aero_continuation => {
             let mesh = crate::junction_homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
-                run_solver(mission, m, solver, b, g, &fd, accuracy, work)
+                run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
             });
             let mesh_error = match mesh {
                 Ok(done) => return Ok(done),
@@ -387,7 +405,7 @@ fn solve_endo(
             }
             let (result, record) =
                 crate::junction_homotopy::continue_in_air(model, bc, guess, |m, b, g| {
-                    run_solver(mission, m, solver, b, g, &fd, accuracy, work)
+                    run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
                 });
             if std::env::var("ASCENT_DEBUG").is_ok() {
                 eprintln!("continuation after \"{direct}\": {:?}", record.path);
@@ -608,7 +626,16 @@ fn plan_leg(
             Some(j) => Accuracy::Jump(j),
         };
         let (nodes, its, res, ms) = solve_endo(
-            mission, &model, solver, &bc, &guess, k, &direct_fd, accuracy, &mut work,
+            mission,
+            &model,
+            solver,
+            &bc,
+            &guess,
+            k,
+            &direct_fd,
+            accuracy,
+            opts.endo_floor,
+            &mut work,
         )?;
         endo_work.iterations += its;
         endo_work.residual_norm = res;
@@ -625,8 +652,8 @@ fn plan_leg(
         // is accepted.
         let precise = accuracy == Accuracy::Tight
             || match solver {
-                EndoSolver::Fd => res <= FdOptions::default().residual_tol,
-                EndoSolver::Fpi => res <= fpi_options(mission).outer_tol,
+                EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(opts.endo_floor),
+                EndoSolver::Fpi => res <= fpi_options(mission).outer_tol.max(opts.endo_floor),
             };
         tight |= jump <= opts.tolerance;
         last_jump = Some(jump);

@@ -47,6 +47,12 @@ pub const MIN_THROTTLE_STEP: f64 = 0.1 / 64.0;
 /// iterations of the six plans): 1e-3: 455, 1e-2: 384, 1e-1: 363, 1: 355 with more
 /// throttle flights; final masses within 1e-5 kg of each other.
 pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 1e-1;
+/// The atmospheric solves of an intermediate re-plan stop at this fraction of its junction
+/// tolerance ([`JunctionOptions::endo_floor`]); the plan returned is re-solved at the
+/// mission's tolerances. Mission 3 at 185.2 km: FD 373M -> 365M instructions, FPI
+/// 1.01e9 -> 0.85e9; the 48 robustness cases take the same 216 throttle updates (1e-2:
+/// 240, as the looser plans' error reaches the throttle samples).
+pub const ENDO_FLOOR_PER_JUNCTION_TOLERANCE: f64 = 1e-3;
 
 /// Throttle samples (tau_i, eta_i) the laws give when the plan's atmospheric steering is
 /// flown: the truth model with nominal settings (no off-nominal scales, no wind) flies the
@@ -323,10 +329,12 @@ fn settle(
             .fold(0.0, f64::max);
         let (hist, _) = ThrustHistory::from_samples(mission, &taus, &stepped)
             .map_err(|e| JunctionError::Model(e.to_string()))?;
+        let tolerance = last
+            .tolerance
+            .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * applied);
         let loose = JunctionOptions {
-            tolerance: last
-                .tolerance
-                .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * applied),
+            tolerance,
+            endo_floor: ENDO_FLOOR_PER_JUNCTION_TOLERANCE * tolerance,
             ..*opts
         };
         k += 1;
