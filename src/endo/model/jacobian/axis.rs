@@ -3,7 +3,7 @@
 //! function theorem where 1_b* is a stationary point of H, as the fixed formula of each
 //! other case.
 
-use super::scalar::{cross, dot, eps, lift, lin, norm, scale, unit, Num, V3};
+use super::scalar::{cross_re, dot, dot_re, eps, lift, lin, norm, plus, scale, unit, Num, V3};
 use super::Local;
 use crate::endo::bvp::Y;
 use crate::endo::model::aero_terms::AlphaSlice;
@@ -90,7 +90,7 @@ impl EndoModel {
         let heads_up = self.aero_frame == AeroFrame::HeadsUp;
         match control.case {
             ControlCase::Pad | ControlCase::Antiparallel => unit(pv),
-            ControlCase::NoPrimer if moving => unit(&l.vr),
+            ControlCase::NoPrimer if moving => l.uvr,
             ControlCase::NoPrimer => unit(&l.r),
             ControlCase::Unconverged | ControlCase::VerticalRise => lift(&control.body_axis),
             ControlCase::Stationary if heads_up => match &opt.heads_up {
@@ -98,13 +98,13 @@ impl EndoModel {
                 None => lift(&control.body_axis),
             },
             ControlCase::Stationary | ControlCase::BracketEnd => {
-                let e = unit(&l.vr);
+                let e = l.unit_vr();
                 let upv = unit(pv);
                 let along = dot(&upv, &e);
-                let perp = lin(&upv, T::one(), &e, -along);
+                let perp = plus(&upv, &e, -along);
                 let perp_n = norm(&perp);
                 let phi_re = perp_n.re().atan2(along.re());
-                let c = cross(&lift(&self.y_g), &e);
+                let c = cross_re(&self.y_g, &e);
                 let u = (norm(&c).re() > 1e-12).then(|| unit(&c));
                 let (w, phi) = if phi_re >= PHI_PARALLEL_RAD {
                     (scale(&perp, perp_n.recip()), perp_n.atan2(along))
@@ -143,7 +143,7 @@ impl EndoModel {
     /// (h'(beta)/P in T, h''(beta)/P real) at the real beta, as [`super::super::control::Plane::dh`].
     fn dh_in<T: Num>(l: &Local<T>, phi: T, s: f64, beta: f64) -> (T, f64) {
         let c = l.coefficients.eval(l.mach, T::from(s * beta));
-        let kv2 = l.k * l.speed2;
+        let kv2 = l.kv2;
         let (a, a1, n, n1) = (kv2 * c.ca, kv2 * c.ca_alpha, kv2 * c.cn, kv2 * c.cn_alpha);
         let (sd, cd) = (phi - beta).sin_cos();
         let dh = (l.thrust - a + n1) * sd - (a1 + n) * cd * s;
@@ -158,16 +158,16 @@ impl EndoModel {
     /// Heads-up stationary 1_b*(y): x* + dx with dx = -H_xx^{-1} d(grad H)/dy dy (implicit
     /// function theorem on grad_(theta, psi) H = 0), grad H evaluated in T at the real x*.
     fn heads_up_axis_in<T: Num>(o: &HeadsUpOptimum, l: &Local<T>, pv: &V3<T>) -> V3<T> {
-        let [x0, z0, y] = o.basis.map(|b| lift::<T>(&b));
-        let comp = |v: &V3<T>| [dot(v, &x0), dot(v, &z0), dot(v, &y)];
-        let e = unit(&l.vr);
+        let [x0, z0, y] = &o.basis;
+        let comp = |v: &V3<T>| [dot_re(x0, v), dot_re(z0, v), dot_re(y, v)];
+        let e = l.unit_vr();
         let g = heads_up_gradient(&o.x, l, &comp(&e), &comp(pv)).map(eps);
         let h = &o.hess_inv;
         let theta = T::from(o.x[0]) - g[0] * h[(0, 0)] - g[1] * h[(0, 1)];
         let psi = T::from(o.x[1]) - g[0] * h[(1, 0)] - g[1] * h[(1, 1)];
         let (st, ct) = theta.sin_cos();
         let (sp, cp) = psi.sin_cos();
-        lin(&lin(&x0, ct, &z0, st), cp, &y, sp)
+        lin(&lin(&lift(x0), ct, &lift(z0), st), cp, &lift(y), sp)
     }
 }
 
@@ -208,7 +208,7 @@ fn heads_up_gradient<T: Num>(x: &Vector2<f64>, l: &Local<T>, e: &V3<T>, p: &V3<T
         }
     };
     let co = l.coefficients.eval(l.mach, alpha);
-    let kv2 = l.k * l.speed2;
+    let kv2 = l.kv2;
     let f = l.thrust - kv2 * co.ca;
     let (f1, g0, g1) = (-kv2 * co.ca_alpha, kv2 * co.cn, kv2 * co.cn_alpha);
     let m = -kv2 * l.cn_alpha0;

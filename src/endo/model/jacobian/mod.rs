@@ -1,7 +1,7 @@
 //! The Jacobian df/dy of Eq. 5.2 with the optimal body axis substituted, by forward-mode
-//! automatic differentiation (num-dual, 9 directions) of the model's equations, the body
-//! axis differentiated through the optimality condition; exact in both conventions for
-//! alpha and 1_n ([`crate::frames::AeroFrame`]).
+//! automatic differentiation (the hand-written [`dual::Dual9`], 9 directions) of the
+//! model's equations, the body axis differentiated through the optimality condition; exact
+//! in both conventions for alpha and 1_n ([`crate::frames::AeroFrame`]).
 //!
 //! f(tau, y) = F(y, 1_b*(y)), F the state and costate rates at a given body axis (Eq. 3.2,
 //! Eqs. 3.25-3.27) and 1_b* the maximiser of H (Eqs. 3.28-3.33, [`super::control`]), so
@@ -46,20 +46,24 @@
 //! well); where h'' = 0 beta is held.
 
 mod axis;
+mod dual;
+#[cfg(test)]
+mod dual_tests;
 mod scalar;
 
 pub(crate) use self::axis::Optimum;
 pub(crate) use self::scalar::Num;
 
-use self::scalar::{cross, dot, lift, lin, norm, re, scale, unit, Coefficients, Taylor, V3};
+use self::dual::Dual9;
+use self::scalar::{
+    cross, cross_re, dot, lift, lin, norm, plus, re, scale, sub, unit, Coefficients, Taylor, V3,
+};
 use super::{EndoModel, Found};
 use crate::endo::bvp::{Jac, Y};
 use crate::frames::{
     aero_geometry, heads_up_normal, AeroFrame, ALPHA_ZERO_RAD, CROSS_RANGE_AXIS_SIN,
     PAD_SPEED_THRESHOLD,
 };
-use nalgebra::{Const, U1};
-use num_dual::DualSVec64;
 
 /// Altitude step (m) of the central differences of the altitude slopes.
 pub const CURVATURE_STEP_M: f64 = 0.5;
@@ -72,7 +76,11 @@ struct Local<T> {
     /// |V_r| (held at the pad) and V_r.V_r.
     speed: T,
     speed2: T,
+    /// V_r/|V_r| off the pad (`unit(vr)`, the same bits); V_r at the pad.
+    uvr: V3<T>,
     k: T,
+    /// K v^2.
+    kv2: T,
     k_r: T,
     mach: T,
     mach_r: T,
@@ -83,6 +91,17 @@ struct Local<T> {
     cn_alpha0: T,
     cn_alpha0_mach: T,
     coefficients: Coefficients,
+}
+
+impl<T: Num> Local<T> {
+    /// unit(V_r), computed once off the pad.
+    fn unit_vr(&self) -> V3<T> {
+        if self.speed.re() > PAD_SPEED_THRESHOLD {
+            self.uvr
+        } else {
+            unit(&self.vr)
+        }
+    }
 }
 
 /// alpha, 1_n, 1_Vr, 1_y and the sideslip of [`crate::frames::AeroGeometry`] in T.
@@ -107,17 +126,16 @@ impl EndoModel {
     /// [`EndoModel::analytic_jacobian`] with the optimal control at (tau, y) and its local
     /// data given when known (`Some`: from the right-hand side at the same (tau, y)).
     pub(crate) fn analytic_jacobian_from(&self, tau: f64, y: &Y, known: Option<&Found>) -> Jac {
-        type D = DualSVec64<9>;
         let opt = self.optimum_from(tau, y, known);
-        let yd: [D; 12] = std::array::from_fn(|k| match k {
-            0..=5 => D::from_re(y[k]).derivative(k),
-            6..=8 => D::from_re(y[k]),
-            _ => D::from_re(y[k]).derivative(k - 3),
+        let yd: [Dual9; 12] = std::array::from_fn(|k| match k {
+            0..=5 => Dual9::variable(y[k], k),
+            6..=8 => Dual9::from(y[k]),
+            _ => Dual9::variable(y[k], k - 3),
         });
         let f = self.rhs_in(tau, &yd, &opt);
         let mut j = Jac::zeros();
         for (i, fi) in f.into_iter().enumerate() {
-            let d = fi.eps.unwrap_generic(Const::<9>, U1);
+            let d = fi.eps;
             for c in 0..6 {
                 j[(i, c)] = d[c];
                 j[(i, c + 6)] = if c < 3 { 0.0 } else { d[c + 3] };
@@ -138,7 +156,7 @@ impl EndoModel {
         let ub = self.axis_in(opt, &l, &pv);
         let geo = self.geometry_in(&ub, &l);
         let c = l.coefficients.eval(l.mach, geo.alpha);
-        let kv2 = l.k * l.speed2;
+        let kv2 = l.kv2;
         let (axial, normal) = (kv2 * c.ca, kv2 * c.cn);
         // C_Y = -C_N,alpha(Ma, 0) beta (heads-up; beta = 0 and C_N,alpha(Ma, 0) := 0 else).
         let side = -kv2 * l.cn_alpha0 * geo.beta;
@@ -173,7 +191,7 @@ impl EndoModel {
             };
             let (sb, cb) = geo.beta.sin_cos();
             let d_beta = if cb.re() > ALPHA_ZERO_RAD {
-                scale(&lin(&geo.uy, T::one(), &geo.uvr, -sb), (sp * cb).recip())
+                scale(&plus(&geo.uy, &geo.uvr, -sb), (sp * cb).recip())
             } else {
                 [T::zero(); 3]
             };
@@ -184,14 +202,14 @@ impl EndoModel {
             let t = lin(&ub, sa, &geo.un, ca);
             let mut g = lin(&geo.uvr, radial, &t, -sp * bracket_alpha);
             if sa.re().abs() >= ALPHA_ZERO_RAD {
-                let lateral = -sp * c.cn * dot(&pv, &geo.uy) / sa;
-                g = lin(&g, T::one(), &geo.uy, lateral);
+                let lateral = -sp * c.cn * py / sa;
+                g = plus(&g, &geo.uy, lateral);
             }
             scale(&g, l.k)
         };
-        let aero_h = l.k_r * l.speed2 * bracket + l.k * l.speed2 * bracket_mach * l.mach_r;
+        let aero_h = l.k_r * l.speed2 * bracket + kv2 * bracket_mach * l.mach_r;
         let radial_h = (pb * l.thrust_r + aero_h) / l.rn;
-        let og = cross(&lift(&self.omega), &g);
+        let og = cross_re(&self.omega, &g);
         let mut out = [T::zero(); 12];
         for i in 0..3 {
             out[i] = v[i];
@@ -239,22 +257,21 @@ impl EndoModel {
         let throttle = self.history.throttle(tau);
         let area_per_2m = self.reference_area_m2 / (2.0 * mass_kg);
         let weight_n = mass_kg * self.scales.accel_mps2;
-        let vr = lin(v, T::one(), &cross(&lift(&self.omega), r), -T::one());
+        let vr = sub(v, &cross_re(&self.omega, r));
         let speed2 = dot(&vr, &vr);
-        let speed = if speed2.re().sqrt() <= PAD_SPEED_THRESHOLD {
-            T::from(speed2.re().sqrt())
+        let (speed, uvr) = if speed2.re().sqrt() <= PAD_SPEED_THRESHOLD {
+            (T::from(speed2.re().sqrt()), vr)
         } else {
-            speed2.sqrt()
+            let speed = speed2.sqrt();
+            (speed, scale(&vr, speed.recip()))
         };
+        let k = rho.value(dh) * (self.aero_scale * r0 * area_per_2m);
         let a = sound.value(dh);
         let mach_per_speed = a.recip() * self.scales.speed_mps;
         let mach = speed * mach_per_speed;
         let coefficients = Coefficients::new(&self.aero, mach.re());
         let (cn_alpha0, cn_alpha0_mach) = match self.aero_frame {
-            AeroFrame::HeadsUp => {
-                let c0 = coefficients.eval(mach, T::zero());
-                (c0.cn_alpha, c0.cn_mach_alpha)
-            }
+            AeroFrame::HeadsUp => coefficients.normal_slope_at_zero_alpha(mach),
             AeroFrame::ZeroSideslip => (T::zero(), T::zero()),
         };
         Local {
@@ -263,7 +280,9 @@ impl EndoModel {
             vr,
             speed,
             speed2,
-            k: rho.value(dh) * (self.aero_scale * r0 * area_per_2m),
+            uvr,
+            k,
+            kv2: k * speed2,
             k_r: rho.slope(dh) * (self.aero_scale * r0 * r0 * area_per_2m),
             mach,
             mach_r: -mach * sound.slope(dh) * r0 / a,
@@ -289,7 +308,7 @@ impl EndoModel {
     /// `CROSS_RANGE_AXIS_SIN` of 1_b = +-Y_G), 1_y = 1_b x 1_n,
     /// alpha = atan2(-1_Vr.1_n, 1_Vr.1_b), beta = asin(1_Vr.1_y); at the pad alpha = beta = 0.
     fn heads_up_geometry_in<T: Num>(&self, ub: &V3<T>, l: &Local<T>) -> Geometry<T> {
-        let c = cross(&lift(&self.y_g), ub);
+        let c = cross_re(&self.y_g, ub);
         let un = if norm(&c).re() > CROSS_RANGE_AXIS_SIN {
             unit(&c)
         } else {
@@ -305,7 +324,7 @@ impl EndoModel {
                 beta: T::zero(),
             };
         }
-        let uvr = scale(&l.vr, l.speed.recip());
+        let uvr = l.uvr;
         let s = dot(&uvr, &uy);
         let beta = if s.re().abs() < 1.0 {
             s.asin()
@@ -325,11 +344,11 @@ impl EndoModel {
     /// 1_b and V_r on the side of u = unit(Y_G x 1_Vr); beta = 0.
     fn zero_sideslip_geometry_in<T: Num>(&self, ub: &V3<T>, l: &Local<T>) -> Geometry<T> {
         let up_normal = |uvr: &V3<T>| {
-            let c = cross(&lift(&self.y_g), uvr);
+            let c = cross_re(&self.y_g, uvr);
             if norm(&c).re() > 1e-12 {
                 return unit(&c);
             }
-            let part = lin(ub, T::one(), uvr, -dot(ub, uvr));
+            let part = plus(ub, uvr, -dot(ub, uvr));
             if norm(&part).re() > 1e-12 {
                 return unit(&part);
             }
@@ -345,7 +364,7 @@ impl EndoModel {
         if l.speed.re() <= PAD_SPEED_THRESHOLD {
             return done(T::zero(), up_normal(ub), *ub);
         }
-        let uvr = scale(&l.vr, l.speed.recip());
+        let uvr = l.uvr;
         let up = up_normal(&uvr);
         let w = cross(&uvr, &up);
         let (b_v, b_u, b_w) = (dot(ub, &uvr), dot(ub, &up), dot(ub, &w));

@@ -2,13 +2,9 @@
 //! and the aerodynamic coefficients about one Mach number with their analytic Mach
 //! curvatures (from the fits' polynomials, Eqs. 8.43-8.48).
 
+pub(crate) use super::dual::Num;
 use crate::aero::{AeroModel, RationalFit};
 use nalgebra::Vector3;
-use num_dual::DualNum;
-
-/// The scalar the model is evaluated in: f64 or a dual number over f64.
-pub(crate) trait Num: DualNum<Primitive = f64> + Copy {}
-impl<T: DualNum<Primitive = f64> + Copy> Num for T {}
 
 pub(super) type V3<T> = [T; 3];
 
@@ -18,12 +14,31 @@ pub(super) fn lift<T: Num>(a: &Vector3<f64>) -> V3<T> {
 pub(super) fn dot<T: Num>(a: &V3<T>, b: &V3<T>) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
+/// a.b for a real a (its components times b's: no products with zero derivatives).
+pub(super) fn dot_re<T: Num>(a: &Vector3<f64>, b: &V3<T>) -> T {
+    b[0] * a.x + b[1] * a.y + b[2] * a.z
+}
 pub(super) fn cross<T: Num>(a: &V3<T>, b: &V3<T>) -> V3<T> {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ]
+}
+/// a x b for a real a ([`cross`] of the lifted a, the same values).
+pub(super) fn cross_re<T: Num>(a: &Vector3<f64>, b: &V3<T>) -> V3<T> {
+    [
+        b[2] * a.y - b[1] * a.z,
+        b[0] * a.z - b[2] * a.x,
+        b[1] * a.x - b[0] * a.y,
+    ]
+}
+pub(super) fn sub<T: Num>(a: &V3<T>, b: &V3<T>) -> V3<T> {
+    [0, 1, 2].map(|i| a[i] - b[i])
+}
+/// a + b kb ([`lin`] with ka = 1).
+pub(super) fn plus<T: Num>(a: &V3<T>, b: &V3<T>, kb: T) -> V3<T> {
+    [0, 1, 2].map(|i| a[i] + b[i] * kb)
 }
 pub(super) fn lin<T: Num>(a: &V3<T>, ka: T, b: &V3<T>, kb: T) -> V3<T> {
     [0, 1, 2].map(|i| a[i] * ka + b[i] * kb)
@@ -106,8 +121,7 @@ pub(super) enum Coefficients {
     DragOnly(f64),
 }
 
-/// C_A, C_N, their Mach and alpha partials, the mixed partial of C_N (for the Mach slope
-/// of the side-force slope C_N,alpha(Ma, 0)) and (real) second alpha partials.
+/// C_A, C_N, their Mach and alpha partials and (real) second alpha partials.
 pub(super) struct Coef<T> {
     pub ca: T,
     pub cn: T,
@@ -115,7 +129,6 @@ pub(super) struct Coef<T> {
     pub cn_mach: T,
     pub ca_alpha: T,
     pub cn_alpha: T,
-    pub cn_mach_alpha: T,
     pub ca_alpha2: f64,
     pub cn_alpha2: f64,
 }
@@ -141,7 +154,20 @@ impl Coefficients {
         }
     }
 
+    /// The side-force slope C_N,alpha(Ma, 0) and its Mach slope at Mach `mach` (about the
+    /// Mach number of `new`): CN1 and CN1' (Eq. 3.8; [`Coefficients::eval`] at alpha = 0).
+    pub fn normal_slope_at_zero_alpha<T: Num>(&self, mach: T) -> (T, T) {
+        match self {
+            Self::Rational(f) => {
+                let dm = eps(mach);
+                (f[4].value(dm), f[4].slope(dm))
+            }
+            &Self::DragOnly(cd) => (T::from(cd), T::zero()),
+        }
+    }
+
     /// As [`AeroModel::coefficients`], at Mach `mach` about the Mach number of `new`.
+    #[inline]
     pub fn eval<T: Num>(&self, mach: T, alpha: T) -> Coef<T> {
         match self {
             Self::Rational(f) => {
@@ -156,7 +182,6 @@ impl Coefficients {
                     cn_mach: quad(s[3], s[4], s[5]),
                     ca_alpha: c[1] + c[2] * alpha * 2.0,
                     cn_alpha: c[4] + c[5] * alpha * 2.0,
-                    cn_mach_alpha: s[4] + s[5] * alpha * 2.0,
                     ca_alpha2: 2.0 * f[2].value,
                     cn_alpha2: 2.0 * f[5].value,
                 }
@@ -170,7 +195,6 @@ impl Coefficients {
                     cn_mach: T::zero(),
                     ca_alpha: -sa * cd,
                     cn_alpha: ca * cd,
-                    cn_mach_alpha: T::zero(),
                     ca_alpha2: -ca.re() * cd,
                     cn_alpha2: -sa.re() * cd,
                 }
