@@ -7,22 +7,29 @@
 //! a plain `Copy` array with inlined operators, which the compiler vectorises (a dual
 //! 3-vector dot product is ~115 SSE2 instructions). Measured with cachegrind on
 //! `ascent plan missions/ch6-m3.toml` (4860 Jacobians with FD):
-//! - one Jacobian: 40.2k instructions with num-dual, 20.8k now (this type and the smaller
+//! - one Jacobian: 40.2k instructions with num-dual, 20.9k now (this type and the smaller
 //!   savings in [`super`]: real-vector products, 1_Vr and K v^2 computed once,
 //!   C_N,alpha(Ma, 0) without the full coefficient evaluation);
-//! - the whole plan, FD: 685M instructions before, 601M with this type alone, 589M in all;
-//!   FPI (~1500 Jacobians, 2.5 % of its plan now): 1.259G before, 1.231G.
+//! - the whole plan, FD: 685M instructions before, 602M with this type alone, 590M in all;
+//!   FPI (~1500 Jacobians, 2.5 % of its plan now): 1.259G before, 1.232G.
 //!
-//! The derivative formulas are the usual ones, in num-dual's operation order where that is
-//! as natural (products, quotients, sqrt, recip, sin_cos, asin give the same bits as
-//! `DualSVec64<9>`); atan2 uses (x dy - y dx)/(x^2 + y^2), which is defined at x = 0
-//! (num-dual differentiates atan(y/x) there and gets NaN).
+//! The results are unchanged to the bit (the plan's profile and summary).
+//!
+//! The derivative formulas are the usual ones, evaluated in num-dual's operation order, so
+//! that the Jacobians are the same bits as with `DualSVec64<9>` (the robustness matrices pin
+//! iteration and throttle-update counts that move with the last bit of the Jacobian). The
+//! one exception: atan2(y, x) for x negligible against y, where num-dual's d(y/x)/(1 + q^2)
+//! is NaN (x = 0) and [`Dual9`] evaluates (x dy - y dx)/(x^2 + y^2).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// The number of directions of [`Dual9`]: r, V and p_V (the p_r columns of the Jacobian are
 /// constant; module docs of [`super`]).
 pub(crate) const DIRECTIONS: usize = 9;
+
+/// |x|/max(1, |y|) up to which [`Dual9`]'s atan2(y, x) avoids the quotient y/x (its 1/x^2
+/// overflows below ~1e-154).
+const ATAN2_TINY_X: f64 = 1e-100;
 
 /// The scalar the model is evaluated in: f64 (the rhs itself) or [`Dual9`] (the rhs and
 /// its derivatives along 9 directions). Exactly the operations the Jacobian's model uses.
@@ -255,14 +262,27 @@ impl Num for Dual9 {
         let f1 = (1.0 - self.re * self.re).recip().sqrt();
         self.chain(self.re.asin(), f1)
     }
-    /// d atan2(y, x) = (x dy - y dx)/(x^2 + y^2).
+    /// d atan2(y, x) = (x dy - y dx)/(x^2 + y^2), evaluated as num-dual does, as
+    /// d(y/x)/(1 + (y/x)^2) (the same bits as before, which the pinned iteration counts of
+    /// the robustness matrices depend on), except where x is negligible against y
+    /// (|x| <= `ATAN2_TINY_X` max(1, |y|)): there 1/x^2 overflows (NaN at x = 0) and the
+    /// formula is used as it stands.
     #[inline]
     fn atan2(self, x: Self) -> Self {
         let y = self;
-        let inv = (x.re * x.re + y.re * y.re).recip();
+        let re = y.re.atan2(x.re);
+        if x.re.abs() <= ATAN2_TINY_X * y.re.abs().max(1.0) {
+            let inv = (x.re * x.re + y.re * y.re).recip();
+            return Self {
+                re,
+                eps: std::array::from_fn(|k| (x.re * y.eps[k] - y.re * x.eps[k]) * inv),
+            };
+        }
+        let q = y / x;
+        let rec = (1.0 + q.re * q.re).recip();
         Self {
-            re: y.re.atan2(x.re),
-            eps: std::array::from_fn(|k| (x.re * y.eps[k] - y.re * x.eps[k]) * inv),
+            re,
+            eps: q.eps.map(|e| e * rec),
         }
     }
 }

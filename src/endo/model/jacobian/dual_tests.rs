@@ -3,11 +3,11 @@
 //! on num-dual through the same generic model.
 
 use super::dual::{Dual9, Num, DIRECTIONS};
-use crate::endo::bvp::Jac;
-use crate::endo::model::tests::{axes, drag_model, model_in, state, Rng, FRAMES};
+use crate::endo::bvp::{join, Half, Jac, Y};
+use crate::endo::model::tests::{axes, drag_model, mission, model_in, state, vrel, Rng, FRAMES};
 use crate::endo::model::EndoModel;
 use crate::frames::AeroFrame;
-use nalgebra::SVector;
+use nalgebra::{SVector, Vector3};
 use num_dual::{Derivative, DualNum, DualSVec64, DualStruct};
 
 type Nd = DualSVec64<9>;
@@ -126,9 +126,8 @@ fn domain(name: &str) -> (f64, f64) {
     }
 }
 
-/// The same bits as num-dual for every operation but atan2 (num-dual differentiates
-/// atan(y/x), [`Dual9`] uses (x dy - y dx)/(x^2 + y^2): equal to rounding), at 200 random
-/// points each.
+/// The same bits as num-dual for every operation, at 200 random points each (atan2 in all
+/// four quadrants, x away from 0).
 #[test]
 fn dual9_matches_num_dual_operation_by_operation() {
     let mut rng = Rng::new(5);
@@ -147,19 +146,7 @@ fn dual9_matches_num_dual_operation_by_operation() {
             let (a, b) = (random(&mut rng, -3.0, 3.0), random(&mut rng, lo, hi));
             let (d, n) = (binary(name, a, b), binary(name, to_nd(a), to_nd(b)));
             assert_eq!(d.re, Num::re(n), "{name}({a:?}, {b:?})");
-            for (k, (de, ne)) in d.eps.iter().zip(eps_of(n)).enumerate() {
-                // atan2: a few roundings of (|x dy| + |y dx|)/(x^2 + y^2) apart.
-                let tol = if name == "atan2" {
-                    let scale = (b.re * a.eps[k]).abs() + (a.re * b.eps[k]).abs();
-                    2e-15 * scale / (a.re * a.re + b.re * b.re)
-                } else {
-                    0.0
-                };
-                assert!(
-                    (de - ne).abs() <= tol,
-                    "{name}({a:?}, {b:?}), direction {k}: {de} vs {ne}"
-                );
-            }
+            assert_eq!(d.eps, eps_of(n), "{name}({a:?}, {b:?})");
         }
     }
 }
@@ -204,40 +191,38 @@ fn dual9_matches_central_differences() {
     }
 }
 
-/// atan2 on the ordinate axis (x = 0, where num-dual's atan(y/x) gives NaN): the standard
-/// formula, -y dx / y^2 (x dy drops out).
+/// atan2 on and next to the ordinate axis (x = 0 and |x| = 1e-160, where num-dual's
+/// d(y/x)/(1 + (y/x)^2) is NaN): (x dy - y dx)/(x^2 + y^2), to 1e-15 relative.
 #[test]
 fn dual9_atan2_is_finite_at_zero_abscissa() {
     let mut rng = Rng::new(7);
-    for y_re in [-2.0, -0.3, 0.5, 1.7] {
+    for (y_re, x_re) in [(-2.0, 0.0), (-0.3, 1e-160), (0.5, -1e-160), (1.7, 0.0)] {
         let y = Dual9 {
             re: y_re,
             ..random(&mut rng, 0.0, 1.0)
         };
         let x = Dual9 {
-            re: 0.0,
+            re: x_re,
             ..random(&mut rng, 0.0, 1.0)
         };
         let z = y.atan2(x);
-        assert_eq!(z.re, y_re.atan2(0.0));
+        assert_eq!(z.re, y_re.atan2(x_re));
         for k in 0..DIRECTIONS {
-            let expected = -x.eps[k] / y_re;
+            let expected = (x_re * y.eps[k] - y_re * x.eps[k]) / (x_re * x_re + y_re * y_re);
             assert!(
                 (z.eps[k] - expected).abs() <= 1e-15 * expected.abs(),
-                "direction {k}: {} vs {expected}",
+                "atan2({y_re}, {x_re}), direction {k}: {} vs {expected}",
                 z.eps[k]
             );
         }
-        assert!(DualNum::atan2(&to_nd(y), to_nd(x))
-            .eps
-            .0
-            .is_some_and(|e| e[0].is_nan()));
+        let nd = DualNum::atan2(&to_nd(y), to_nd(x));
+        assert!(eps_of(nd)[0].is_nan(), "num-dual at x = {x_re}");
     }
 }
 
 /// [`EndoModel::analytic_jacobian`] as it was with num-dual: the generic model at `Nd`, the
 /// same seeding and extraction.
-fn num_dual_jacobian(model: &EndoModel, tau: f64, y: &crate::endo::bvp::Y) -> Jac {
+fn num_dual_jacobian(model: &EndoModel, tau: f64, y: &Y) -> Jac {
     let opt = model.optimum(tau, y);
     let yd: [Nd; 12] = std::array::from_fn(|k| match k {
         0..=5 => Nd::from_re(y[k]).derivative(k),
@@ -259,13 +244,36 @@ fn num_dual_jacobian(model: &EndoModel, tau: f64, y: &crate::endo::bvp::Y) -> Ja
     j
 }
 
-/// The Jacobian with [`Dual9`] is the one with num-dual to 1e-13 (1 + 10 m/s / |V_r|) of
-/// each row's largest entry, at 200 random states in each convention and with drag-only
-/// aerodynamics (speeds from 0.5 m/s,
-/// lateral speeds up to 20 m/s, every control case that occurs), and most entries agree
-/// bit for bit. They differ only through the last bits of atan2's derivative, amplified in
-/// the directional derivatives by 1/|V_r|: observed 2.3e-13 of the row at 2.4 m/s, 8e-14
-/// at 45 m/s, below 3e-14 above 90 m/s.
+/// The states where the control is not a stationary point or a bracket end, or where f
+/// is not differentiable (as in the tests of `model::tests::jacobian`): the pad (with and
+/// without p_V), no primer, p_V antiparallel and parallel (Phi = 0) to V_r, V_r just above
+/// the pad threshold.
+fn special_states(model: &EndoModel) -> Vec<(f64, Y)> {
+    let ax = axes(model);
+    let tau = model.scales().time_nd(40.0);
+    let x0 = EndoModel::x0_from_mission(&mission());
+    let pv = ax.up + ax.down * 0.1;
+    let pad = Half::from_column_slice(&[0.3, -0.2, 0.1, pv.x, pv.y, pv.z]);
+    let mut ys = vec![join(&x0, &pad), join(&x0, &Half::zeros())];
+    let y = state(model, 5_000.0, 200.0, 70.0, 0.0, ax.up, Vector3::zeros());
+    let e = vrel(model, &y).normalize();
+    let u = model.y_g().cross(&e).normalize();
+    ys.push(y);
+    for pv in [(u * 5e-7 - e) * 1.2, e * 2.0, (e + u * 1e-12) * 2.0] {
+        ys.push(state(model, 5_000.0, 200.0, 70.0, 0.0, ax.up, pv));
+    }
+    for speed in [1e-4, 1e-2] {
+        let pv = ax.up + ax.down * 0.2;
+        ys.push(state(model, 0.0, speed, 89.0, 0.0, ax.up, pv));
+    }
+    ys.into_iter().map(|y| (tau, y)).collect()
+}
+
+/// The Jacobian with [`Dual9`] is the one with num-dual, bit for bit (up to the sign of
+/// zeros: num-dual skips the products with constants that give them), at 200 random
+/// states and the [`special_states`] in each convention and with drag-only aerodynamics
+/// (random speeds from 0.5 m/s, lateral speeds up to 20 m/s): every control case of the
+/// convention but the vertical rise (a fixed axis).
 #[test]
 fn jacobian_matches_the_num_dual_jacobian() {
     let [heads_up, zero_sideslip] = FRAMES.map(model_in);
@@ -278,7 +286,7 @@ fn jacobian_matches_the_num_dual_jacobian() {
         let frame = model.aero_frame;
         let ax = axes(&model);
         let mut rng = Rng::new(11);
-        let (mut same, mut worst) = (0usize, 0.0f64);
+        let mut states = special_states(&model);
         for _ in 0..200 {
             let tau = model.scales().time_nd(rng.range(0.0, 150.0));
             let g = rng.range(-3.0, 3.0);
@@ -293,26 +301,28 @@ fn jacobian_matches_the_num_dual_jacobian() {
             let lateral = rng.range(-20.0, 20.0);
             let gamma = rng.range(10.0, 89.0);
             let y = state(&model, alt, speed, gamma, lateral, rng.vector(1.0), pv);
-            let a = model.analytic_jacobian(tau, &y);
-            let b = num_dual_jacobian(&model, tau, &y);
-            let tol = 1e-13 * (1.0 + 10.0 / speed);
-            for i in 0..12 {
-                let row = (0..12).map(|j| b[(i, j)].abs()).fold(0.0, f64::max);
-                for j in 0..12 {
-                    let e = (a[(i, j)] - b[(i, j)]).abs();
-                    same += usize::from(a[(i, j)] == b[(i, j)]);
-                    worst = worst.max(e / row);
-                    assert!(
-                        e <= tol * row,
-                        "{name}, {:?}: entry ({i}, {j}) {:e} vs {:e}",
-                        model.control(tau, &y).case,
-                        a[(i, j)],
-                        b[(i, j)]
-                    );
-                }
+            states.push((tau, y));
+        }
+        let mut cases = Vec::new();
+        for (tau, y) in &states {
+            let case = model.control(*tau, y).case;
+            if !cases.contains(&case) {
+                cases.push(case);
+            }
+            let (a, b) = (
+                model.analytic_jacobian(*tau, y),
+                num_dual_jacobian(&model, *tau, y),
+            );
+            for (k, (x, z)) in a.iter().zip(b.iter()).enumerate() {
+                assert!(
+                    x == z,
+                    "{name}, {case:?}: entry ({}, {}) {x:e} vs {z:e}",
+                    k % 12,
+                    k / 12
+                );
             }
         }
-        println!("{name}: {same} of 28800 entries identical, worst {worst:e} of the row");
-        assert!(same > 20_000, "{name}: {same} identical entries");
+        println!("{name}: control cases {cases:?}");
+        assert!(cases.len() >= 5, "{name}: {cases:?}");
     }
 }
