@@ -78,8 +78,9 @@ impl Taylor {
     }
 }
 
-/// (p, p', p'') of sum(c[k] x^powers[k]) (one `powi` per term).
-fn poly(powers: &[u32], coefs: &[f64], x: f64) -> [f64; 3] {
+/// (p, p', p'') of sum(c[k] x^powers[k]); `pow(k)` = x^k (bitwise `x.powi(k)`: the
+/// fits' shared power table).
+fn poly(powers: &[u32], coefs: &[f64], x: f64, pow: &impl Fn(u32) -> f64) -> [f64; 3] {
     powers
         .iter()
         .zip(coefs)
@@ -89,7 +90,7 @@ fn poly(powers: &[u32], coefs: &[f64], x: f64) -> [f64; 3] {
                 0 => [v + c, d, dd],
                 1 => [v + c * x, d + c, dd],
                 _ => {
-                    let q = x.powi(p as i32 - 2);
+                    let q = pow(p - 2);
                     [
                         v + c * q * x * x,
                         d + c * pf * q * x,
@@ -102,9 +103,9 @@ fn poly(powers: &[u32], coefs: &[f64], x: f64) -> [f64; 3] {
 
 /// A rational fit and its first two Mach derivatives (Eqs. 8.43-8.48), the derivatives
 /// times `inside` (0 where the clamp of [`crate::aero::RationalAero`] holds Ma).
-fn fit(f: &RationalFit, mach: f64, inside: f64) -> Taylor {
-    let [n, dn, ddn] = poly(&f.num_powers, &f.num, mach);
-    let [d, dd, ddd] = poly(&f.den_powers, &f.den, mach);
+fn fit(f: &RationalFit, mach: f64, inside: f64, pow: &impl Fn(u32) -> f64) -> Taylor {
+    let [n, dn, ddn] = poly(&f.num_powers, &f.num, mach, pow);
+    let [d, dd, ddd] = poly(&f.den_powers, &f.den, mach, pow);
     let value = n / d;
     let slope = (dn * d - n * dd) / (d * d);
     Taylor {
@@ -148,7 +149,9 @@ impl Coefficients {
                     0.0
                 };
                 let fits = [&r.ca0, &r.ca1, &r.ca2, &r.cn0, &r.cn1, &r.cn2];
-                Self::Rational(fits.map(|f| fit(f, m, inside)))
+                let table = r.power_table(m);
+                let pow = |k: u32| table.pow(k);
+                Self::Rational(fits.map(|f| fit(f, m, inside, &pow)))
             }
             &AeroModel::DragOnly { cd } => Self::DragOnly(cd),
         }
