@@ -189,7 +189,8 @@ pub(crate) fn optimal_axis<'a>(
     if PI - phi < PHI_ANTIPARALLEL_RAD {
         return fixed(upv, phi, phi, ControlCase::Antiparallel);
     }
-    let c = y_g.normalize().cross(&e);
+    let y_unit = y_g.normalize();
+    let c = y_unit.cross(&e);
     let u = (c.norm() > 1e-12).then(|| c.normalize());
     let w = if phi >= PHI_PARALLEL_RAD {
         perp / perp_n
@@ -205,7 +206,7 @@ pub(crate) fn optimal_axis<'a>(
     let (lo, hi) = (-BRACKET_MARGIN_RAD, (phi + BRACKET_MARGIN_RAD).min(PI));
     let n = (((hi - lo) / GRID_STEP_RAD).ceil() as usize).max(2);
     if frame == AeroFrame::HeadsUp {
-        let hu = HeadsUpH::new(pl.thrust, pl.kv2, pl.slice, &e, pv, &y_g.normalize());
+        let hu = HeadsUpH::new(pl.thrust, pl.kv2, pl.slice, &e, pv, &y_unit);
         let (b, case) = heads_up_search(&hu, &axis, lo, hi, n);
         return fixed(b, phi, b.dot(&w).atan2(b.dot(&e)), case);
     }
@@ -247,33 +248,47 @@ fn heads_up_search(
     n: usize,
 ) -> (Vector3<f64>, ControlCase) {
     let beta = |i: usize| lo + (hi - lo) * i as f64 / n as f64;
-    let sample = |i: usize| hu.value(&axis(beta(i)));
+    // A sample: its body axis (the refinement's seed) and H there.
+    let sample = |i: usize| {
+        let b = axis(beta(i));
+        (b, hu.value(&b))
+    };
+    // A candidate's body axis: an end's, axis(lo) or axis(hi), is formed only if it wins
+    // (beta(n) may differ from hi by rounding; H there is the sample's).
+    enum Pick {
+        End(f64),
+        Axis(Vector3<f64>),
+    }
     // The candidates in the order of the full scan: the lower end, the upper end, then the
     // interior local maxima of the samples by increasing beta (the order decides ties).
     let (first, last) = (sample(0), sample(n));
-    let mut best = (axis(lo), first, ControlCase::BracketEnd);
-    let mut consider = |b: Vector3<f64>, h: f64, case: ControlCase| {
+    let mut best = (Pick::End(lo), first.1, ControlCase::BracketEnd);
+    let mut consider = |b: Pick, h: f64, case: ControlCase| {
         if h > best.1 || (best.1.is_nan() && !h.is_nan()) {
             best = (b, h, case);
         }
     };
-    consider(axis(hi), last, ControlCase::BracketEnd);
+    consider(Pick::End(hi), last.1, ControlCase::BracketEnd);
     // Samples i - 1, i, i + 1, sliding (no allocation).
-    let (mut before, mut here) = (first, if n > 1 { sample(1) } else { last });
+    let (mut before, mut here) = (first.1, if n > 1 { sample(1) } else { last });
     for i in 1..n {
         let after = if i + 1 == n { last } else { sample(i + 1) };
-        if here >= before && here > after {
-            let (b, converged) = hu.refine(&axis(beta(i)));
+        if here.1 >= before && here.1 > after.1 {
+            let (b, converged) = hu.refine(&here.0);
             let case = if converged {
                 ControlCase::Stationary
             } else {
                 ControlCase::Unconverged
             };
-            consider(b, hu.value(&b), case);
+            consider(Pick::Axis(b), hu.value(&b), case);
         }
-        (before, here) = (here, after);
+        (before, here) = (here.1, after);
     }
-    (best.0, best.2)
+    let b = match best.0 {
+        Pick::End(beta) => axis(beta),
+        Pick::Axis(b) => b,
+    };
+    (b, best.2)
 }
 
 /// A zero of f in [a, b] with f(a) > 0 > f(b), given `fd` = (f, f'): Newton steps while

@@ -88,7 +88,8 @@ impl<'a> HeadsUpH<'a> {
     ) -> Self {
         let normal_part = |v: &Vector3<f64>| {
             let n = v - y * v.dot(y);
-            (n.norm() > 1e-9).then(|| n.normalize())
+            let nn = n.norm();
+            (nn > 1e-9).then(|| n / nn)
         };
         // X0 along the part of V_r normal to Y_G (or of p_V; V_r along Y_G is never flown).
         let x0 = normal_part(e)
@@ -123,77 +124,138 @@ impl<'a> HeadsUpH<'a> {
     }
 
     /// The unit body axis at (theta, psi).
+    #[cfg(test)]
     pub fn axis(&self, x: &Vector2<f64>) -> Vector3<f64> {
-        let (st, ct) = x[0].sin_cos();
-        let (sp, cp) = x[1].sin_cos();
-        (self.x0 * ct + self.z0 * st) * cp + self.y * sp
+        self.axis_at(&self.point(x))
     }
 
     /// H, dH/d(theta, psi) and the Hessian (module docs).
     pub fn eval(&self, x: &Vector2<f64>) -> Terms {
+        self.terms(&self.point(x))
+    }
+
+    /// H at (theta, psi) with what its derivatives reuse ([`HeadsUpH::terms`]); the same
+    /// value as [`HeadsUpH::eval`]'s, which the refinement's line search compares.
+    #[inline(always)]
+    fn point(&self, x: &Vector2<f64>) -> Point {
         let (st, ct) = x[0].sin_cos();
         let (sp, cp) = x[1].sin_cos();
-        let rot = |v: &[f64; 3]| (ct * v[0] + st * v[1], st * v[0] - ct * v[1], v[2]);
-        let (e1, e2, e3) = rot(&self.e);
-        let (p1, p2, p3) = rot(&self.p);
+        let rot = |v: &[f64; 3]| [ct * v[0] + st * v[1], st * v[0] - ct * v[1], v[2]];
+        let (e, p) = (rot(&self.e), rot(&self.p));
+        // a = e.1_b, c = -e.1_n, s = e.1_y.
+        let a = cp * e[0] + sp * e[2];
+        let c = -e[1];
+        let s = cp * e[2] - sp * e[0];
+        let r2 = a * a + c * c;
+        // V_r along the body y axis (never flown): alpha := 0 (flat, see `terms`).
+        let alpha = if r2 <= 1e-30 { 0.0 } else { c.atan2(a) };
+        let beta = s.clamp(-1.0, 1.0).asin();
+        let (ca, cn) = self.slice.eval(alpha);
+        let k = self.kv2;
+        let (pb, py) = (cp * p[0] + sp * p[2], cp * p[2] - sp * p[0]);
+        let m = -k * self.cn_alpha0;
+        // H = Pb F(alpha) + Pn G(alpha) + Py M beta, summed in the order of `terms`.
+        let h = 0.0 + pb * (self.thrust - k * ca[0]) + p[1] * (k * cn[0]) + py * (m * beta);
+        Point {
+            sc: [st, ct, sp, cp],
+            e,
+            p,
+            a,
+            s,
+            pb,
+            py,
+            r2,
+            alpha,
+            beta,
+            ca,
+            cn,
+            h,
+        }
+    }
+
+    /// The gradient and Hessian of H at `pt` by the chain rule (module docs). The jets of
+    /// c = -e2 and Pn = p2 depend on theta alone (gradients [-e1, 0] and [p1, 0], Hessians
+    /// [[-c, 0], [0, 0]] and [[-p2, 0], [0, 0]]) and the side-force term is linear in beta:
+    /// their zero entries are left out of the sums (which only drops additions of +-0).
+    #[inline(always)]
+    fn terms(&self, pt: &Point) -> Terms {
+        let [_, _, sp, cp] = pt.sc;
+        let [e1, e2, e3] = pt.e;
+        let [p1, p2, p3] = pt.p;
+        let (pb, py) = (pt.pb, pt.py);
         // a = e.1_b, c = -e.1_n, s = e.1_y and their derivatives ([theta, psi]).
-        let a = cp * e1 + sp * e3;
-        let c = -e2;
-        let sy = cp * e3 - sp * e1;
+        let (a, c, sy) = (pt.a, -e2, pt.s);
         let a_: Jet = (
             a,
             [cp * c, -sp * e1 + cp * e3],
             [[-cp * e1, -sp * c], [-sp * c, -a]],
         );
-        let c_: Jet = (c, [-e1, 0.0], [[-c, 0.0], [0.0, 0.0]]);
         let s_: Jet = (
             sy,
             [-sp * c, -sp * e3 - cp * e1],
             [[sp * e1, -cp * c], [-cp * c, -sy]],
         );
-        let pb = cp * p1 + sp * p3;
         let pb_: Jet = (
             pb,
             [-cp * p2, -sp * p1 + cp * p3],
             [[-cp * p1, sp * p2], [sp * p2, -pb]],
         );
-        let pn_: Jet = (p2, [p1, 0.0], [[-p2, 0.0], [0.0, 0.0]]);
-        let py = cp * p3 - sp * p1;
         let py_: Jet = (
             py,
             [sp * p2, -sp * p3 - cp * p1],
             [[sp * p1, cp * p2], [cp * p2, -py]],
         );
-        let alpha = atan2_jet(&c_, &a_);
-        let beta = asin_jet(&s_);
-        let (ca, cn) = self.slice.eval(alpha.0);
+        let (_, al1, al2) = alpha_jet(&a_, c, -e1, pt.r2, pt.alpha);
+        let (_, be1, be2) = asin_jet(&s_, pt.beta);
+        let (ca, cn) = (pt.ca, pt.cn);
         let k = self.kv2;
         // H = Pb F(alpha) + Pn G(alpha) + Py M beta.
         let f = [self.thrust - k * ca[0], -k * ca[1], -k * ca[2]];
         let g = [k * cn[0], k * cn[1], k * cn[2]];
         let m = -k * self.cn_alpha0;
+        let mb = m * pt.beta;
         let mut t = Terms {
-            h: 0.0,
+            h: pt.h,
             grad: Vector2::zeros(),
             hess: Matrix2::zeros(),
         };
-        // Each term is w(x) phi(angle(x)) with (phi, phi', phi'').
-        for (w, phi, ang) in [
-            (&pb_, f, &alpha),
-            (&pn_, g, &alpha),
-            (&py_, [m * beta.0, m, 0.0], &beta),
-        ] {
-            t.h += w.0 * phi[0];
-            for i in 0..2 {
-                t.grad[i] += w.1[i] * phi[0] + w.0 * phi[1] * ang.1[i];
-                for j in 0..2 {
-                    t.hess[(i, j)] += w.2[i][j] * phi[0]
-                        + (w.1[i] * ang.1[j] + w.1[j] * ang.1[i]) * phi[1]
-                        + w.0 * (phi[2] * ang.1[i] * ang.1[j] + phi[1] * ang.2[i][j]);
-                }
+        // Each term w(x) phi(angle(x)) adds w' phi + w phi' angle' to the gradient and
+        // w'' phi + (w'_i angle'_j + w'_j angle'_i) phi' + w (phi'' angle'_i angle'_j
+        // + phi' angle''_ij) to the Hessian.
+        let (w1, w2) = (pb_.1, pb_.2);
+        for i in 0..2 {
+            t.grad[i] += w1[i] * f[0] + pb * f[1] * al1[i];
+            for j in 0..2 {
+                t.hess[(i, j)] += w2[i][j] * f[0]
+                    + (w1[i] * al1[j] + w1[j] * al1[i]) * f[1]
+                    + pb * (f[2] * al1[i] * al1[j] + f[1] * al2[i][j]);
+            }
+        }
+        // Pn G(alpha).
+        let pg = p2 * g[1];
+        t.grad[0] += p1 * g[0] + pg * al1[0];
+        t.grad[1] += pg * al1[1];
+        let pn_part = |i: usize, j: usize| p2 * (g[2] * al1[i] * al1[j] + g[1] * al2[i][j]);
+        t.hess[(0, 0)] += -p2 * g[0] + (p1 * al1[0] + p1 * al1[0]) * g[1] + pn_part(0, 0);
+        t.hess[(0, 1)] += p1 * al1[1] * g[1] + pn_part(0, 1);
+        t.hess[(1, 0)] += p1 * al1[1] * g[1] + pn_part(1, 0);
+        t.hess[(1, 1)] += pn_part(1, 1);
+        // Py M beta.
+        let (w1, w2) = (py_.1, py_.2);
+        for i in 0..2 {
+            t.grad[i] += w1[i] * mb + py * m * be1[i];
+            for j in 0..2 {
+                t.hess[(i, j)] +=
+                    w2[i][j] * mb + (w1[i] * be1[j] + w1[j] * be1[i]) * m + py * (m * be2[i][j]);
             }
         }
         t
+    }
+
+    /// The unit body axis at `pt`, from the sines and cosines at hand.
+    fn axis_at(&self, pt: &Point) -> Vector3<f64> {
+        let [st, ct, sp, cp] = pt.sc;
+        (self.x0 * ct + self.z0 * st) * cp + self.y * sp
     }
 
     /// H at a unit body axis (up to terms free of 1_b); [`HeadsUpH::eval`]'s value without
@@ -206,7 +268,7 @@ impl<'a> HeadsUpH<'a> {
             let un = n / nn;
             (un, b.cross(&un))
         } else {
-            return self.eval(&self.coords(b)).h;
+            return self.point(&self.coords(b)).h;
         };
         let alpha = (-e.dot(&un)).atan2(e.dot(b));
         let beta = e.dot(&uy).clamp(-1.0, 1.0).asin();
@@ -220,7 +282,8 @@ impl<'a> HeadsUpH<'a> {
     /// of the module docs; `true` if it converged.
     pub fn refine(&self, b: &Vector3<f64>) -> (Vector3<f64>, bool) {
         let mut x = self.coords(b);
-        let mut t = self.eval(&x);
+        let mut pt = self.point(&x);
+        let mut t = self.terms(&pt);
         for _ in 0..MAX_ITERATIONS {
             let (d, definite) = ascent_step(&t);
             let mut step = d;
@@ -228,50 +291,93 @@ impl<'a> HeadsUpH<'a> {
             for _ in 0..60 {
                 let mut xn = x + step;
                 xn[1] = xn[1].clamp(-PSI_MAX_RAD, PSI_MAX_RAD);
-                let tn = self.eval(&xn);
+                // The line search compares H only; the derivatives follow on acceptance.
+                // A step lost to rounding (xn = x bitwise) gives the same point.
+                let same = same_bits(&xn, &x);
+                let next = if same { pt } else { self.point(&xn) };
                 // Near the optimum H is flat to rounding: take Newton steps as they come.
-                if tn.h >= t.h || (definite && step.norm() < 1e-6) {
-                    accepted = Some((xn, tn));
+                if next.h >= t.h || (definite && step.norm() < 1e-6) {
+                    accepted = Some((xn, next, same));
                     break;
                 }
                 step *= 0.5;
             }
-            let Some((xn, tn)) = accepted else {
-                return (self.axis(&x), false);
+            let Some((xn, next, same)) = accepted else {
+                return (self.axis_at(&pt), false);
             };
             let moved = (xn - x).norm();
-            (x, t) = (xn, tn);
+            if !same {
+                (x, pt, t) = (xn, next, self.terms(&next));
+            }
             if definite && moved < STEP_TOL_RAD {
-                return (self.axis(&x), negative_definite(&t.hess));
+                return (self.axis_at(&pt), negative_definite(&t.hess));
             }
         }
-        (self.axis(&x), false)
+        (self.axis_at(&pt), false)
     }
 }
 
-/// atan2(c, a) of two jets.
-fn atan2_jet(c: &Jet, a: &Jet) -> Jet {
-    let r2 = a.0 * a.0 + c.0 * c.0;
+/// What [`HeadsUpH::point`] computes at (theta, psi) for H: sin and cos of theta and psi
+/// ([st, ct, sp, cp]), the (b_theta, 1_n, y) components of e and p, a = e.1_b, s = e.1_y,
+/// Pb, Py, a^2 + c^2, alpha, beta, the slice at alpha and H.
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    sc: [f64; 4],
+    e: [f64; 3],
+    p: [f64; 3],
+    a: f64,
+    s: f64,
+    pb: f64,
+    py: f64,
+    r2: f64,
+    alpha: f64,
+    beta: f64,
+    ca: [f64; 3],
+    cn: [f64; 3],
+    h: f64,
+}
+
+/// Whether two points are the same bit for bit (so that H there is the same).
+fn same_bits(a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
+    a.iter()
+        .zip(b.iter())
+        .all(|(u, v)| u.to_bits() == v.to_bits())
+}
+
+/// atan2(c, a) of the jet `a` and the jet of c = -e2 (gradient [c1, 0], Hessian
+/// [[-c, 0], [0, 0]]), given r2 = a^2 + c^2 and the value `angle` = atan2(c, a)
+/// ([`HeadsUpH::point`]).
+fn alpha_jet(a: &Jet, c: f64, c1: f64, r2: f64, angle: f64) -> Jet {
     if r2 <= 1e-30 {
         // V_r along the body y axis (never flown): alpha := 0, flat.
         return (0.0, [0.0; 2], [[0.0; 2]; 2]);
     }
-    let num = [a.0 * c.1[0] - c.0 * a.1[0], a.0 * c.1[1] - c.0 * a.1[1]];
+    let (a0, a1, a2) = a;
+    // d(a c' - c a') and (a a' + c c') / r2^2 (the derivatives of num / r2).
+    let num = [a0 * c1 - c * a1[0], -(c * a1[1])];
+    let dnum = [
+        [
+            a1[0] * c1 + a0 * -c - c1 * a1[0] - c * a2[0][0],
+            a1[1] * c1 - c * a2[0][1],
+        ],
+        [-(c1 * a1[1]) - c * a2[1][0], -(c * a2[1][1])],
+    ];
+    let q = [a0 * a1[0] + c * c1, a0 * a1[1]];
     let mut h = [[0.0; 2]; 2];
     for (i, row) in h.iter_mut().enumerate() {
         for (j, v) in row.iter_mut().enumerate() {
-            let dnum = a.1[j] * c.1[i] + a.0 * c.2[i][j] - c.1[j] * a.1[i] - c.0 * a.2[i][j];
-            *v = dnum / r2 - num[i] * 2.0 * (a.0 * a.1[j] + c.0 * c.1[j]) / (r2 * r2);
+            *v = dnum[i][j] / r2 - num[i] * 2.0 * q[j] / (r2 * r2);
         }
     }
-    (c.0.atan2(a.0), [num[0] / r2, num[1] / r2], h)
+    (angle, [num[0] / r2, num[1] / r2], h)
 }
 
-/// asin(s) of a jet (|s| < 1; s = +-1 is V_r along +-1_y, never flown: flat there).
-fn asin_jet(s: &Jet) -> Jet {
+/// asin(s) of a jet given its value `angle` = asin(s) (|s| < 1; s = +-1 is V_r along
+/// +-1_y, never flown: flat there).
+fn asin_jet(s: &Jet, angle: f64) -> Jet {
     let q2 = 1.0 - s.0 * s.0;
     if q2 <= 1e-30 {
-        return (s.0.clamp(-1.0, 1.0).asin(), [0.0; 2], [[0.0; 2]; 2]);
+        return (angle, [0.0; 2], [[0.0; 2]; 2]);
     }
     let q = q2.sqrt();
     let mut h = [[0.0; 2]; 2];
@@ -280,7 +386,7 @@ fn asin_jet(s: &Jet) -> Jet {
             *v = s.2[i][j] / q + s.0 * s.1[i] * s.1[j] / (q2 * q);
         }
     }
-    (s.0.asin(), [s.1[0] / q, s.1[1] / q], h)
+    (angle, [s.1[0] / q, s.1[1] / q], h)
 }
 
 fn negative_definite(h: &Matrix2<f64>) -> bool {
