@@ -136,7 +136,6 @@ impl<'a> HeadsUpH<'a> {
 
     /// H at (theta, psi) with what its derivatives reuse ([`HeadsUpH::terms`]); the same
     /// value as [`HeadsUpH::eval`]'s, which the refinement's line search compares.
-    #[inline(always)]
     fn point(&self, x: &Vector2<f64>) -> Point {
         let (st, ct) = x[0].sin_cos();
         let (sp, cp) = x[1].sin_cos();
@@ -177,7 +176,6 @@ impl<'a> HeadsUpH<'a> {
     /// c = -e2 and Pn = p2 depend on theta alone (gradients [-e1, 0] and [p1, 0], Hessians
     /// [[-c, 0], [0, 0]] and [[-p2, 0], [0, 0]]) and the side-force term is linear in beta:
     /// their zero entries are left out of the sums (which only drops additions of +-0).
-    #[inline(always)]
     fn terms(&self, pt: &Point) -> Terms {
         let [_, _, sp, cp] = pt.sc;
         let [e1, e2, e3] = pt.e;
