@@ -32,9 +32,13 @@
 //!
 //! Refinement: Newton on grad H = 0; where the Hessian is not negative definite it is
 //! shifted (Levenberg) to give an ascent direction; steps are capped at [`MAX_STEP_RAD`]
-//! and halved until H does not fall. It stops when a step taken with a negative-definite
-//! Hessian is below [`STEP_TOL_RAD`] (the next Newton step would be ~1e-24 rad: the result
-//! is smooth in the state to rounding).
+//! and halved until H does not fall (Newton steps below 1e-6 rad are taken as they come).
+//! It stops when a step taken with a negative-definite Hessian is below [`STEP_TOL_RAD`]
+//! (the next Newton step would be ~1e-24 rad: the result is smooth in the state to
+//! rounding), converged if the Hessian at the end point is negative definite: that of the
+//! step's start decides where it is so with a margin that no change over the step reaches.
+//! The line search compares H alone ([`HeadsUpH::point`]); the derivatives are formed at
+//! the points it accepts.
 
 use super::aero_terms::AlphaSlice;
 use nalgebra::{Matrix2, Vector2, Vector3};
@@ -252,7 +256,11 @@ impl<'a> HeadsUpH<'a> {
 
     /// The unit body axis at `pt`, from the sines and cosines at hand.
     fn axis_at(&self, pt: &Point) -> Vector3<f64> {
-        let [st, ct, sp, cp] = pt.sc;
+        self.axis_from(pt.sc)
+    }
+
+    /// The unit body axis from [sin theta, cos theta, sin psi, cos psi].
+    fn axis_from(&self, [st, ct, sp, cp]: [f64; 4]) -> Vector3<f64> {
         (self.x0 * ct + self.z0 * st) * cp + self.y * sp
     }
 
@@ -284,34 +292,72 @@ impl<'a> HeadsUpH<'a> {
         let mut t = self.terms(&pt);
         for _ in 0..MAX_ITERATIONS {
             let (d, definite) = ascent_step(&t);
-            let mut step = d;
-            let mut accepted = None;
-            for _ in 0..60 {
-                let mut xn = x + step;
-                xn[1] = xn[1].clamp(-PSI_MAX_RAD, PSI_MAX_RAD);
-                // The line search compares H only; the derivatives follow on acceptance.
-                // A step lost to rounding (xn = x bitwise) gives the same point.
-                let same = same_bits(&xn, &x);
-                let next = if same { pt } else { self.point(&xn) };
-                // Near the optimum H is flat to rounding: take Newton steps as they come.
-                if next.h >= t.h || (definite && step.norm() < 1e-6) {
-                    accepted = Some((xn, next, same));
-                    break;
-                }
-                step *= 0.5;
-            }
-            let Some((xn, next, same)) = accepted else {
+            let Some((xn, found)) = self.line_search(&x, &pt, t.h, d, definite) else {
                 return (self.axis_at(&pt), false);
             };
-            let moved = (xn - x).norm();
-            if !same {
-                (x, pt, t) = (xn, next, self.terms(&next));
+            // A step lost to rounding (xn = x bitwise) leaves the point as it is.
+            let same = same_bits(&xn, &x);
+            if definite && (xn - x).norm() < STEP_TOL_RAD {
+                return if same {
+                    (self.axis_at(&pt), negative_definite(&t.hess))
+                } else {
+                    self.converged_at(&xn, &t.hess)
+                };
             }
-            if definite && moved < STEP_TOL_RAD {
-                return (self.axis_at(&pt), negative_definite(&t.hess));
+            if !same {
+                pt = found.unwrap_or_else(|| self.point(&xn));
+                t = self.terms(&pt);
+                x = xn;
             }
         }
         (self.axis_at(&pt), false)
+    }
+
+    /// The step from `x` (at `pt`, H = `h`): `d` halved until H does not fall (up to 60
+    /// times), or as it comes where Newton's (`definite`) is below 1e-6 rad (H is flat to
+    /// rounding there, and is not evaluated). The new point, with the point there if it was
+    /// evaluated; none if H fell along every step.
+    fn line_search(
+        &self,
+        x: &Vector2<f64>,
+        pt: &Point,
+        h: f64,
+        d: Vector2<f64>,
+        definite: bool,
+    ) -> Option<(Vector2<f64>, Option<Point>)> {
+        let mut step = d;
+        for _ in 0..60 {
+            let mut xn = x + step;
+            xn[1] = xn[1].clamp(-PSI_MAX_RAD, PSI_MAX_RAD);
+            if definite && step.norm() < 1e-6 {
+                return Some((xn, None));
+            }
+            let next = if same_bits(&xn, x) {
+                *pt
+            } else {
+                self.point(&xn)
+            };
+            if next.h >= h {
+                return Some((xn, Some(next)));
+            }
+            step *= 0.5;
+        }
+        None
+    }
+
+    /// The converged body axis at `x`, a Newton step below [`STEP_TOL_RAD`] from where the
+    /// Hessian was `hess` (negative definite), and whether the Hessian at `x` is negative
+    /// definite: it is when `hess` is with a margin ([`robustly_negative_definite`]),
+    /// which no change of the Hessian over that step reaches; else it is evaluated.
+    fn converged_at(&self, x: &Vector2<f64>, hess: &Matrix2<f64>) -> (Vector3<f64>, bool) {
+        if robustly_negative_definite(hess) {
+            let (st, ct) = x[0].sin_cos();
+            let (sp, cp) = x[1].sin_cos();
+            (self.axis_from([st, ct, sp, cp]), true)
+        } else {
+            let pt = self.point(x);
+            (self.axis_at(&pt), negative_definite(&self.terms(&pt).hess))
+        }
     }
 }
 
@@ -389,6 +435,20 @@ fn asin_jet(s: &Jet, angle: f64) -> Jet {
 
 fn negative_definite(h: &Matrix2<f64>) -> bool {
     h[(0, 0)] < 0.0 && h.determinant() > 0.0
+}
+
+/// Relative margin of [`robustly_negative_definite`].
+const DEFINITE_MARGIN: f64 = 1e-6;
+
+/// Negative definite with a margin: with S = max |h_ij| and eps = [`DEFINITE_MARGIN`],
+/// h_00 < -eps S and det h > eps S^2, so that h + E is negative definite for every E with
+/// entries below eps S / 8 (h_00 + E_00 < 0, and det moves by at most
+/// 4 |E| S + 2 |E|^2 < eps S^2). Over a step below [`STEP_TOL_RAD`] the Hessian changes by
+/// about 1e-12 |H'''| plus rounding: far below 1e-7 S unless H''' exceeds 1e5 S (only near
+/// the coordinates' singularities, never flown).
+fn robustly_negative_definite(h: &Matrix2<f64>) -> bool {
+    let s = h.amax();
+    h[(0, 0)] < -DEFINITE_MARGIN * s && h.determinant() > DEFINITE_MARGIN * s * s
 }
 
 /// The Newton step for a maximum, or a shifted one where the Hessian is not negative

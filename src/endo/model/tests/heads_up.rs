@@ -86,8 +86,8 @@ fn heads_up_derivatives_match_central_differences() {
 }
 
 /// From seeds anywhere within 0.6 rad of V_r, a converged refinement ends where the
-/// gradient vanishes (below 1e-12 (1 + |Hess|)) and no direction within 1e-3 rad beats it
-/// (tolerance 1e-14 (1 + |H|)); most seeds converge.
+/// Hessian is negative definite, the gradient vanishes (below 1e-12 (1 + |Hess|)) and no
+/// direction within 1e-3 rad beats it (tolerance 1e-14 (1 + |H|)); most seeds converge.
 #[test]
 fn heads_up_refinement_reaches_a_local_maximum() {
     let m = mission();
@@ -103,6 +103,11 @@ fn heads_up_refinement_reaches_a_local_maximum() {
         converged += 1;
         let x = hu.coords(&b);
         let t = hu.eval(&x);
+        assert!(
+            t.hess[(0, 0)] < 0.0 && t.hess.determinant() > 0.0,
+            "converged where the Hessian is {}",
+            t.hess
+        );
         let curv = t.hess.norm();
         assert!(
             t.grad.norm() < 1e-12 * (1.0 + curv),
