@@ -157,7 +157,7 @@ impl<'a> HeadsUpH<'a> {
         let k = self.kv2;
         let (pb, py) = (cp * p[0] + sp * p[2], cp * p[2] - sp * p[0]);
         let m = -k * self.cn_alpha0;
-        // H = Pb F(alpha) + Pn G(alpha) + Py M beta, summed in the order of `terms`.
+        // H = Pb F(alpha) + Pn G(alpha) + Py M beta, summed from 0 term by term.
         let h = 0.0 + pb * (self.thrust - k * ca[0]) + p[1] * (k * cn[0]) + py * (m * beta);
         Point {
             sc: [st, ct, sp, cp],
