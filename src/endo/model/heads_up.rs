@@ -32,9 +32,13 @@
 //!
 //! Refinement: Newton on grad H = 0; where the Hessian is not negative definite it is
 //! shifted (Levenberg) to give an ascent direction; steps are capped at [`MAX_STEP_RAD`]
-//! and halved until H does not fall. It stops when a step taken with a negative-definite
-//! Hessian is below [`STEP_TOL_RAD`] (the next Newton step would be ~1e-24 rad: the result
-//! is smooth in the state to rounding).
+//! and halved until H does not fall (Newton steps below 1e-6 rad are taken as they come).
+//! It stops when a step taken with a negative-definite Hessian is below [`STEP_TOL_RAD`]
+//! (the next Newton step would be ~1e-24 rad: the result is smooth in the state to
+//! rounding), converged if the Hessian at the end point is negative definite: that of the
+//! step's start decides where it is so with a margin that no change over the step reaches.
+//! The line search compares H alone ([`HeadsUpH::point`]); the derivatives are formed at
+//! the points it accepts.
 
 use super::aero_terms::AlphaSlice;
 use nalgebra::{Matrix2, Vector2, Vector3};
@@ -88,7 +92,8 @@ impl<'a> HeadsUpH<'a> {
     ) -> Self {
         let normal_part = |v: &Vector3<f64>| {
             let n = v - y * v.dot(y);
-            (n.norm() > 1e-9).then(|| n.normalize())
+            let nn = n.norm();
+            (nn > 1e-9).then(|| n / nn)
         };
         // X0 along the part of V_r normal to Y_G (or of p_V; V_r along Y_G is never flown).
         let x0 = normal_part(e)
@@ -123,77 +128,140 @@ impl<'a> HeadsUpH<'a> {
     }
 
     /// The unit body axis at (theta, psi).
+    #[cfg(test)]
     pub fn axis(&self, x: &Vector2<f64>) -> Vector3<f64> {
-        let (st, ct) = x[0].sin_cos();
-        let (sp, cp) = x[1].sin_cos();
-        (self.x0 * ct + self.z0 * st) * cp + self.y * sp
+        self.axis_at(&self.point(x))
     }
 
     /// H, dH/d(theta, psi) and the Hessian (module docs).
     pub fn eval(&self, x: &Vector2<f64>) -> Terms {
+        self.terms(&self.point(x))
+    }
+
+    /// H at (theta, psi) with what its derivatives reuse ([`HeadsUpH::terms`]); the same
+    /// value as [`HeadsUpH::eval`]'s, which the refinement's line search compares.
+    fn point(&self, x: &Vector2<f64>) -> Point {
         let (st, ct) = x[0].sin_cos();
         let (sp, cp) = x[1].sin_cos();
-        let rot = |v: &[f64; 3]| (ct * v[0] + st * v[1], st * v[0] - ct * v[1], v[2]);
-        let (e1, e2, e3) = rot(&self.e);
-        let (p1, p2, p3) = rot(&self.p);
+        let rot = |v: &[f64; 3]| [ct * v[0] + st * v[1], st * v[0] - ct * v[1], v[2]];
+        let (e, p) = (rot(&self.e), rot(&self.p));
+        // a = e.1_b, c = -e.1_n, s = e.1_y.
+        let a = cp * e[0] + sp * e[2];
+        let c = -e[1];
+        let s = cp * e[2] - sp * e[0];
+        let r2 = a * a + c * c;
+        // V_r along the body y axis (never flown): alpha := 0 (flat, see `terms`).
+        let alpha = if r2 <= 1e-30 { 0.0 } else { c.atan2(a) };
+        let beta = s.clamp(-1.0, 1.0).asin();
+        let (ca, cn) = self.slice.eval(alpha);
+        let k = self.kv2;
+        let (pb, py) = (cp * p[0] + sp * p[2], cp * p[2] - sp * p[0]);
+        let m = -k * self.cn_alpha0;
+        // H = Pb F(alpha) + Pn G(alpha) + Py M beta, summed from 0 term by term.
+        let h = 0.0 + pb * (self.thrust - k * ca[0]) + p[1] * (k * cn[0]) + py * (m * beta);
+        Point {
+            sc: [st, ct, sp, cp],
+            e,
+            p,
+            a,
+            s,
+            pb,
+            py,
+            r2,
+            alpha,
+            beta,
+            ca,
+            cn,
+            h,
+        }
+    }
+
+    /// The gradient and Hessian of H at `pt` by the chain rule (module docs). The jets of
+    /// c = -e2 and Pn = p2 depend on theta alone (gradients [-e1, 0] and [p1, 0], Hessians
+    /// [[-c, 0], [0, 0]] and [[-p2, 0], [0, 0]]) and the side-force term is linear in beta:
+    /// their zero entries are left out of the sums (which only drops additions of +-0).
+    fn terms(&self, pt: &Point) -> Terms {
+        let [_, _, sp, cp] = pt.sc;
+        let [e1, e2, e3] = pt.e;
+        let [p1, p2, p3] = pt.p;
+        let (pb, py) = (pt.pb, pt.py);
         // a = e.1_b, c = -e.1_n, s = e.1_y and their derivatives ([theta, psi]).
-        let a = cp * e1 + sp * e3;
-        let c = -e2;
-        let sy = cp * e3 - sp * e1;
+        let (a, c, sy) = (pt.a, -e2, pt.s);
         let a_: Jet = (
             a,
             [cp * c, -sp * e1 + cp * e3],
             [[-cp * e1, -sp * c], [-sp * c, -a]],
         );
-        let c_: Jet = (c, [-e1, 0.0], [[-c, 0.0], [0.0, 0.0]]);
         let s_: Jet = (
             sy,
             [-sp * c, -sp * e3 - cp * e1],
             [[sp * e1, -cp * c], [-cp * c, -sy]],
         );
-        let pb = cp * p1 + sp * p3;
         let pb_: Jet = (
             pb,
             [-cp * p2, -sp * p1 + cp * p3],
             [[-cp * p1, sp * p2], [sp * p2, -pb]],
         );
-        let pn_: Jet = (p2, [p1, 0.0], [[-p2, 0.0], [0.0, 0.0]]);
-        let py = cp * p3 - sp * p1;
         let py_: Jet = (
             py,
             [sp * p2, -sp * p3 - cp * p1],
             [[sp * p1, cp * p2], [cp * p2, -py]],
         );
-        let alpha = atan2_jet(&c_, &a_);
-        let beta = asin_jet(&s_);
-        let (ca, cn) = self.slice.eval(alpha.0);
+        let (_, al1, al2) = alpha_jet(&a_, c, -e1, pt.r2, pt.alpha);
+        let (_, be1, be2) = asin_jet(&s_, pt.beta);
+        let (ca, cn) = (pt.ca, pt.cn);
         let k = self.kv2;
         // H = Pb F(alpha) + Pn G(alpha) + Py M beta.
         let f = [self.thrust - k * ca[0], -k * ca[1], -k * ca[2]];
         let g = [k * cn[0], k * cn[1], k * cn[2]];
         let m = -k * self.cn_alpha0;
+        let mb = m * pt.beta;
         let mut t = Terms {
-            h: 0.0,
+            h: pt.h,
             grad: Vector2::zeros(),
             hess: Matrix2::zeros(),
         };
-        // Each term is w(x) phi(angle(x)) with (phi, phi', phi'').
-        for (w, phi, ang) in [
-            (&pb_, f, &alpha),
-            (&pn_, g, &alpha),
-            (&py_, [m * beta.0, m, 0.0], &beta),
-        ] {
-            t.h += w.0 * phi[0];
-            for i in 0..2 {
-                t.grad[i] += w.1[i] * phi[0] + w.0 * phi[1] * ang.1[i];
-                for j in 0..2 {
-                    t.hess[(i, j)] += w.2[i][j] * phi[0]
-                        + (w.1[i] * ang.1[j] + w.1[j] * ang.1[i]) * phi[1]
-                        + w.0 * (phi[2] * ang.1[i] * ang.1[j] + phi[1] * ang.2[i][j]);
-                }
+        // Each term w(x) phi(angle(x)) adds w' phi + w phi' angle' to the gradient and
+        // w'' phi + (w'_i angle'_j + w'_j angle'_i) phi' + w (phi'' angle'_i angle'_j
+        // + phi' angle''_ij) to the Hessian.
+        let (w1, w2) = (pb_.1, pb_.2);
+        for i in 0..2 {
+            t.grad[i] += w1[i] * f[0] + pb * f[1] * al1[i];
+            for j in 0..2 {
+                t.hess[(i, j)] += w2[i][j] * f[0]
+                    + (w1[i] * al1[j] + w1[j] * al1[i]) * f[1]
+                    + pb * (f[2] * al1[i] * al1[j] + f[1] * al2[i][j]);
+            }
+        }
+        // Pn G(alpha).
+        let pg = p2 * g[1];
+        t.grad[0] += p1 * g[0] + pg * al1[0];
+        t.grad[1] += pg * al1[1];
+        let pn_part = |i: usize, j: usize| p2 * (g[2] * al1[i] * al1[j] + g[1] * al2[i][j]);
+        t.hess[(0, 0)] += -p2 * g[0] + (p1 * al1[0] + p1 * al1[0]) * g[1] + pn_part(0, 0);
+        t.hess[(0, 1)] += p1 * al1[1] * g[1] + pn_part(0, 1);
+        t.hess[(1, 0)] += p1 * al1[1] * g[1] + pn_part(1, 0);
+        t.hess[(1, 1)] += pn_part(1, 1);
+        // Py M beta.
+        let (w1, w2) = (py_.1, py_.2);
+        for i in 0..2 {
+            t.grad[i] += w1[i] * mb + py * m * be1[i];
+            for j in 0..2 {
+                t.hess[(i, j)] +=
+                    w2[i][j] * mb + (w1[i] * be1[j] + w1[j] * be1[i]) * m + py * (m * be2[i][j]);
             }
         }
         t
+    }
+
+    /// The unit body axis at `pt`, from the sines and cosines at hand.
+    fn axis_at(&self, pt: &Point) -> Vector3<f64> {
+        self.axis_from(pt.sc)
+    }
+
+    /// The unit body axis from [sin theta, cos theta, sin psi, cos psi].
+    fn axis_from(&self, [st, ct, sp, cp]: [f64; 4]) -> Vector3<f64> {
+        (self.x0 * ct + self.z0 * st) * cp + self.y * sp
     }
 
     /// H at a unit body axis (up to terms free of 1_b); [`HeadsUpH::eval`]'s value without
@@ -206,7 +274,7 @@ impl<'a> HeadsUpH<'a> {
             let un = n / nn;
             (un, b.cross(&un))
         } else {
-            return self.eval(&self.coords(b)).h;
+            return self.point(&self.coords(b)).h;
         };
         let alpha = (-e.dot(&un)).atan2(e.dot(b));
         let beta = e.dot(&uy).clamp(-1.0, 1.0).asin();
@@ -220,58 +288,140 @@ impl<'a> HeadsUpH<'a> {
     /// of the module docs; `true` if it converged.
     pub fn refine(&self, b: &Vector3<f64>) -> (Vector3<f64>, bool) {
         let mut x = self.coords(b);
-        let mut t = self.eval(&x);
+        let mut pt = self.point(&x);
+        let mut t = self.terms(&pt);
         for _ in 0..MAX_ITERATIONS {
             let (d, definite) = ascent_step(&t);
-            let mut step = d;
-            let mut accepted = None;
-            for _ in 0..60 {
-                let mut xn = x + step;
-                xn[1] = xn[1].clamp(-PSI_MAX_RAD, PSI_MAX_RAD);
-                let tn = self.eval(&xn);
-                // Near the optimum H is flat to rounding: take Newton steps as they come.
-                if tn.h >= t.h || (definite && step.norm() < 1e-6) {
-                    accepted = Some((xn, tn));
-                    break;
-                }
-                step *= 0.5;
-            }
-            let Some((xn, tn)) = accepted else {
-                return (self.axis(&x), false);
+            let Some((xn, found)) = self.line_search(&x, &pt, t.h, d, definite) else {
+                return (self.axis_at(&pt), false);
             };
-            let moved = (xn - x).norm();
-            (x, t) = (xn, tn);
-            if definite && moved < STEP_TOL_RAD {
-                return (self.axis(&x), negative_definite(&t.hess));
+            // A step lost to rounding (xn = x bitwise) leaves the point as it is.
+            let same = same_bits(&xn, &x);
+            if definite && (xn - x).norm() < STEP_TOL_RAD {
+                return if same {
+                    (self.axis_at(&pt), negative_definite(&t.hess))
+                } else {
+                    self.converged_at(&xn, &t.hess)
+                };
+            }
+            if !same {
+                pt = found.unwrap_or_else(|| self.point(&xn));
+                t = self.terms(&pt);
+                x = xn;
             }
         }
-        (self.axis(&x), false)
+        (self.axis_at(&pt), false)
+    }
+
+    /// The step from `x` (at `pt`, H = `h`): `d` halved until H does not fall (up to 60
+    /// times), or as it comes where Newton's (`definite`) is below 1e-6 rad (H is flat to
+    /// rounding there, and is not evaluated). The new point, with the point there if it was
+    /// evaluated; none if H fell along every step.
+    fn line_search(
+        &self,
+        x: &Vector2<f64>,
+        pt: &Point,
+        h: f64,
+        d: Vector2<f64>,
+        definite: bool,
+    ) -> Option<(Vector2<f64>, Option<Point>)> {
+        let mut step = d;
+        for _ in 0..60 {
+            let mut xn = x + step;
+            xn[1] = xn[1].clamp(-PSI_MAX_RAD, PSI_MAX_RAD);
+            if definite && step.norm() < 1e-6 {
+                return Some((xn, None));
+            }
+            let next = if same_bits(&xn, x) {
+                *pt
+            } else {
+                self.point(&xn)
+            };
+            if next.h >= h {
+                return Some((xn, Some(next)));
+            }
+            step *= 0.5;
+        }
+        None
+    }
+
+    /// The converged body axis at `x`, a Newton step below [`STEP_TOL_RAD`] from where the
+    /// Hessian was `hess` (negative definite), and whether the Hessian at `x` is negative
+    /// definite: it is when `hess` is with a margin ([`robustly_negative_definite`]),
+    /// which no change of the Hessian over that step reaches; else it is evaluated.
+    fn converged_at(&self, x: &Vector2<f64>, hess: &Matrix2<f64>) -> (Vector3<f64>, bool) {
+        if robustly_negative_definite(hess) {
+            let (st, ct) = x[0].sin_cos();
+            let (sp, cp) = x[1].sin_cos();
+            (self.axis_from([st, ct, sp, cp]), true)
+        } else {
+            let pt = self.point(x);
+            (self.axis_at(&pt), negative_definite(&self.terms(&pt).hess))
+        }
     }
 }
 
-/// atan2(c, a) of two jets.
-fn atan2_jet(c: &Jet, a: &Jet) -> Jet {
-    let r2 = a.0 * a.0 + c.0 * c.0;
+/// What [`HeadsUpH::point`] computes at (theta, psi) for H: sin and cos of theta and psi
+/// ([st, ct, sp, cp]), the (b_theta, 1_n, y) components of e and p, a = e.1_b, s = e.1_y,
+/// Pb, Py, a^2 + c^2, alpha, beta, the slice at alpha and H.
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    sc: [f64; 4],
+    e: [f64; 3],
+    p: [f64; 3],
+    a: f64,
+    s: f64,
+    pb: f64,
+    py: f64,
+    r2: f64,
+    alpha: f64,
+    beta: f64,
+    ca: [f64; 3],
+    cn: [f64; 3],
+    h: f64,
+}
+
+/// Whether two points are the same bit for bit (so that H there is the same).
+fn same_bits(a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
+    a.iter()
+        .zip(b.iter())
+        .all(|(u, v)| u.to_bits() == v.to_bits())
+}
+
+/// atan2(c, a) of the jet `a` and the jet of c = -e2 (gradient [c1, 0], Hessian
+/// [[-c, 0], [0, 0]]), given r2 = a^2 + c^2 and the value `angle` = atan2(c, a)
+/// ([`HeadsUpH::point`]).
+fn alpha_jet(a: &Jet, c: f64, c1: f64, r2: f64, angle: f64) -> Jet {
     if r2 <= 1e-30 {
         // V_r along the body y axis (never flown): alpha := 0, flat.
         return (0.0, [0.0; 2], [[0.0; 2]; 2]);
     }
-    let num = [a.0 * c.1[0] - c.0 * a.1[0], a.0 * c.1[1] - c.0 * a.1[1]];
+    let (a0, a1, a2) = a;
+    // d(a c' - c a') and (a a' + c c') / r2^2 (the derivatives of num / r2).
+    let num = [a0 * c1 - c * a1[0], -(c * a1[1])];
+    let dnum = [
+        [
+            a1[0] * c1 + a0 * -c - c1 * a1[0] - c * a2[0][0],
+            a1[1] * c1 - c * a2[0][1],
+        ],
+        [-(c1 * a1[1]) - c * a2[1][0], -(c * a2[1][1])],
+    ];
+    let q = [a0 * a1[0] + c * c1, a0 * a1[1]];
     let mut h = [[0.0; 2]; 2];
     for (i, row) in h.iter_mut().enumerate() {
         for (j, v) in row.iter_mut().enumerate() {
-            let dnum = a.1[j] * c.1[i] + a.0 * c.2[i][j] - c.1[j] * a.1[i] - c.0 * a.2[i][j];
-            *v = dnum / r2 - num[i] * 2.0 * (a.0 * a.1[j] + c.0 * c.1[j]) / (r2 * r2);
+            *v = dnum[i][j] / r2 - num[i] * 2.0 * q[j] / (r2 * r2);
         }
     }
-    (c.0.atan2(a.0), [num[0] / r2, num[1] / r2], h)
+    (angle, [num[0] / r2, num[1] / r2], h)
 }
 
-/// asin(s) of a jet (|s| < 1; s = +-1 is V_r along +-1_y, never flown: flat there).
-fn asin_jet(s: &Jet) -> Jet {
+/// asin(s) of a jet given its value `angle` = asin(s) (|s| < 1; s = +-1 is V_r along
+/// +-1_y, never flown: flat there).
+fn asin_jet(s: &Jet, angle: f64) -> Jet {
     let q2 = 1.0 - s.0 * s.0;
     if q2 <= 1e-30 {
-        return (s.0.clamp(-1.0, 1.0).asin(), [0.0; 2], [[0.0; 2]; 2]);
+        return (angle, [0.0; 2], [[0.0; 2]; 2]);
     }
     let q = q2.sqrt();
     let mut h = [[0.0; 2]; 2];
@@ -280,11 +430,25 @@ fn asin_jet(s: &Jet) -> Jet {
             *v = s.2[i][j] / q + s.0 * s.1[i] * s.1[j] / (q2 * q);
         }
     }
-    (s.0.asin(), [s.1[0] / q, s.1[1] / q], h)
+    (angle, [s.1[0] / q, s.1[1] / q], h)
 }
 
 fn negative_definite(h: &Matrix2<f64>) -> bool {
     h[(0, 0)] < 0.0 && h.determinant() > 0.0
+}
+
+/// Relative margin of [`robustly_negative_definite`].
+const DEFINITE_MARGIN: f64 = 1e-6;
+
+/// Negative definite with a margin: with S = max |h_ij| and eps = [`DEFINITE_MARGIN`],
+/// h_00 < -eps S and det h > eps S^2, so that h + E is negative definite for every E with
+/// entries below eps S / 8 (h_00 + E_00 < 0, and det moves by at most
+/// 4 |E| S + 2 |E|^2 < eps S^2). Over a step below [`STEP_TOL_RAD`] the Hessian changes by
+/// about 1e-12 |H'''| plus rounding: far below 1e-7 S unless H''' exceeds 1e5 S (only near
+/// the coordinates' singularities, never flown).
+fn robustly_negative_definite(h: &Matrix2<f64>) -> bool {
+    let s = h.amax();
+    h[(0, 0)] < -DEFINITE_MARGIN * s && h.determinant() > DEFINITE_MARGIN * s * s
 }
 
 /// The Newton step for a maximum, or a shifted one where the Hessian is not negative
