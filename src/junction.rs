@@ -195,6 +195,18 @@ pub struct AscentPlan {
     pub state_jump: f64,
 }
 
+impl AscentPlan {
+    /// The atmospheric solution interpolated linearly in time between the nodes at `tau`
+    /// (clamped to [tau0, tau_1]).
+    pub fn node_at(&self, tau: f64) -> Y {
+        let bc = &self.boundary;
+        let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, bc.n as f64);
+        let j = (s.floor() as usize).min(bc.n - 1);
+        let w = s - j as f64;
+        self.nodes[j] * (1.0 - w) + self.nodes[j + 1] * w
+    }
+}
+
 fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
     let sc = model.scales();
     let first_vac = mission.vehicle.first_vacuum_segment();
@@ -211,16 +223,8 @@ fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
 /// `plan`'s nodes interpolated linearly in time at the n + 1 nodes of [tau0, tau1]
 /// (clamped to its own grid where the new one reaches beyond it).
 fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y> {
-    let bc = &plan.boundary;
-    let m = bc.n;
     (0..=n)
-        .map(|i| {
-            let tau = tau0 + (tau1 - tau0) * i as f64 / n as f64;
-            let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, m as f64);
-            let j = (s.floor() as usize).min(m - 1);
-            let w = s - j as f64;
-            plan.nodes[j] * (1.0 - w) + plan.nodes[j + 1] * w
-        })
+        .map(|i| plan.node_at(tau0 + (tau1 - tau0) * i as f64 / n as f64))
         .collect()
 }
 
@@ -229,17 +233,10 @@ fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y>
 /// ([`ThrustHistory::time_at_same_burn`]), interpolated linearly in time: a throttle change
 /// stretches the trajectory where it acts, not uniformly.
 fn resample_by_burn(plan: &AscentPlan, history: &ThrustHistory, n: usize) -> Vec<Y> {
-    let bc = &plan.boundary;
     let old = plan.model.history();
     let tau1 = history.tau1();
     (0..=n)
-        .map(|i| {
-            let tau = old.time_at_same_burn(history, tau1 * i as f64 / n as f64);
-            let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, bc.n as f64);
-            let j = (s.floor() as usize).min(bc.n - 1);
-            let w = s - j as f64;
-            plan.nodes[j] * (1.0 - w) + plan.nodes[j + 1] * w
-        })
+        .map(|i| plan.node_at(old.time_at_same_burn(history, tau1 * i as f64 / n as f64)))
         .collect()
 }
 

@@ -59,12 +59,15 @@ pub const ENDO_FLOOR_PER_JUNCTION_TOLERANCE: f64 = 1e-3;
 /// plan's body axis from lift-off to the end of the atmospheric segments with the q and
 /// axial laws acting, and the throttle it flies is sampled every second and at the events.
 /// (Evaluating the laws at the plan's own nodes instead does not settle: the q law's gain
-/// 1/delta turns a small q error of the plan into a full throttle swing.)
+/// 1/delta turns a small q error of the plan into a full throttle swing.) The flight's
+/// relative tolerance is `rel_tol` (the mission's `truth.rel_tol`, or
+/// [`LOOSE_FLIGHT_REL_TOL`] early in the throttle fixed point).
 pub fn throttle_samples(
     mission: &Mission,
     plan: &AscentPlan,
+    rel_tol: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
-    throttle_samples_from(mission, plan, &start_state(mission))
+    throttle_samples_from(mission, plan, &start_state(mission), rel_tol)
 }
 
 /// Relative tolerance of the throttle flights while the throttle is still far from settled
@@ -84,6 +87,7 @@ pub fn throttle_samples_from(
     mission: &Mission,
     plan: &AscentPlan,
     from: &TruthState,
+    rel_tol: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
     let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
     let nominal = TruthOptions {
@@ -92,6 +96,7 @@ pub fn throttle_samples_from(
         density_scale: 1.0,
         aero_scale: 1.0,
         wind: None,
+        rel_tol,
         ..mission.truth.clone()
     };
     let y_g = guidance_y_axis(mission).map_err(fail)?;
@@ -163,10 +168,11 @@ pub fn plan_with_path_constraints(
     // moves them by up to MAX_THROTTLE_STEP: its junction is closed to that step's
     // tolerance, and it is solved on the coarse grid of the mesh continuation
     // (COARSE_NODES intervals; the grid moves x(tau_1) by far less than that tolerance:
-    // Mission 3's first junction jump is 7.535e-2 at 40 intervals, 7.541e-2 at 100). The cold start's direct solve converges there where on the mission's grid
-    // it may stall first (Mission 3 at 185.2 km with FD: 11 iterations at 40 intervals
-    // against a failed direct attempt and the mesh continuation at 100; the whole plan
-    // 35 % fewer instructions); the first update starts the mission's grid from it.
+    // Mission 3's first junction jump is 7.535e-2 at 40 intervals, 7.541e-2 at 100). The
+    // cold start's direct solve converges there where on the mission's grid it may stall
+    // first (Mission 3 at 185.2 km with FD: 11 iterations at 40 intervals against a failed
+    // direct attempt and the mesh continuation at 100; the whole plan 35 % fewer
+    // instructions); the first update starts the mission's grid from it.
     let first = JunctionOptions {
         tolerance: opts
             .tolerance
@@ -221,7 +227,7 @@ pub fn replan_in_flight(
     };
     let hist = flown.model.history();
     let (later, updates): (Vec<(f64, f64)>, usize) = if mission.endo.q_limit {
-        let (taus, etas) = throttle_samples_from(mission, flown, now)?;
+        let (taus, etas) = throttle_samples_from(mission, flown, now, mission.truth.rel_tol)?;
         (taus.into_iter().zip(etas).collect(), 1)
     } else {
         let (t, e) = hist.samples();
@@ -280,13 +286,12 @@ fn settle(
     let mut k = 0;
     while k < MAX_THROTTLE_UPDATES {
         let loose_flight = last_change > LOOSE_FLIGHT_CHANGE;
-        let (taus, etas) = if loose_flight {
-            let mut loose = mission.clone();
-            loose.truth.rel_tol = loose.truth.rel_tol.max(LOOSE_FLIGHT_REL_TOL);
-            throttle_samples(&loose, &plan)?
+        let rel_tol = if loose_flight {
+            mission.truth.rel_tol.max(LOOSE_FLIGHT_REL_TOL)
         } else {
-            throttle_samples(mission, &plan)?
+            mission.truth.rel_tol
         };
+        let (taus, etas) = throttle_samples(mission, &plan, rel_tol)?;
         // The throttle the plan flew, at the new samples.
         let flown: Vec<f64> = taus
             .iter()

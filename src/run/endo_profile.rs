@@ -20,8 +20,6 @@ pub fn sample(
     let sc = plan.model.scales();
     let (tau0, tau1) = (plan.boundary.tau0, plan.boundary.tau1);
     let (t0_s, t1_s) = (sc.time_s(tau0), sc.time_s(tau1));
-    let h = plan.boundary.h();
-    let n = plan.boundary.n;
     let first = (t0_s / step_s).floor() as usize;
     let count = (t1_s / step_s).ceil() as usize;
     let mut rows = Vec::with_capacity(count + 1 - first);
@@ -29,10 +27,7 @@ pub fn sample(
     for k in first..=count {
         let t_s = (k as f64 * step_s).clamp(t0_s, t1_s);
         let tau = sc.time_nd(t_s);
-        let s = ((tau - tau0) / h).clamp(0.0, n as f64);
-        let j = (s.floor() as usize).min(n - 1);
-        let w = s - j as f64;
-        let y = plan.nodes[j] * (1.0 - w) + plan.nodes[j + 1] * w;
+        let y = plan.node_at(tau);
         let (x, _) = split(&y);
         let a = plan.model.aero_state(tau, &y);
         let r = sc.pos_m(&Vector3::new(x[0], x[1], x[2]));

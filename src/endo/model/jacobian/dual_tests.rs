@@ -54,8 +54,9 @@ fn random(rng: &mut Rng, lo: f64, hi: f64) -> Dual9 {
     }
 }
 
-/// The unary and binary operations of [`Num`] (and `k` for the f64 operands), by name.
-fn unary(name: &str, a: Dual9, k: f64) -> Dual9 {
+/// The unary and binary operations of [`Num`] (and `k` for the f64 operands), by name, in
+/// any of its scalars: [`Dual9`], num-dual's, or f64 (the central differences).
+fn unary<T: Num>(name: &str, a: T, k: f64) -> T {
     match name {
         "neg" => -a,
         "+f64" => a + k,
@@ -66,36 +67,6 @@ fn unary(name: &str, a: Dual9, k: f64) -> Dual9 {
         "recip" => a.recip(),
         "sin" => a.sin_cos().0,
         "cos" => a.sin_cos().1,
-        "asin" => a.asin(),
-        _ => unreachable!("{name}"),
-    }
-}
-fn unary_nd(name: &str, a: Nd, k: f64) -> Nd {
-    match name {
-        "neg" => -a,
-        "+f64" => a + k,
-        "-f64" => a - k,
-        "*f64" => a * k,
-        "/f64" => a / k,
-        "sqrt" => Num::sqrt(a),
-        "recip" => Num::recip(a),
-        "sin" => Num::sin_cos(a).0,
-        "cos" => Num::sin_cos(a).1,
-        "asin" => Num::asin(a),
-        _ => unreachable!("{name}"),
-    }
-}
-fn unary_f64(name: &str, a: f64, k: f64) -> f64 {
-    match name {
-        "neg" => -a,
-        "+f64" => a + k,
-        "-f64" => a - k,
-        "*f64" => a * k,
-        "/f64" => a / k,
-        "sqrt" => a.sqrt(),
-        "recip" => a.recip(),
-        "sin" => a.sin(),
-        "cos" => a.cos(),
         "asin" => a.asin(),
         _ => unreachable!("{name}"),
     }
@@ -135,7 +106,7 @@ fn dual9_matches_num_dual_operation_by_operation() {
         let (lo, hi) = domain(name);
         for _ in 0..200 {
             let (a, k) = (random(&mut rng, lo, hi), rng.range(0.5, 2.0));
-            let (d, n) = (unary(name, a, k), unary_nd(name, to_nd(a), k));
+            let (d, n) = (unary(name, a, k), unary(name, to_nd(a), k));
             assert_eq!(d.re, Num::re(n), "{name}({a:?})");
             assert_eq!(d.eps, eps_of(n), "{name}({a:?})");
         }
@@ -171,7 +142,7 @@ fn dual9_matches_central_differences() {
         for name in UNARY {
             let (lo, hi) = domain(name);
             let (a, k) = (random(&mut rng, lo, hi), rng.range(0.5, 2.0));
-            let at = |t: f64| unary_f64(name, a.re + t * along(&a), k);
+            let at = |t: f64| unary(name, a.re + t * along(&a), k);
             check(
                 &format!("{name}({a:?})"),
                 along(&unary(name, a, k)),
