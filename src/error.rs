@@ -1,7 +1,7 @@
 //! Top-level error type and the exit codes of the `ascent` binary.
 //!
-//! Exit codes: 0 success; 1 a solver did not converge (or another run-time failure);
-//! 2 bad input (mission or vehicle file, command-line value).
+//! Exit codes: the table `EXIT_STATUSES` of the command line (0 success; 1 a solver did not converge or
+//! another run-time failure; 2 bad input; 3 the orbit was not reached).
 
 use thiserror::Error;
 
@@ -62,6 +62,12 @@ pub enum Error {
 }
 
 impl Error {
+    /// Whether this is a write to a closed pipe (`ascent ... | head`): the reader has
+    /// gone, and the command ends quietly with status 0.
+    pub fn is_broken_pipe(&self) -> bool {
+        matches!(self, Error::Io { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe)
+    }
+
     /// Process exit code for this error (see module docs).
     pub fn exit_code(&self) -> i32 {
         match self {

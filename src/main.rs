@@ -15,6 +15,9 @@ fn main() {
         Command::Robustness(args) => robustness::run(args),
     };
     if let Err(e) = result {
+        if e.is_broken_pipe() {
+            return;
+        }
         eprintln!("error: {e}");
         std::process::exit(e.exit_code());
     }

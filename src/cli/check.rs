@@ -239,23 +239,28 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
          at most {} iterations",
         vac.milne_panels, vac.tolerance, vac.max_iterations
     )?;
-    let solver = match m.endo.solver {
-        EndoSolver::Fpi => "fixed-point iteration (FPI)",
-        EndoSolver::Fd => "finite differences (FD)",
-    };
-    writeln!(
-        s,
-        "atmospheric solver: {solver}, {} nodes, dynamic-pressure limit {}",
-        m.endo.nodes,
-        if m.endo.q_limit { "enforced" } else { "off" }
-    )?;
-    match &m.guess {
-        Some(g) => writeln!(
+    // The atmospheric solver, its initial guess and the first-stage guidance act only
+    // on a mission that starts on the pad.
+    let liftoff = m.start == Start::Liftoff;
+    if liftoff {
+        let solver = match m.endo.solver {
+            EndoSolver::Fpi => "fixed-point iteration (FPI)",
+            EndoSolver::Fd => "finite differences (FD)",
+        };
+        writeln!(
             s,
-            "initial guess (Sec. 7.3): r1 {} km, v1 {} m/s, gamma1 {} deg, i {} deg",
-            g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
-        )?,
-        None => writeln!(s, "initial guess: default")?,
+            "atmospheric solver: {solver}, {} nodes, dynamic-pressure limit {}",
+            m.endo.nodes,
+            if m.endo.q_limit { "enforced" } else { "off" }
+        )?;
+        match &m.guess {
+            Some(g) => writeln!(
+                s,
+                "initial guess (Sec. 7.3): r1 {} km, v1 {} m/s, gamma1 {} deg, i {} deg",
+                g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
+            )?,
+            None => writeln!(s, "initial guess: default")?,
+        }
     }
     let tr = &m.truth;
     writeln!(
@@ -278,9 +283,13 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
         crate::mission::FirstStageGuidance::OpenLoop => "open loop (planned on the pad)",
         crate::mission::FirstStageGuidance::ClosedLoop => "closed loop (re-planned every cycle)",
     };
-    writeln!(
+    write!(
         s,
-        "guidance cycle: {} s; end game {} s before tau_f; cut-off at {cutoff}; first stage {first}",
+        "guidance (fly): cycle {} s; end game {} s before tau_f; cut-off at {cutoff}",
         g.cycle_s, g.endgame_s
-    )
+    )?;
+    if liftoff {
+        write!(s, "; first stage {first}")?;
+    }
+    writeln!(s)
 }

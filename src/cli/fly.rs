@@ -2,7 +2,8 @@
 
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::run::fly::{fly_with_progress, write};
+use crate::output::dir::{check_destination, default_dir};
+use crate::run::fly::{fly_with_progress, write, FLY_FILES};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -15,9 +16,11 @@ use std::path::PathBuf;
 pub struct FlyArgs {
     /// The mission file (TOML; see docs/mission-format.md).
     pub mission: PathBuf,
-    /// Output directory (created if missing).
-    #[arg(short = 'o', long = "out", default_value = "out")]
-    pub out: PathBuf,
+    /// Output directory (created if missing; default `out/<mission name>`). It is
+    /// checked before flying; afterwards it holds exactly this flight's files (an earlier
+    /// run's plot.svg is removed; other files are left alone).
+    #[arg(short = 'o', long = "out")]
+    pub out: Option<PathBuf>,
     /// Override a mission key by its dotted path, e.g. `--set truth.thrust_scale=0.97`;
     /// may be repeated.
     #[arg(long = "set", value_name = "KEY=VALUE")]
@@ -30,8 +33,10 @@ pub struct FlyArgs {
 
 pub fn run(args: &FlyArgs) -> Result<(), Error> {
     let mission = load_mission(&args.mission, &args.set)?;
+    let dir = args.out.clone().unwrap_or_else(|| default_dir(&mission.name));
+    check_destination(&dir, FLY_FILES)?;
     let out = fly_with_progress(&mission, args.quiet)?;
-    write(&out, &args.out)?;
+    write(&out, &dir)?;
     if args.quiet {
         return Ok(());
     }
@@ -57,7 +62,7 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
     );
     println!(
         "wrote {0}/summary.json, {0}/cycles.csv and {0}/profile.csv",
-        args.out.display()
+        dir.display()
     );
     Ok(())
 }

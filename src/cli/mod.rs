@@ -1,6 +1,6 @@
 //! The `ascent` command line (clap derive). Each subcommand has its own module with an
 //! argument struct and a `run` function returning [`crate::error::Error`]; `main` only
-//! parses, dispatches and maps errors to exit codes (0 ok, 1 failure, 2 bad input).
+//! parses, dispatches and maps errors to exit codes ([`EXIT_STATUSES`]).
 
 pub mod check;
 pub mod fly;
@@ -11,19 +11,46 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
+/// Every exit status of `ascent` and its meaning: the one table that README.md,
+/// docs/guide.md and `ascent --help` show (`tests/exit_status_docs.rs` checks that they
+/// agree with it).
+pub const EXIT_STATUSES: &[(i32, &str)] = &[
+    (
+        0,
+        "success (also when the reader of standard output goes away, e.g. `ascent sweep` piped into `head`)",
+    ),
+    (
+        1,
+        "a solver or the guidance did not converge (the message gives the residual and the iteration count), a `sweep` with a case that did not converge (every row is still written), or another run-time failure",
+    ),
+    (
+        2,
+        "bad input: a mission or vehicle file, a `--set`, a command-line value, an output destination that cannot be written, or a run directory given to `plot`; nothing is solved or written",
+    ),
+    (
+        3,
+        "the orbit was not reached: a `fly` whose insertion is outside the target tolerances",
+    ),
+];
+
+/// The `--help` footer: [`EXIT_STATUSES`] as a list.
+pub fn exit_status_help() -> String {
+    let mut s = String::from("Exit status:\n");
+    for (code, meaning) in EXIT_STATUSES {
+        s.push_str(&format!("  {code}  {meaning}\n"));
+    }
+    s
+}
+
 /// Propellant-optimal launch-vehicle ascent planning after "A fixed-point framework for
 /// launch vehicle ascent guidance".
-///
-/// Exit status: 0 success, 1 a solver failed to converge (or another run-time failure),
-/// 2 bad input (mission or vehicle file, command-line value).
 #[derive(Debug, Parser)]
 #[command(
     name = "ascent",
     version,
     about,
     long_about = None,
-    after_help = "Exit status: 0 success; 1 a solver did not converge (or another run-time failure); \
-                  2 bad input (mission or vehicle file, command-line value)."
+    after_help = exit_status_help()
 )]
 pub struct Cli {
     #[command(subcommand)]

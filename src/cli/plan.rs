@@ -2,7 +2,8 @@
 
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::run::plan::{plan, write};
+use crate::output::dir::{check_destination, default_dir};
+use crate::run::plan::{plan, write, PLAN_FILES};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -13,35 +14,71 @@ use std::path::PathBuf;
 pub struct PlanArgs {
     /// The mission file (TOML; see docs/mission-format.md).
     pub mission: PathBuf,
-    /// Output directory (created if missing).
-    #[arg(short = 'o', long = "out", default_value = "out")]
-    pub out: PathBuf,
+    /// Output directory (created if missing; default `out/<mission name>`). It is
+    /// checked before solving; afterwards it holds exactly this plan's files (an earlier
+    /// run's cycles.csv or plot.svg are removed; other files are left alone).
+    #[arg(short = 'o', long = "out")]
+    pub out: Option<PathBuf>,
     /// Override a mission key by its dotted path, e.g. `--set target.insertion_altitude_km=285.2`;
     /// may be repeated.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
 }
 
+/// Each solver's iterations and final residual under its own name: AMS's |S| of
+/// Eq. 5.86, the atmospheric solver's (FD or FPI) residual, the junction's last jump
+/// |x(tau_1)| of Eq. 5.1; then the total time.
+pub fn solver_statistics(solvers: &[crate::output::summary::SolverStats]) -> String {
+    let mut parts: Vec<String> = solvers
+        .iter()
+        .map(|w| {
+            let (label, residual) = match w.name.as_str() {
+                "ams" => ("AMS".to_string(), "|S|"),
+                "junction" => ("junction".to_string(), "jump |dx(tau_1)|"),
+                other => (other.to_uppercase(), "residual"),
+            };
+            format!(
+                "{label} {} iterations, {residual} = {:.2e}",
+                w.iterations, w.residual_norm
+            )
+        })
+        .collect();
+    let ms: f64 = match solvers.iter().find(|w| w.name == "junction") {
+        Some(j) => j.wall_ms,
+        None => solvers.iter().map(|w| w.wall_ms).sum(),
+    };
+    parts.push(format!("{ms:.2} ms"));
+    parts.join("; ")
+}
+
 pub fn run(args: &PlanArgs) -> Result<(), Error> {
     let mission = load_mission(&args.mission, &args.set)?;
+    let dir = args.out.clone().unwrap_or_else(|| default_dir(&mission.name));
+    check_destination(&dir, PLAN_FILES)?;
     let out = plan(&mission)?;
-    write(&out, &args.out)?;
+    write(&out, &dir)?;
     let s = &out.summary;
-    let ams = &s.solvers[0];
     println!(
-        "{}: converged ({} iterations, |S| = {:.2e}, {:.2} ms); coast {:.2} s, stage-3 burn {:.2} s, tau_f {:.2} s, m(tau_f) {:.3} kg",
-        s.mission, ams.iterations, ams.residual_norm, ams.wall_ms, s.coast_s, s.stage3_burn_s, s.events.final_s, s.final_mass_kg
+        "{}: converged ({}); coast {:.2} s, stage-3 burn {:.2} s, tau_f {:.2} s, m(tau_f) {:.3} kg",
+        s.mission,
+        solver_statistics(&s.solvers),
+        s.coast_s,
+        s.stage3_burn_s,
+        s.events.final_s,
+        s.final_mass_kg
     );
     if let Some(t) = &s.truth_check {
         println!(
-            "truth check (inverse-square gravity, open loop): m(tau_f) {:.3} kg, dr {:.1} m, dV {:.3} m/s, dgamma {:.4} deg, di {:.5} deg",
+            "truth check (the planned steering flown open loop under inverse-square gravity; the gap is the planner's \
+             linear-gravity error, which closed-loop `fly` removes): m(tau_f) {:.3} kg, dr {:.1} m, dV {:.3} m/s, \
+             dgamma {:.4} deg, di {:.5} deg",
             t.final_mass_kg, t.errors.dr_m, t.errors.dv_mps, t.errors.dgamma_deg, t.errors.di_deg
         );
     }
     println!(
         "wrote {}/summary.json and {}/profile.csv",
-        args.out.display(),
-        args.out.display()
+        dir.display(),
+        dir.display()
     );
     Ok(())
 }

@@ -65,6 +65,10 @@ pub struct RobustnessArgs {
     /// No progress bar (it is shown on standard error only when that is a terminal).
     #[arg(short = 'q', long = "quiet")]
     pub quiet: bool,
+    /// Internal: run as one case's worker process, ending when the parent's pipe on
+    /// standard input closes.
+    #[arg(long = "worker", hide = true)]
+    pub worker: bool,
 }
 
 /// The guesses named by `--guesses` (or the mission's), filtered by `--guess`.
@@ -127,6 +131,7 @@ fn worker_args(args: &RobustnessArgs) -> Vec<String> {
         "--format".into(),
         "jsonl".into(),
         "--quiet".into(),
+        "--worker".into(),
     ];
     if let Some(g) = &args.guesses {
         w.extend(["--guesses".into(), g.clone()]);
@@ -138,6 +143,9 @@ fn worker_args(args: &RobustnessArgs) -> Vec<String> {
 }
 
 pub fn run(args: &RobustnessArgs) -> Result<(), Error> {
+    if args.worker {
+        crate::run::isolate::exit_when_parent_dies();
+    }
     let mission = load_mission(&args.mission, &args.set)?;
     let guesses = guesses(args, &mission)?;
     if !(args.max_seconds.is_finite() && args.max_seconds >= 0.0) {

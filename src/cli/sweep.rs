@@ -6,7 +6,7 @@ use crate::mission::load_mission;
 use crate::output::write_atomic;
 use crate::plot::render_sweep;
 use crate::progress::progress;
-use crate::run::sweep::{parse_over, render, sweep};
+use crate::run::sweep::{parse_over, render, render_row, sweep_streaming};
 use clap::{Args, ValueEnum};
 use std::io::Write;
 use std::path::PathBuf;
@@ -19,7 +19,9 @@ pub enum Format {
 
 /// Run one plan per value of a mission key, in parallel over the cores, and write one
 /// row per case (value, converged, tau_1, tau_meco - tau_1, coast, stage-3 burn, tau_f,
-/// m(tau_f), solve ms). Failed cases are rows that say so.
+/// m(tau_f), solve ms). Every value is validated before anything is solved. Rows stream
+/// to standard output in order as they complete. Failed cases are rows that say so; the
+/// exit status is 0 only when every case converged, else 1 (every row still written).
 #[derive(Debug, Args)]
 pub struct SweepArgs {
     /// The mission file (TOML; see docs/mission-format.md).
@@ -45,19 +47,59 @@ pub struct SweepArgs {
 
 pub fn run(args: &SweepArgs) -> Result<(), Error> {
     let (key, values) = parse_over(&args.over).map_err(|m| InputError::new("--over", "", m))?;
-    // Validate the mission and the key once before fanning out, so bad input exits 2.
-    let mut first = args.set.clone();
-    first.push(format!("{key}={}", values[0]));
-    load_mission(&args.mission, &first)?;
-    let load = |v: f64| {
-        let mut ov = args.set.clone();
-        ov.push(format!("{key}={v}"));
-        load_mission(&args.mission, &ov).map_err(Error::from)
-    };
+    // Every value is checked before anything is solved: bad input exits 2 at once.
+    let cases = values
+        .iter()
+        .map(|&v| {
+            let mut ov = args.set.clone();
+            ov.push(format!("{key}={v}"));
+            load_mission(&args.mission, &ov).map(|m| (v, m))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let jsonl = args.format == Format::Jsonl;
     let bar = progress(values.len() as u64, args.quiet);
-    let rows = sweep(&key, &values, load, &|| bar.inc());
+    let mut stdout = std::io::stdout().lock();
+    let mut closed = false;
+    let mut failure: Option<Error> = None;
+    let streamed = args.out.is_none();
+    let mut first = true;
+    let rows = sweep_streaming(&key, &cases, &|| bar.inc(), |row| {
+        if !streamed {
+            return true;
+        }
+        let written = render_row(row, jsonl, first).and_then(|bytes| {
+            stdout
+                .write_all(&bytes)
+                .and_then(|()| stdout.flush())
+                .map_err(|source| Error::Io {
+                    path: "stdout".into(),
+                    source,
+                })
+        });
+        first = false;
+        match written {
+            Ok(()) => true,
+            Err(e) if e.is_broken_pipe() => {
+                closed = true;
+                false
+            }
+            Err(e) => {
+                failure = Some(e);
+                false
+            }
+        }
+    });
     bar.finish();
-    let bytes = render(&rows, args.format == Format::Jsonl)?;
+    if closed {
+        // The reader has gone (`| head`): end quietly, as cat does.
+        return Ok(());
+    }
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    if let Some(p) = &args.out {
+        write_atomic(p, &render(&rows, jsonl)?)?;
+    }
     if let Some(p) = &args.plot {
         let name = args.mission.file_stem().map_or_else(
             || args.mission.display().to_string(),
@@ -65,13 +107,12 @@ pub fn run(args: &SweepArgs) -> Result<(), Error> {
         );
         write_atomic(p, render_sweep(&name, &rows)?.as_bytes())?;
     }
-    match &args.out {
-        Some(p) => write_atomic(p, &bytes),
-        None => std::io::stdout()
-            .write_all(&bytes)
-            .map_err(|source| Error::Io {
-                path: "stdout".into(),
-                source,
-            }),
+    let failed = rows.iter().filter(|r| !r.converged).count();
+    if failed > 0 {
+        return Err(Error::NotConverged(format!(
+            "sweep: {failed} of {} cases did not converge (every row is written; the failed rows say why)",
+            rows.len()
+        )));
     }
+    Ok(())
 }

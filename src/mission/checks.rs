@@ -46,6 +46,7 @@ pub(crate) fn finite(field: &str, v: f64) -> Checked<f64> {
 }
 
 /// A finite number > 0.
+#[allow(dead_code)] // used by the tests; the vehicle validation may use it again
 pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Checked<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
@@ -58,6 +59,7 @@ pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Checked<f64> {
 }
 
 /// A finite number >= 0.
+#[allow(dead_code)] // used by the tests; the vehicle validation may use it again
 pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Checked<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
@@ -96,16 +98,61 @@ pub(crate) fn count(field: &str, v: usize, lo: usize, hi: usize) -> Checked<usiz
     }
 }
 
-/// A tolerance in (0, 1).
-pub(crate) fn tolerance(field: &str, v: f64) -> Checked<f64> {
-    if v.is_finite() && v > 0.0 && v < 1.0 {
+/// A tolerance in (0, `max`]: above `max` a converged answer no longer means anything
+/// (each bound is measured; see the constants in [`super::plausible`]).
+pub(crate) fn tolerance(field: &str, v: f64, max: f64) -> Checked<f64> {
+    if v.is_finite() && v > 0.0 && v <= max {
         Ok(v)
     } else {
         Err(issue(
             field,
-            format!("expected a tolerance in (0, 1), got {v}"),
+            format!("expected a tolerance in (0, {max:e}], got {v}"),
         ))
     }
+}
+
+/// lo < v <= hi.
+pub(crate) fn above_upto(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Checked<f64> {
+    if v.is_finite() && v > lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(issue(
+            field,
+            format!(
+                "expected a value in ({lo}, {hi}]{}, got {v}",
+                unit_suffix(unit)
+            ),
+        ))
+    }
+}
+
+/// A TOML array that must hold exactly `n` numbers (a position or velocity vector).
+pub(crate) fn vector<const N: usize>(field: &str, v: &[f64]) -> Checked<[f64; N]> {
+    if v.len() != N {
+        return Err(issue(
+            field,
+            format!("expected an array of {N} numbers, got {} entries", v.len()),
+        ));
+    }
+    let mut out = [0.0; N];
+    for (k, (slot, &x)) in out.iter_mut().zip(v).enumerate() {
+        *slot = finite(&format!("{field}[{k}]"), x)?;
+    }
+    Ok(out)
+}
+
+/// Every entry of a table column within [lo, hi].
+pub(crate) fn column_within(
+    field: &str,
+    col: &[f64],
+    lo: f64,
+    hi: f64,
+    unit: &str,
+) -> Checked<()> {
+    for (k, &v) in col.iter().enumerate() {
+        closed(&format!("{field}[{k}]"), v, lo, hi, unit)?;
+    }
+    Ok(())
 }
 
 /// A table: a strictly increasing abscissa `x` (at least `min_len` points, all finite) and
@@ -168,7 +215,15 @@ mod tests {
         assert!(positive("a", f64::INFINITY, "").is_err());
         assert!(non_negative("a", 0.0, "kg").is_ok());
         assert!(closed("a", f64::NAN, 0.0, 1.0, "").is_err());
-        assert!(tolerance("t", 1.0).is_err());
+        assert!(tolerance("t", 1.0, 1e-3).is_err());
+        assert!(tolerance("t", 1e-3, 1e-3).is_ok());
+        assert_eq!(
+            tolerance("t", 0.5, 1e-3).unwrap_err().message,
+            "expected a tolerance in (0, 1e-3], got 0.5"
+        );
+        assert!(vector::<3>("p", &[1.0, 2.0, 3.0, 4.0]).is_err());
+        assert!(vector::<3>("p", &[1.0, 2.0]).is_err());
+        assert_eq!(vector::<3>("p", &[1.0, 2.0, 3.0]).unwrap(), [1.0, 2.0, 3.0]);
         assert_eq!(
             count("n", 0, 1, 5).unwrap_err().message,
             "expected an integer in [1, 5], got 0"

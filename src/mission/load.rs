@@ -76,19 +76,52 @@ pub fn load_guesses(path: &Path, mission: &Mission) -> Result<Vec<RobustnessGues
     .map_err(|i| doc.error(i))
 }
 
-/// Read a file; a missing vehicle file is reported on the mission's `vehicle` key.
+/// Largest mission, vehicle or guess file read (bytes): the shipped files are under
+/// 10 KiB; a megabyte of TOML is no hand-written mission, and the cap keeps a device or
+/// a runaway file from being read without limit.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// Read a regular file of at most [`MAX_FILE_BYTES`] (never a device, a FIFO or a
+/// directory); a vehicle file that cannot be read is reported on the mission's `vehicle`
+/// key.
 fn read(path: &Path, referrer: Option<&Doc>) -> Result<String, InputError> {
-    std::fs::read_to_string(path).map_err(|e| match referrer {
+    read_limited(path).map_err(|e| match referrer {
         Some(doc) => doc.error(Issue {
             field: "vehicle".into(),
             message: format!("cannot read vehicle file {}: {e}", path.display()),
         }),
-        None => InputError::new(
-            path.display().to_string(),
-            "",
-            format!("cannot read file: {e}"),
-        ),
+        None => InputError::new(path.display().to_string(), "", format!("cannot read file: {e}")),
     })
+}
+
+/// The text of a regular UTF-8 file of at most [`MAX_FILE_BYTES`], or why not.
+pub fn read_limited(path: &Path) -> Result<String, String> {
+    use std::io::Read as _;
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() {
+            "a directory"
+        } else {
+            "not a regular file (a device, a FIFO or a socket)"
+        };
+        return Err(format!("it is {what}; expected a TOML file"));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(format!(
+            "it has {} bytes; expected at most {MAX_FILE_BYTES} (1 MiB)",
+            meta.len()
+        ));
+    }
+    // Opened after the check: read at most one byte past the cap, in case it grew.
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(format!("it has more than {MAX_FILE_BYTES} bytes (1 MiB)"));
+    }
+    String::from_utf8(bytes).map_err(|_| "it is not UTF-8 text".to_string())
 }
 
 /// One parsed document with its source text, for locating keys.
@@ -103,8 +136,10 @@ impl<'t> Doc<'t> {
     fn parse(path: &Path, text: &'t str, overrides: &'t [Override]) -> Result<Self, InputError> {
         let file = path.display().to_string();
         let mut root = DeTable::parse(text).map_err(|e| {
-            let mut err = InputError::new(&file, "", e.message().trim());
-            if let Some((line, col)) = e.span().and_then(|s| line_col(text, s.start)) {
+            let span = e.span();
+            let message = syntax_message(e.message().trim(), text, span.clone());
+            let mut err = InputError::new(&file, "", message);
+            if let Some((line, col)) = span.and_then(|s| line_col(text, s.start)) {
                 err = err.at(line, col);
             }
             err
@@ -126,7 +161,7 @@ impl<'t> Doc<'t> {
         serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
             let path = if path == "." { String::new() } else { path };
-            let message = e.inner().message().to_string();
+            let message = user_words(e.inner().message(), &path);
             // serde names an unknown or missing key only in its message: put it in the path.
             let named = ["unknown field `", "missing field `"]
                 .iter()
@@ -186,6 +221,81 @@ impl<'t> Doc<'t> {
     }
 }
 
+/// A TOML syntax error in words, naming the key of a duplicate-key error (the parser
+/// points at it but does not say it).
+fn syntax_message(message: &str, text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    if !message.contains("duplicate key") {
+        return message.to_string();
+    }
+    let key = span
+        .and_then(|s| text.get(s))
+        .map(|k| k.trim().trim_matches('"').trim_matches('\'').to_string())
+        .filter(|k| !k.is_empty() && !k.contains('\n'));
+    match key {
+        Some(k) if !message.contains(&format!("`{k}`")) => {
+            format!("duplicate key `{k}`: each key may appear once in a table")
+        }
+        _ => message.to_string(),
+    }
+}
+
+/// serde's and toml's type words ("expected f64", "invalid type: string", "expected
+/// struct RawTarget") in words a user knows ("expected a number, got the string ...").
+/// `path` is the dotted key path of the value, for the vectors of three numbers.
+pub(crate) fn user_words(message: &str, path: &str) -> String {
+    let expected = |e: &str| -> String {
+        let e = e.trim();
+        let vector = ["position_m", "velocity_mps"]
+            .iter()
+            .any(|k| path.ends_with(k));
+        match e {
+            "f64" | "f32" => "a number".into(),
+            "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number >= 0".into(),
+            "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number".into(),
+            "a sequence" | "a sequence of 3 elements" | "an array of length 3" if vector => {
+                "an array of 3 numbers".into()
+            }
+            "a sequence" => "an array".into(),
+            "a map" => "a table".into(),
+            "a boolean" | "bool" => "true or false".into(),
+            "a string" | "String" => "a string (in quotes)".into(),
+            _ if e.starts_with("struct ") => "a table".into(),
+            _ if e.starts_with("a sequence of") => format!("an array of{}", &e[13..]),
+            _ => e.to_string(),
+        }
+    };
+    let got = |g: &str| -> String {
+        let g = g.trim();
+        let value = |p: &str| g.strip_prefix(p).map(|v| v.trim().trim_matches('`').to_string());
+        if let Some(v) = value("string") {
+            format!("the string {v}")
+        } else if let Some(v) = value("integer") {
+            format!("the whole number {v}")
+        } else if let Some(v) = value("floating point") {
+            format!("the number {v}")
+        } else if let Some(v) = value("boolean") {
+            v
+        } else if g == "map" {
+            "a table".into()
+        } else if g == "sequence" {
+            "an array".into()
+        } else {
+            g.to_string()
+        }
+    };
+    for prefix in ["invalid type: ", "invalid value: "] {
+        if let Some(rest) = message.strip_prefix(prefix) {
+            if let Some((what, exp)) = rest.rsplit_once(", expected ") {
+                return format!("expected {}, got {}", expected(exp), got(what));
+            }
+        }
+    }
+    if let Some(exp) = message.strip_prefix("wanted ") {
+        return format!("expected {}", exp.replace("table", "a table").replace("string", "a string"));
+    }
+    message.to_string()
+}
+
 /// 1-based line and column (in characters) of a byte offset; `None` outside the text.
 fn line_col(text: &str, offset: usize) -> Option<(usize, usize)> {
     if offset > text.len() || !text.is_char_boundary(offset) {
@@ -199,7 +309,39 @@ fn line_col(text: &str, offset: usize) -> Option<(usize, usize)> {
 
 #[cfg(test)]
 mod tests {
-    use super::line_col;
+    use super::{line_col, user_words};
+
+    #[test]
+    fn type_errors_are_in_user_words() {
+        assert_eq!(
+            user_words("invalid type: string \"x\", expected f64", "a.b"),
+            "expected a number, got the string \"x\""
+        );
+        assert_eq!(
+            user_words("invalid type: floating point `1.5`, expected u32", "id"),
+            "expected a whole number >= 0, got the number 1.5"
+        );
+        assert_eq!(
+            user_words("invalid value: integer `-1`, expected usize", "n"),
+            "expected a whole number >= 0, got the whole number -1"
+        );
+        assert_eq!(
+            user_words("invalid type: integer `5`, expected struct RawTarget", "target"),
+            "expected a table, got the whole number 5"
+        );
+        assert_eq!(
+            user_words("invalid type: integer `5`, expected a sequence", "start.position_m"),
+            "expected an array of 3 numbers, got the whole number 5"
+        );
+        for m in [
+            user_words("invalid type: string \"x\", expected f64", "a"),
+            user_words("invalid type: map, expected u32", "a"),
+        ] {
+            for word in ["f64", "u32", "struct", "Raw", "map", "sequence"] {
+                assert!(!m.contains(word), "{m}");
+            }
+        }
+    }
 
     #[test]
     fn line_and_column_are_one_based() {

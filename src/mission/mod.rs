@@ -7,6 +7,7 @@ mod checks;
 pub mod derived;
 pub mod load;
 pub mod overrides;
+pub mod plausible;
 pub mod raw;
 mod robustness;
 pub mod validate;

@@ -207,8 +207,9 @@ pub struct RawTarget {
 #[serde(deny_unknown_fields)]
 pub struct RawStart {
     pub time_s: f64,
-    pub position_m: [f64; 3],
-    pub velocity_mps: [f64; 3],
+    /// Exactly 3 numbers (checked by the validation pass, which names the entry).
+    pub position_m: Vec<f64>,
+    pub velocity_mps: Vec<f64>,
     pub mass_kg: f64,
     pub segment: String,
     pub propellant_used_kg: Option<f64>,

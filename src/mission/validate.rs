@@ -3,8 +3,9 @@
 //! `docs/mission-format.md`.
 
 use super::checks::{
-    closed, count, finite, issue, join, non_negative, positive, table, tolerance, Checked,
+    above_upto, closed, column_within, count, issue, join, table, tolerance, vector, Checked,
 };
+use super::plausible::*;
 use super::derived::inclination_reachable;
 use super::raw::*;
 use super::vehicle_file::mass_budget;
@@ -62,6 +63,7 @@ pub(crate) fn validate_mission(
     };
     let robustness =
         super::robustness::validate_robustness(&raw.robustness, &site, &start, &vehicle)?;
+    let vacuum = validate_vacuum(&raw.vacuum, &planet)?;
     Ok(Mission {
         name: raw.name.clone(),
         file: file.to_path_buf(),
@@ -71,7 +73,7 @@ pub(crate) fn validate_mission(
         atmosphere,
         target,
         start,
-        vacuum: validate_vacuum(&raw.vacuum)?,
+        vacuum,
         endo: validate_endo(&raw.endo)?,
         guess,
         robustness,
@@ -91,15 +93,26 @@ pub(crate) fn validate_mission(
 fn validate_planet(raw: &RawPlanet) -> Checked<Planet> {
     let d = Planet::default();
     Ok(Planet {
-        mu_m3_s2: positive(
+        mu_m3_s2: closed(
             "planet.mu_m3_s2",
             raw.mu_m3_s2.unwrap_or(d.mu_m3_s2),
+            MU_RANGE.0,
+            MU_RANGE.1,
             "m^3/s^2",
         )?,
-        radius_m: positive("planet.radius_m", raw.radius_m.unwrap_or(d.radius_m), "m")?,
-        rotation_rad_s: finite(
+        radius_m: closed(
+            "planet.radius_m",
+            raw.radius_m.unwrap_or(d.radius_m),
+            RADIUS_RANGE.0,
+            RADIUS_RANGE.1,
+            "m",
+        )?,
+        rotation_rad_s: closed(
             "planet.rotation_rad_s",
             raw.rotation_rad_s.unwrap_or(d.rotation_rad_s),
+            -MAX_ROTATION_RAD_S,
+            MAX_ROTATION_RAD_S,
+            "rad/s",
         )?,
     })
 }
@@ -128,13 +141,13 @@ fn validate_site(raw: &RawSite) -> Checked<LaunchSite> {
 
 fn validate_atmosphere(raw: &RawAtmosphere) -> Checked<Atmosphere> {
     let keys = [
-        ("rho0_kg_m3", raw.rho0_kg_m3, "kg/m^3"),
-        ("scale_height_m", raw.scale_height_m, "m"),
-        ("temperature_k", raw.temperature_k, "K"),
+        ("rho0_kg_m3", raw.rho0_kg_m3, "kg/m^3", RHO0_RANGE),
+        ("scale_height_m", raw.scale_height_m, "m", SCALE_HEIGHT_RANGE),
+        ("temperature_k", raw.temperature_k, "K", TEMPERATURE_RANGE),
     ];
     match raw.model {
         RawAtmosphereModel::Us76 => {
-            if let Some((key, _, _)) = keys.iter().find(|(_, v, _)| v.is_some()) {
+            if let Some((key, ..)) = keys.iter().find(|(_, v, ..)| v.is_some()) {
                 return Err(issue(
                     format!("atmosphere.{key}"),
                     format!("{key} belongs to model = \"exponential\", not \"us76\""),
@@ -144,7 +157,7 @@ fn validate_atmosphere(raw: &RawAtmosphere) -> Checked<Atmosphere> {
         }
         RawAtmosphereModel::Exponential => {
             let mut v = [0.0; 3];
-            for (slot, (key, value, unit)) in v.iter_mut().zip(keys) {
+            for (slot, (key, value, unit, (lo, hi))) in v.iter_mut().zip(keys) {
                 let field = format!("atmosphere.{key}");
                 let value = value.ok_or_else(|| {
                     issue(
@@ -152,7 +165,7 @@ fn validate_atmosphere(raw: &RawAtmosphere) -> Checked<Atmosphere> {
                         format!("model = \"exponential\" needs {key} ({unit})"),
                     )
                 })?;
-                *slot = positive(&field, value, unit)?;
+                *slot = above_upto(&field, value, lo, hi, unit)?;
             }
             Ok(Atmosphere::Exponential {
                 rho0_kg_m3: v[0],
@@ -183,17 +196,19 @@ fn reachable_inclination(field: &str, i_deg: f64, site: &LaunchSite) -> Checked<
 
 fn validate_target(raw: &RawTarget, site: &LaunchSite) -> Checked<Target> {
     let h = raw.insertion_altitude_km;
-    if !(h.is_finite() && h >= MIN_INSERTION_ALTITUDE_KM) {
+    if !(h.is_finite() && (MIN_INSERTION_ALTITUDE_KM..=MAX_ALTITUDE_KM).contains(&h)) {
         return Err(issue(
             "target.insertion_altitude_km",
-            format!("expected an insertion altitude >= {MIN_INSERTION_ALTITUDE_KM} km, got {h}"),
+            format!(
+                "expected an insertion altitude in [{MIN_INSERTION_ALTITUDE_KM}, {MAX_ALTITUDE_KM}] km, got {h}"
+            ),
         ));
     }
     let e = raw.eccentricity;
-    if !(e.is_finite() && (0.0..1.0).contains(&e)) {
+    if !(e.is_finite() && (0.0..=MAX_ECCENTRICITY).contains(&e)) {
         return Err(issue(
             "target.eccentricity",
-            format!("expected an eccentricity in [0, 1), got {e}"),
+            format!("expected an eccentricity in [0, {MAX_ECCENTRICITY}], got {e}"),
         ));
     }
     let inclination_deg =
@@ -336,7 +351,7 @@ fn apply_propellant(
     for (name, &kg) in overrides {
         let field = format!("propellant_kg.{name}");
         let k = segment_index(&field, name, v)?;
-        v.segments[k].propellant_kg = positive(&field, kg, "kg")?;
+        v.segments[k].propellant_kg = above_upto(&field, kg, 0.0, MAX_MASS_KG, "kg")?;
     }
     if !overrides.is_empty() {
         mass_budget(v).map_err(|m| issue("propellant_kg", m))?;
@@ -345,27 +360,29 @@ fn apply_propellant(
 }
 
 fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<StartState> {
-    let time_s = finite("start.time_s", raw.time_s)?;
-    if time_s < 0.0 {
-        return Err(issue(
-            "start.time_s",
-            format!("expected a time >= 0 s, got {time_s}"),
-        ));
-    }
-    for (k, &x) in raw.position_m.iter().enumerate() {
-        finite(&format!("start.position_m[{k}]"), x)?;
-    }
-    for (k, &x) in raw.velocity_mps.iter().enumerate() {
-        finite(&format!("start.velocity_mps[{k}]"), x)?;
-    }
-    let position_m = Vector3::from(raw.position_m);
-    if position_m.norm() < planet.radius_m {
+    let time_s = closed("start.time_s", raw.time_s, 0.0, MAX_START_TIME_S, "s")?;
+    let position_m = Vector3::from(vector::<3>("start.position_m", &raw.position_m)?);
+    let velocity_mps = Vector3::from(vector::<3>("start.velocity_mps", &raw.velocity_mps)?);
+    let r = position_m.norm();
+    let r_max = planet.radius_m + MAX_ALTITUDE_KM * 1000.0;
+    if !(planet.radius_m..=r_max).contains(&r) {
         return Err(issue(
             "start.position_m",
             format!(
-                "expected a position at or above the surface (|r| >= {} m), got |r| = {} m",
-                planet.radius_m,
-                position_m.norm()
+                "expected a position between the surface and {MAX_ALTITUDE_KM} km above it \
+                 (|r| in [{}, {r_max}] m), got |r| = {r} m",
+                planet.radius_m
+            ),
+        ));
+    }
+    let escape = (2.0 * planet.mu_m3_s2 / r).sqrt();
+    if velocity_mps.norm() >= escape {
+        return Err(issue(
+            "start.velocity_mps",
+            format!(
+                "expected a speed below the escape speed at that radius (|v| < {escape:.1} m/s), \
+                 got |v| = {} m/s",
+                velocity_mps.norm()
             ),
         ));
     }
@@ -400,7 +417,7 @@ fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<Start
     Ok(StartState {
         time_s,
         position_m,
-        velocity_mps: Vector3::from(raw.velocity_mps),
+        velocity_mps,
         mass_kg,
         segment,
         segment_propellant_used_kg: used,
@@ -439,7 +456,13 @@ pub(super) fn validate_guess(
     }
     Ok(JunctionGuess {
         r1_km,
-        v1_mps: positive(&join(prefix, "v1_mps"), raw.v1_mps, "m/s")?,
+        v1_mps: above_upto(
+            &join(prefix, "v1_mps"),
+            raw.v1_mps,
+            0.0,
+            MAX_GUESS_SPEED_MPS,
+            "m/s",
+        )?,
         gamma1_deg,
         inclination_deg: reachable_inclination(
             &join(prefix, "inclination_deg"),
@@ -449,7 +472,7 @@ pub(super) fn validate_guess(
     })
 }
 
-fn validate_vacuum(raw: &RawVacuum) -> Checked<VacuumOptions> {
+fn validate_vacuum(raw: &RawVacuum, planet: &Planet) -> Checked<VacuumOptions> {
     let coast_method = match (raw.coast_method.unwrap_or_default(), raw.series_terms) {
         (RawCoastMethod::Universal, None) => CoastMethod::Universal,
         (RawCoastMethod::Universal, Some(_)) => {
@@ -470,9 +493,19 @@ fn validate_vacuum(raw: &RawVacuum) -> Checked<VacuumOptions> {
     let gravity_reference = match raw.gravity_reference.unwrap_or(RawGravityReference::PerArc) {
         RawGravityReference::PerArc => GravityReference::PerArc,
         RawGravityReference::Mean => GravityReference::Mean,
-        RawGravityReference::Fixed { radius_km } => GravityReference::Fixed {
-            radius_m: 1000.0 * positive("vacuum.gravity_reference.radius_km", radius_km, "km")?,
-        },
+        RawGravityReference::Fixed { radius_km } => {
+            let r0_km = planet.radius_m / 1000.0;
+            GravityReference::Fixed {
+                radius_m: 1000.0
+                    * closed(
+                        "vacuum.gravity_reference.radius_km",
+                        radius_km,
+                        r0_km,
+                        r0_km + MAX_ALTITUDE_KM,
+                        "km (from the planet's surface to 40000 km above it)",
+                    )?,
+            }
+        }
     };
     Ok(VacuumOptions {
         coast: raw.coast.unwrap_or(true),
@@ -487,12 +520,13 @@ fn validate_vacuum(raw: &RawVacuum) -> Checked<VacuumOptions> {
         tolerance: tolerance(
             "vacuum.tolerance",
             raw.tolerance.unwrap_or(DEFAULT_VACUUM_TOLERANCE),
+            MAX_VACUUM_TOLERANCE,
         )?,
         max_iterations: count(
             "vacuum.max_iterations",
             raw.max_iterations.unwrap_or(DEFAULT_VACUUM_MAX_ITERATIONS),
             1,
-            100_000,
+            MAX_ITERATIONS,
         )?,
     })
 }
@@ -506,8 +540,8 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         nodes: count(
             "endo.nodes",
             raw.nodes.unwrap_or(DEFAULT_ENDO_NODES),
-            3,
-            100_000,
+            ENDO_NODES_RANGE.0,
+            ENDO_NODES_RANGE.1,
         )?,
         q_limit: raw.q_limit.unwrap_or(true),
         algorithm: match raw.algorithm {
@@ -535,12 +569,12 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         },
         junction_relaxation: {
             let e = raw.junction_relaxation.unwrap_or(1.0);
-            if !(e > 0.0 && e <= 1.0) {
+            if !(e.is_finite() && e > 0.0 && e <= 1.0) {
                 return Err(issue("endo.junction_relaxation", format!("expected eps in (0, 1] (Eq. 5.1), got {e}")));
             }
             e
         },
-        junction_tolerance: positive("endo.junction_tolerance", raw.junction_tolerance.unwrap_or(1e-9), "")?,
+        junction_tolerance: tolerance("endo.junction_tolerance", raw.junction_tolerance.unwrap_or(1e-9), MAX_JUNCTION_TOLERANCE)?,
         junction_anderson_depth: count("endo.junction_anderson_depth", raw.junction_anderson_depth.unwrap_or(4), 0, 20)?,
         fpi_acceleration: raw.fpi_acceleration.unwrap_or(true),
         aero_continuation: raw.aero_continuation.unwrap_or(true),
@@ -567,21 +601,25 @@ fn relaxation(raw: Option<RawRelaxation>, default: RelaxationChoice) -> Relaxati
 
 fn validate_guidance(raw: &RawGuidance) -> Checked<GuidanceOptions> {
     Ok(GuidanceOptions {
-        cycle_s: positive(
+        cycle_s: closed(
             "guidance.cycle_s",
             raw.cycle_s.unwrap_or(DEFAULT_GUIDANCE_CYCLE_S),
+            GUIDANCE_CYCLE_RANGE_S.0,
+            GUIDANCE_CYCLE_RANGE_S.1,
             "s",
         )?,
-        endgame_s: non_negative(
+        endgame_s: closed(
             "guidance.endgame_s",
             raw.endgame_s.unwrap_or(DEFAULT_GUIDANCE_ENDGAME_S),
+            0.0,
+            MAX_ENDGAME_S,
             "s",
         )?,
-        junction_tolerance: positive(
+        junction_tolerance: tolerance(
             "guidance.junction_tolerance",
             raw.junction_tolerance
                 .unwrap_or(DEFAULT_GUIDANCE_JUNCTION_TOLERANCE),
-            "",
+            MAX_GUIDANCE_JUNCTION_TOLERANCE,
         )?,
         cutoff: match raw.cutoff {
             None | Some(RawCutoff::Energy) => CutoffRule::Energy,
@@ -595,7 +633,10 @@ fn validate_guidance(raw: &RawGuidance) -> Checked<GuidanceOptions> {
 }
 
 fn validate_truth(raw: &RawTruth) -> Checked<TruthOptions> {
-    let scale = |key: &str, v: Option<f64>| positive(&join("truth", key), v.unwrap_or(1.0), "");
+    let scale = |key: &str, v: Option<f64>| {
+        let (lo, hi) = TRUTH_SCALE_RANGE;
+        closed(&join("truth", key), v.unwrap_or(1.0), lo, hi, "")
+    };
     let wind = match &raw.wind {
         Some(w) => {
             table(
@@ -605,6 +646,12 @@ fn validate_truth(raw: &RawTruth) -> Checked<TruthOptions> {
                 1,
                 &[("east_mps", &w.east_mps), ("north_mps", &w.north_mps)],
             )?;
+            let (lo, hi) = TABLE_ALTITUDE_RANGE_M;
+            column_within("truth.wind.altitude_m", &w.altitude_m, lo, hi, "m")?;
+            for (key, col) in [("east_mps", &w.east_mps), ("north_mps", &w.north_mps)] {
+                let field = format!("truth.wind.{key}");
+                column_within(&field, col, -MAX_WIND_MPS, MAX_WIND_MPS, "m/s")?;
+            }
             Some(WindProfile {
                 altitude_m: w.altitude_m.clone(),
                 east_mps: w.east_mps.clone(),
@@ -619,7 +666,15 @@ fn validate_truth(raw: &RawTruth) -> Checked<TruthOptions> {
         density_scale: scale("density_scale", raw.density_scale)?,
         aero_scale: scale("aero_scale", raw.aero_scale)?,
         wind,
-        rel_tol: tolerance("truth.rel_tol", raw.rel_tol.unwrap_or(DEFAULT_REL_TOL))?,
-        abs_tol: tolerance("truth.abs_tol", raw.abs_tol.unwrap_or(DEFAULT_ABS_TOL))?,
+        rel_tol: tolerance(
+            "truth.rel_tol",
+            raw.rel_tol.unwrap_or(DEFAULT_REL_TOL),
+            MAX_TRUTH_TOLERANCE,
+        )?,
+        abs_tol: tolerance(
+            "truth.abs_tol",
+            raw.abs_tol.unwrap_or(DEFAULT_ABS_TOL),
+            MAX_TRUTH_TOLERANCE,
+        )?,
     })
 }

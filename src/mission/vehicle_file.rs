@@ -1,7 +1,8 @@
 //! Step two for a vehicle file: check a [`RawVehicle`] and build the domain
 //! [`Vehicle`] (Table 6.1 layout; aerodynamics of Eqs. 3.7-3.8, 8.43-8.48).
 
-use super::checks::{closed, finite, issue, join, non_negative, positive, table, Checked};
+use super::checks::{above_upto, closed, column_within, finite, issue, join, table, Checked};
+use super::plausible::*;
 use super::raw::{RawAero, RawAeroModel, RawBurn, RawFit, RawLimits, RawSegment, RawVehicle};
 use crate::aero::{AeroModel, RationalAero, RationalFit};
 use crate::units::G_STD_MPS2;
@@ -23,8 +24,20 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
     if raw.name.trim().is_empty() {
         return Err(issue("name", "expected a non-empty vehicle name"));
     }
-    let liftoff_mass_kg = positive("liftoff_mass_kg", raw.liftoff_mass_kg, "kg")?;
-    let reference_area_m2 = positive("reference_area_m2", raw.reference_area_m2, "m^2")?;
+    let liftoff_mass_kg = above_upto(
+        "liftoff_mass_kg",
+        raw.liftoff_mass_kg,
+        0.0,
+        MAX_MASS_KG,
+        "kg",
+    )?;
+    let reference_area_m2 = above_upto(
+        "reference_area_m2",
+        raw.reference_area_m2,
+        0.0,
+        MAX_REFERENCE_AREA_M2,
+        "m^2",
+    )?;
     let limits = validate_limits(&raw.limits)?;
     if raw.segments.is_empty() {
         return Err(issue(
@@ -101,11 +114,20 @@ fn validate_limits(raw: &RawLimits) -> Checked<ThrottleLimits> {
         ));
     }
     let max_dynamic_pressure_pa = match raw.max_dynamic_pressure_pa {
-        Some(q) => Some(positive("limits.max_dynamic_pressure_pa", q, "Pa")?),
+        Some(q) => Some(above_upto(
+            "limits.max_dynamic_pressure_pa",
+            q,
+            0.0,
+            MAX_DYNAMIC_PRESSURE_PA,
+            "Pa",
+        )?),
         None => None,
     };
     let max_axial_accel_mps2 = match raw.max_axial_accel_g {
-        Some(g) => Some(positive("limits.max_axial_accel_g", g, "g")? * G_STD_MPS2),
+        Some(g) => {
+            let (lo, hi) = AXIAL_ACCEL_G_RANGE;
+            Some(closed("limits.max_axial_accel_g", g, lo, hi, "g")? * G_STD_MPS2)
+        }
         None => None,
     };
     Ok(ThrottleLimits {
@@ -120,11 +142,36 @@ fn validate_segment(p: &str, s: &RawSegment) -> Checked<ThrustSegment> {
     if s.name.trim().is_empty() {
         return Err(issue(join(p, "name"), "expected a non-empty segment name"));
     }
-    let vacuum_thrust_n = positive(&join(p, "vacuum_thrust_n"), s.vacuum_thrust_n, "N")?;
-    let mass_flow_kg_s = positive(&join(p, "mass_flow_kg_s"), s.mass_flow_kg_s, "kg/s")?;
+    let vacuum_thrust_n = above_upto(
+        &join(p, "vacuum_thrust_n"),
+        s.vacuum_thrust_n,
+        0.0,
+        MAX_THRUST_N,
+        "N",
+    )?;
+    let mass_flow_kg_s = above_upto(
+        &join(p, "mass_flow_kg_s"),
+        s.mass_flow_kg_s,
+        0.0,
+        MAX_MASS_FLOW_KG_S,
+        "kg/s",
+    )?;
+    let exhaust = vacuum_thrust_n / mass_flow_kg_s;
+    let (lo, hi) = EXHAUST_SPEED_RANGE;
+    if !(lo..=hi).contains(&exhaust) {
+        return Err(issue(
+            join(p, "mass_flow_kg_s"),
+            format!(
+                "expected an effective exhaust speed vacuum_thrust_n / mass_flow_kg_s in \
+                 [{lo}, {hi}] m/s, got {exhaust} m/s"
+            ),
+        ));
+    }
     let propellant_kg = match (s.propellant_kg, s.duration_s) {
-        (Some(m), None) => positive(&join(p, "propellant_kg"), m, "kg")?,
-        (None, Some(t)) => positive(&join(p, "duration_s"), t, "s")? * mass_flow_kg_s,
+        (Some(m), None) => above_upto(&join(p, "propellant_kg"), m, 0.0, MAX_MASS_KG, "kg")?,
+        (None, Some(t)) => {
+            above_upto(&join(p, "duration_s"), t, 0.0, MAX_DURATION_S, "s")? * mass_flow_kg_s
+        }
         (Some(_), Some(_)) => {
             return Err(issue(
                 join(p, "duration_s"),
@@ -138,7 +185,13 @@ fn validate_segment(p: &str, s: &RawSegment) -> Checked<ThrustSegment> {
             ))
         }
     };
-    let jettison_kg = non_negative(&join(p, "jettison_kg"), s.jettison_kg.unwrap_or(0.0), "kg")?;
+    let jettison_kg = closed(
+        &join(p, "jettison_kg"),
+        s.jettison_kg.unwrap_or(0.0),
+        0.0,
+        MAX_MASS_KG,
+        "kg",
+    )?;
     let burn = match s.burn.unwrap_or(RawBurn::Depletion) {
         RawBurn::Depletion => BurnLength::Depletion,
         RawBurn::Free => BurnLength::Free,
@@ -152,6 +205,15 @@ fn validate_segment(p: &str, s: &RawSegment) -> Checked<ThrustSegment> {
                 &bp.altitude_m,
                 2,
                 &[("delta_thrust_n", &bp.delta_thrust_n)],
+            )?;
+            let (lo, hi) = TABLE_ALTITUDE_RANGE_M;
+            column_within(&join(&bp_p, "altitude_m"), &bp.altitude_m, lo, hi, "m")?;
+            column_within(
+                &join(&bp_p, "delta_thrust_n"),
+                &bp.delta_thrust_n,
+                -vacuum_thrust_n,
+                vacuum_thrust_n,
+                "N (at most the vacuum thrust either way)",
             )?;
             Some(BackPressure {
                 altitude_m: bp.altitude_m.clone(),
@@ -235,7 +297,7 @@ fn validate_aero(raw: &RawAero) -> Checked<AeroModel> {
                 )
             })?;
             Ok(AeroModel::DragOnly {
-                cd: non_negative("aero.cd", cd, "")?,
+                cd: closed("aero.cd", cd, 0.0, MAX_CD, "")?,
             })
         }
         RawAeroModel::Rational => {
@@ -245,9 +307,11 @@ fn validate_aero(raw: &RawAero) -> Checked<AeroModel> {
                     "cd belongs to model = \"drag_only\", not \"rational\"",
                 ));
             }
-            let mach_clamp = positive(
+            let mach_clamp = above_upto(
                 "aero.mach_clamp",
                 raw.mach_clamp.unwrap_or(DEFAULT_MACH_CLAMP),
+                0.0,
+                MAX_MACH_CLAMP,
                 "",
             )?;
             let fit = |name: &str, f: &Option<RawFit>| -> Checked<RationalFit> {

@@ -2,6 +2,7 @@
 //! written to a temporary sibling and renamed into place, so a reader never sees a
 //! half-written file.
 
+pub mod dir;
 pub mod flight;
 pub mod profile;
 pub mod summary;

@@ -6,7 +6,7 @@ use crate::fly::{cycles_csv, Flight, FlyError, Replanner};
 use crate::mission::Mission;
 use crate::output::flight::FlightSummary;
 use crate::output::profile::{self, ProfileRow, RowContext};
-use crate::output::write_atomic;
+use crate::output::dir::write_unit;
 use crate::truth::Sample;
 use std::path::Path;
 
@@ -117,13 +117,22 @@ fn row(ctx: &RowContext, mission: &Mission, s: &Sample) -> ProfileRow {
     }
 }
 
-/// Write `DIR/summary.json`, `DIR/cycles.csv` and `DIR/profile.csv` (atomically).
+/// The files `fly` writes into its output directory.
+pub const FLY_FILES: &[&str] = &["summary.json", "cycles.csv", "profile.csv"];
+
+/// Write `DIR/summary.json`, `DIR/cycles.csv` and `DIR/profile.csv` as one unit
+/// ([`crate::output::dir::write_unit`]: an earlier run's files of ours go).
 pub fn write(out: &FlyOutput, dir: &Path) -> Result<(), Error> {
     let other = |e: &dyn std::fmt::Display| Error::Other(e.to_string());
     let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| other(&e))?;
     let cycles = cycles_csv(&out.flight.cycles).map_err(|e| other(&e))?;
     let csv = profile::to_csv(&out.rows).map_err(|e| other(&e))?;
-    write_atomic(&dir.join("profile.csv"), &csv)?;
-    write_atomic(&dir.join("cycles.csv"), &cycles)?;
-    write_atomic(&dir.join("summary.json"), &json)
+    write_unit(
+        dir,
+        &[
+            ("summary.json", json),
+            ("cycles.csv", cycles),
+            ("profile.csv", csv),
+        ],
+    )
 }

@@ -1,6 +1,11 @@
 //! Run a command as a child process with a wall-clock cap: the solvers have no
 //! cancellation hook, so a case that must be stoppable runs in its own process, which is
 //! killed (by its process id, through [`std::process::Child::kill`]) when the cap passes.
+//!
+//! The child's standard input is a pipe that this process holds open and never writes:
+//! it reaches end-of-file exactly when this process is gone, however it ended (SIGTERM,
+//! SIGKILL, a panic), and the child watches it ([`exit_when_parent_dies`]), so no worker
+//! outlives its parent.
 
 use std::io::Read;
 use std::process::{Child, Command, ExitStatus, Stdio};
@@ -41,12 +46,28 @@ fn kill_and_reap(child: &mut Child) {
     let _ = child.wait();
 }
 
-/// Run `cmd` (standard input closed, standard output and error captured) for at most
-/// `cap`; `None` is no cap.
+/// In a worker: end this process (status 1) as soon as standard input reaches
+/// end-of-file, i.e. when the parent that holds its write end has gone.
+pub fn exit_when_parent_dies() {
+    std::thread::spawn(|| {
+        let mut buf = [0u8; 64];
+        let mut stdin = std::io::stdin();
+        // Reads only return at end-of-file or an error: the parent never writes.
+        while let Ok(n) = stdin.read(&mut buf) {
+            if n == 0 {
+                break;
+            }
+        }
+        std::process::exit(1);
+    });
+}
+
+/// Run `cmd` (standard input a pipe held open until it ends, standard output and error
+/// captured) for at most `cap`; `None` is no cap.
 pub fn run_capped(mut cmd: Command, cap: Option<Duration>) -> std::io::Result<ChildOutcome> {
     let start = Instant::now();
     let mut child = cmd
-        .stdin(Stdio::null())
+        .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()?;

@@ -3,7 +3,8 @@
 use crate::error::Error;
 use crate::mission::{Mission, Start};
 use crate::output::summary::{Events, Insertion, Peaks, SolverStats, Summary};
-use crate::output::{profile, write_atomic};
+use crate::output::dir::write_unit;
+use crate::output::profile;
 use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
 use crate::vacuum::profile::{sample, SteeringPoint};
 use crate::vacuum::shooting::Arc;
@@ -153,10 +154,13 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
     }
 }
 
-/// Write `DIR/summary.json` and `DIR/profile.csv` (atomically).
+/// The files `plan` writes into its output directory.
+pub const PLAN_FILES: &[&str] = &["summary.json", "profile.csv"];
+
+/// Write `DIR/summary.json` and `DIR/profile.csv` as one unit
+/// ([`crate::output::dir::write_unit`]: an earlier run's files of ours go).
 pub fn write(out: &PlanOutput, dir: &Path) -> Result<(), Error> {
     let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| Error::Other(e.to_string()))?;
     let csv = profile::to_csv(&out.rows).map_err(|e| Error::Other(e.to_string()))?;
-    write_atomic(&dir.join("profile.csv"), &csv)?;
-    write_atomic(&dir.join("summary.json"), &json)
+    write_unit(dir, &[("summary.json", json), ("profile.csv", csv)])
 }

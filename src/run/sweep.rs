@@ -56,7 +56,89 @@ pub fn parse_over(spec: &str) -> Result<(String, Vec<f64>), String> {
     ))
 }
 
-/// Run every case. `load` builds the mission for one value (applying the override).
+/// The row of one case from its plan (or the error that stopped it).
+pub fn case_row(key: &str, value: f64, result: Result<super::plan::PlanOutput, Error>) -> SweepRow {
+    match result {
+        Ok(out) => {
+            let s = &out.summary;
+            let tau1 = s.events.tau1_s;
+            SweepRow {
+                key: key.to_string(),
+                value,
+                converged: s.converged,
+                tau1_s: tau1,
+                meco_minus_tau1_s: s.events.meco_s.zip(tau1).map(|(m, t)| m - t),
+                coast_s: Some(s.coast_s),
+                stage3_burn_s: Some(s.stage3_burn_s),
+                final_s: Some(s.events.final_s),
+                final_mass_kg: Some(s.final_mass_kg),
+                solve_ms: Some(s.solvers.iter().map(|x| x.wall_ms).sum()),
+                error: None,
+            }
+        }
+        Err(e) => SweepRow {
+            key: key.to_string(),
+            value,
+            converged: false,
+            tau1_s: None,
+            meco_minus_tau1_s: None,
+            coast_s: None,
+            stage3_burn_s: None,
+            final_s: None,
+            final_mass_kg: None,
+            solve_ms: None,
+            error: Some(e.to_string()),
+        },
+    }
+}
+
+/// Run every case (already loaded and validated), in parallel, and hand each row to
+/// `emit` in the order of `cases` as soon as it and every row before it are done.
+/// `emit` returns false to stop: cases not yet started are skipped. Returns the rows
+/// emitted.
+pub fn sweep_streaming(
+    key: &str,
+    cases: &[(f64, Mission)],
+    progress: &(dyn Fn() + Sync),
+    mut emit: impl FnMut(&SweepRow) -> bool,
+) -> Vec<SweepRow> {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let stop = AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, SweepRow)>();
+    let mut rows = Vec::with_capacity(cases.len());
+    std::thread::scope(|scope| {
+        let stop = &stop;
+        scope.spawn(move || {
+            cases
+                .par_iter()
+                .enumerate()
+                .for_each_with(tx, |tx, (k, (value, mission))| {
+                    if stop.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let row = case_row(key, *value, plan(mission));
+                    progress();
+                    // The receiver is gone only when the sweep stopped.
+                    let _ = tx.send((k, row));
+                });
+        });
+        let mut pending: std::collections::BTreeMap<usize, SweepRow> = Default::default();
+        for (k, row) in rx.iter() {
+            pending.insert(k, row);
+            while let Some(row) = pending.remove(&rows.len()) {
+                let go_on = emit(&row);
+                rows.push(row);
+                if !go_on {
+                    stop.store(true, Ordering::Relaxed);
+                    return;
+                }
+            }
+        }
+    });
+    rows
+}
+
+/// Run every case and return the rows in order (`load` builds the mission of a value).
 pub fn sweep<F>(key: &str, values: &[f64], load: F, progress: &(dyn Fn() + Sync)) -> Vec<SweepRow>
 where
     F: Fn(f64) -> Result<Mission, Error> + Sync,
@@ -64,42 +146,25 @@ where
     values
         .par_iter()
         .map(|&value| {
-            let row = match load(value).and_then(|m| plan(&m)) {
-                Ok(out) => {
-                    let s = &out.summary;
-                    let tau1 = s.events.tau1_s;
-                    SweepRow {
-                        key: key.to_string(),
-                        value,
-                        converged: s.converged,
-                        tau1_s: tau1,
-                        meco_minus_tau1_s: s.events.meco_s.zip(tau1).map(|(m, t)| m - t),
-                        coast_s: Some(s.coast_s),
-                        stage3_burn_s: Some(s.stage3_burn_s),
-                        final_s: Some(s.events.final_s),
-                        final_mass_kg: Some(s.final_mass_kg),
-                        solve_ms: Some(s.solvers.iter().map(|x| x.wall_ms).sum()),
-                        error: None,
-                    }
-                }
-                Err(e) => SweepRow {
-                    key: key.to_string(),
-                    value,
-                    converged: false,
-                    tau1_s: None,
-                    meco_minus_tau1_s: None,
-                    coast_s: None,
-                    stage3_burn_s: None,
-                    final_s: None,
-                    final_mass_kg: None,
-                    solve_ms: None,
-                    error: Some(e.to_string()),
-                },
-            };
+            let row = case_row(key, value, load(value).and_then(|m| plan(&m)));
             progress();
             row
         })
         .collect()
+}
+
+/// One row rendered as CSV (with the header line first when `header`) or a JSON line.
+pub fn render_row(row: &SweepRow, jsonl: bool, header: bool) -> Result<Vec<u8>, Error> {
+    if jsonl {
+        let mut out = serde_json::to_vec(row).map_err(|e| Error::Other(e.to_string()))?;
+        out.push(b'\n');
+        return Ok(out);
+    }
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(header)
+        .from_writer(Vec::new());
+    w.serialize(row).map_err(|e| Error::Other(e.to_string()))?;
+    w.into_inner().map_err(|e| Error::Other(e.to_string()))
 }
 
 /// Render rows as CSV or JSON lines.
@@ -122,6 +187,20 @@ pub fn render(rows: &[SweepRow], jsonl: bool) -> Result<Vec<u8>, Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rows_render_one_by_one_as_the_whole_table() {
+        let rows: Vec<SweepRow> = (0..3)
+            .map(|k| case_row("x", k as f64, Err(Error::Other(format!("case {k}")))))
+            .collect();
+        for jsonl in [false, true] {
+            let mut streamed = Vec::new();
+            for (k, r) in rows.iter().enumerate() {
+                streamed.extend(render_row(r, jsonl, k == 0).unwrap());
+            }
+            assert_eq!(streamed, render(&rows, jsonl).unwrap());
+        }
+    }
 
     #[test]
     fn parses_ranges() {
