@@ -134,7 +134,7 @@ fn bad_input_exits_2_with_one_message_on_stderr() {
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(
-        err.contains("ch6-m3.toml: target.eccentricity: expected an eccentricity in [0, 1), got 1"),
+        err.contains("ch6-m3.toml: target.eccentricity: expected an eccentricity in [0, 0.99], got 1"),
         "{err}"
     );
 

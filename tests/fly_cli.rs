@@ -153,7 +153,7 @@ fn bad_guidance_input_exits_2() {
     let cases = [
         (
             "guidance.endgame_s=-1",
-            "guidance.endgame_s: expected a finite value >= 0 s, got -1",
+            "guidance.endgame_s: expected a value in [0, 60] s, got -1",
         ),
         (
             "guidance.junction_tolerance=0",

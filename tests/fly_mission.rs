@@ -67,14 +67,14 @@ fn bad_values_name_key_and_range() {
         &e,
         ":11:11",
         "guidance.cycle_s",
-        "expected a finite value > 0 s, got 0",
+        "expected a value in [0.01, 60] s, got 0",
     );
     let e = load("endgame", "endgame_s = -0.5\n").unwrap_err();
     check(
         &e,
         ":11:13",
         "guidance.endgame_s",
-        "expected a finite value >= 0 s, got -0.5",
+        "expected a value in [0, 60] s, got -0.5",
     );
     let e = load("cutoff", "cutoff = \"apogee\"\n").unwrap_err();
     check(

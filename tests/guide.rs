@@ -89,6 +89,25 @@ fn copy_dir(from: &Path, to: &Path) {
     }
 }
 
+/// Relative paths and contents of every file under a directory, sorted.
+fn listing(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for entry in std::fs::read_dir(&d).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().to_path_buf();
+                out.push((rel, std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
 #[test]
 fn every_guide_command_runs_as_the_guide_says() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -158,6 +177,12 @@ fn every_guide_command_runs_as_the_guide_says() {
     assert!(
         !work.join("out/never").exists(),
         "a failed plan writes nothing"
+    );
+    // The walk writes its own files elsewhere: the shipped missions/ is as it came.
+    assert_eq!(
+        listing(&work.join("missions")),
+        listing(&root.join("missions")),
+        "the guide wrote into missions/"
     );
     let _ = std::fs::remove_dir_all(&work);
 }

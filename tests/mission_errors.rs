@@ -157,7 +157,7 @@ fn wrong_type_and_missing_field() {
         "mission.toml",
         ":7:16",
         "target.eccentricity",
-        &["invalid type", "expected f64"],
+        &["expected a number, got"],
     );
     let e = mission_err(&edit(MISSION, "kind = \"four\"\n", ""));
     check(
@@ -689,7 +689,7 @@ fn display_names_file_location_field_and_range() {
     let text = e.to_string();
     assert!(
         text.ends_with(
-            "mission.toml:7:16: target.eccentricity: expected an eccentricity in [0, 1), got 1"
+            "mission.toml:7:16: target.eccentricity: expected an eccentricity in [0, 0.99], got 1"
         ),
         "{text}"
     );

@@ -28,6 +28,17 @@ pub(crate) fn join(prefix: &str, key: &str) -> String {
     }
 }
 
+/// A number as a user reads it: plain decimals for ordinary magnitudes, scientific
+/// notation for huge or tiny ones (`1e300`, not three hundred digits).
+pub(crate) fn num(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 fn unit_suffix(unit: &str) -> String {
     if unit.is_empty() {
         String::new()
@@ -41,6 +52,7 @@ pub(crate) fn finite(field: &str, v: f64) -> Checked<f64> {
     if v.is_finite() {
         Ok(v)
     } else {
+        let v = num(v);
         Err(issue(field, format!("expected a finite number, got {v}")))
     }
 }
@@ -51,6 +63,7 @@ pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Checked<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
+        let v = num(v);
         Err(issue(
             field,
             format!("expected a finite value > 0{}, got {v}", unit_suffix(unit)),
@@ -64,6 +77,7 @@ pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Checked<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
+        let v = num(v);
         Err(issue(
             field,
             format!("expected a finite value >= 0{}, got {v}", unit_suffix(unit)),
@@ -76,6 +90,7 @@ pub(crate) fn closed(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Check
     if v.is_finite() && (lo..=hi).contains(&v) {
         Ok(v)
     } else {
+        let v = num(v);
         Err(issue(
             field,
             format!(
@@ -104,6 +119,7 @@ pub(crate) fn tolerance(field: &str, v: f64, max: f64) -> Checked<f64> {
     if v.is_finite() && v > 0.0 && v <= max {
         Ok(v)
     } else {
+        let v = num(v);
         Err(issue(
             field,
             format!("expected a tolerance in (0, {max:e}], got {v}"),
@@ -116,6 +132,7 @@ pub(crate) fn above_upto(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> C
     if v.is_finite() && v > lo && v <= hi {
         Ok(v)
     } else {
+        let v = num(v);
         Err(issue(
             field,
             format!(
@@ -213,6 +230,12 @@ mod tests {
         assert_eq!(e.field, "a.b");
         assert_eq!(e.message, "expected a finite value > 0 N, got -1");
         assert!(positive("a", f64::INFINITY, "").is_err());
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(285.2), "285.2");
+        assert_eq!(
+            closed("a", 1e308, 0.0, 1.0, "km").unwrap_err().message,
+            "expected a value in [0, 1] km, got 1e308"
+        );
         assert!(non_negative("a", 0.0, "kg").is_ok());
         assert!(closed("a", f64::NAN, 0.0, 1.0, "").is_err());
         assert!(tolerance("t", 1.0, 1e-3).is_err());

@@ -64,17 +64,26 @@ pub const MAX_ITERATIONS: usize = 10_000;
 /// Highest junction speed of a `[guess]` (m/s).
 pub const MAX_GUESS_SPEED_MPS: f64 = 20_000.0;
 
-/// Loosest `vacuum.tolerance` (|S| of Eq. 5.86). Measured on Mission 1 (ch6-m1): the
-/// plan's own insertion error |dr| is 4e-7 m at 1e-10 (the default), 0.03 m at 1e-6,
-/// 3 m at 1e-5 and 160 m at 1e-4, and the truth check's final mass moves by less than
-/// 1 g up to 1e-5; at 1e-3 the insertion is 12 km off. Above 1e-5 a "converged" plan
-/// misses its own target by more than the truth check's open-loop gap (~0.7 km).
-pub const MAX_VACUUM_TOLERANCE: f64 = 1e-5;
-/// Loosest `endo.junction_tolerance` (delta of Sec. 5.1, nondimensional; one unit is
-/// the Earth radius, the circular speed). Measured on Mission 6 (ch6-m6, FD): see
-/// docs/mission-format.md ("Ranges").
+/// Loosest `vacuum.tolerance` (|S| of Eq. 5.86). Measured on Missions 1 and 2 (`ascent
+/// plan missions/ch6-m1.toml --set vacuum.tolerance=T`): the plan's own insertion error
+/// |dr| is 1e-6 m at 1e-10 (the default), 0.02 m at 1e-5, 0.9 m (Mission 2: 2 m) at 1e-4,
+/// 32 m at 1e-3 and 2.6 km at 1e-2 (0.5: 43 km, 0.9: 124 km); m(tau_f) moves 4 g at 1e-4
+/// and 0.25 kg at 1e-3. Up to 1e-4 a converged plan meets its target within a few metres,
+/// far inside the truth check's open-loop gap (~0.7 km).
+pub const MAX_VACUUM_TOLERANCE: f64 = 1e-4;
+/// Loosest `endo.junction_tolerance` (delta of Sec. 5.1, nondimensional: units of the
+/// Earth radius and the circular speed). Measured on Mission 3 with the q-limit off (FD;
+/// `ascent plan missions/ch6-m3.toml --set endo.solver=fd --set endo.q_limit=false --set
+/// endo.junction_tolerance=T`), against 1e-9: m(tau_f) within 7 g and the truth check's dr
+/// within 1.5 m up to 1e-5; at 1e-4 +0.19 kg and 70 m, at 1e-2 -1.5 kg and 0.9 km, and at
+/// 0.1 the open-loop flight of the plan hits the ground. (With the q-limit on, the
+/// throttle fixed point closes the junction tighter than asked, to 1e-8, whatever delta.)
 pub const MAX_JUNCTION_TOLERANCE: f64 = 1e-5;
-/// Loosest `guidance.junction_tolerance` (the same delta, in-flight re-plans).
-pub const MAX_GUIDANCE_JUNCTION_TOLERANCE: f64 = 1e-5;
+/// Loosest `guidance.junction_tolerance`: the same delta for the in-flight re-plans, so
+/// the same bound.
+pub const MAX_GUIDANCE_JUNCTION_TOLERANCE: f64 = MAX_JUNCTION_TOLERANCE;
 /// Loosest `truth.rel_tol` and `truth.abs_tol` of the Dormand-Prince integrator.
+/// Measured with `ascent fly missions/ch6-m7.toml --set endo.solver=fd --set
+/// truth.rel_tol=T`: m(tau_f) moves 3 g from 1e-10 to 1e-6 and 45 g at 1e-3 (the closed
+/// loop keeps the insertion within 5e-7 m at every value). abs_tol has the same bound.
 pub const MAX_TRUTH_TOLERANCE: f64 = 1e-6;

@@ -3,7 +3,7 @@
 //! `docs/mission-format.md`.
 
 use super::checks::{
-    above_upto, closed, column_within, count, issue, join, table, tolerance, vector, Checked,
+    above_upto, closed, column_within, count, issue, join, num, table, tolerance, vector, Checked,
 };
 use super::plausible::*;
 use super::derived::inclination_reachable;
@@ -123,7 +123,7 @@ fn validate_site(raw: &RawSite) -> Checked<LaunchSite> {
     if !(latitude_deg.is_finite() && latitude_deg.abs() < 90.0) {
         return Err(issue(
             "site.latitude_deg",
-            format!("expected a latitude in (-90, 90) deg, got {latitude_deg}"),
+            format!("expected a latitude in (-90, 90) deg, got {}", num(latitude_deg)),
         ));
     }
     let longitude_deg = closed(
@@ -200,7 +200,8 @@ fn validate_target(raw: &RawTarget, site: &LaunchSite) -> Checked<Target> {
         return Err(issue(
             "target.insertion_altitude_km",
             format!(
-                "expected an insertion altitude in [{MIN_INSERTION_ALTITUDE_KM}, {MAX_ALTITUDE_KM}] km, got {h}"
+                "expected an insertion altitude in [{MIN_INSERTION_ALTITUDE_KM}, {MAX_ALTITUDE_KM}] km, got {}",
+                num(h)
             ),
         ));
     }
@@ -208,7 +209,7 @@ fn validate_target(raw: &RawTarget, site: &LaunchSite) -> Checked<Target> {
     if !(e.is_finite() && (0.0..=MAX_ECCENTRICITY).contains(&e)) {
         return Err(issue(
             "target.eccentricity",
-            format!("expected an eccentricity in [0, {MAX_ECCENTRICITY}], got {e}"),
+            format!("expected an eccentricity in [0, {MAX_ECCENTRICITY}], got {}", num(e)),
         ));
     }
     let inclination_deg =
@@ -393,8 +394,10 @@ fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<Start
         return Err(issue(
             "start.propellant_used_kg",
             format!(
-                "expected a value in [0, {}) kg (segment \"{}\" propellant), got {used}",
-                seg.propellant_kg, seg.name
+                "expected a value in [0, {}) kg (segment \"{}\" propellant), got {}",
+                seg.propellant_kg,
+                seg.name,
+                num(used)
             ),
         ));
     }
@@ -409,8 +412,9 @@ fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<Start
             "start.mass_kg",
             format!(
                 "expected a mass in ({still_spent}, {}] kg (above the propellant and jettison mass still \
-                 to go, at most the lift-off mass), got {mass_kg}",
-                v.liftoff_mass_kg
+                 to go, at most the lift-off mass), got {}",
+                v.liftoff_mass_kg,
+                num(mass_kg)
             ),
         ));
     }
@@ -444,14 +448,14 @@ pub(super) fn validate_guess(
     if !(r1_km.is_finite() && r1_km > 0.0 && r1_km <= 1000.0) {
         return Err(issue(
             join(prefix, "r1_km"),
-            format!("expected a junction altitude in (0, 1000] km, got {r1_km}"),
+            format!("expected a junction altitude in (0, 1000] km, got {}", num(r1_km)),
         ));
     }
     let gamma1_deg = raw.gamma1_deg;
     if !(gamma1_deg.is_finite() && gamma1_deg.abs() < 90.0) {
         return Err(issue(
             join(prefix, "gamma1_deg"),
-            format!("expected a flight-path angle in (-90, 90) deg, got {gamma1_deg}"),
+            format!("expected a flight-path angle in (-90, 90) deg, got {}", num(gamma1_deg)),
         ));
     }
     Ok(JunctionGuess {
@@ -570,7 +574,7 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         junction_relaxation: {
             let e = raw.junction_relaxation.unwrap_or(1.0);
             if !(e.is_finite() && e > 0.0 && e <= 1.0) {
-                return Err(issue("endo.junction_relaxation", format!("expected eps in (0, 1] (Eq. 5.1), got {e}")));
+                return Err(issue("endo.junction_relaxation", format!("expected eps in (0, 1] (Eq. 5.1), got {}", num(e))));
             }
             e
         },
@@ -581,7 +585,7 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         vertical_rise_s: {
             let t = raw.vertical_rise_s.unwrap_or(10.0);
             if !(t.is_finite() && (0.0..=60.0).contains(&t)) {
-                return Err(issue("endo.vertical_rise_s", format!("expected a time in [0, 60] s, got {t}")));
+                return Err(issue("endo.vertical_rise_s", format!("expected a time in [0, 60] s, got {}", num(t))));
             }
             t
         },

@@ -23,8 +23,8 @@ fn io(path: &Path, source: std::io::Error) -> Error {
     }
 }
 
-fn bad(dir: &Path, message: String) -> Error {
-    InputError::new("-o", dir.display().to_string(), message).into()
+fn bad(message: String) -> Error {
+    InputError::new("-o", "", message).into()
 }
 
 /// The default output directory of a mission: `out/<mission name>`, the name reduced to
@@ -73,7 +73,6 @@ pub fn check_destination(dir: &Path, names: &[&str]) -> Result<(), Error> {
                 if let Ok(m) = std::fs::symlink_metadata(&p) {
                     if !m.is_file() && !m.file_type().is_symlink() {
                         return Err(bad(
-                            dir,
                             format!(
                                 "{} is not a regular file (a directory?); ascent writes its {name} there",
                                 p.display()
@@ -82,10 +81,9 @@ pub fn check_destination(dir: &Path, names: &[&str]) -> Result<(), Error> {
                     }
                 }
             }
-            probe(dir).map_err(|e| bad(dir, format!("cannot write into {}: {e}", dir.display())))
+            probe(dir).map_err(|e| bad(format!("cannot write into {}: {e}", dir.display())))
         }
         Ok(_) => Err(bad(
-            dir,
             format!(
                 "{} exists and is not a directory; expected an output directory",
                 dir.display()
@@ -103,12 +101,11 @@ pub fn check_destination(dir: &Path, names: &[&str]) -> Result<(), Error> {
                 match std::fs::metadata(a) {
                     Ok(m) if m.is_dir() => {
                         return probe(a).map_err(|e| {
-                            bad(dir, format!("cannot create {}: {e}", dir.display()))
+                            bad(format!("cannot create {}: {e}", dir.display()))
                         })
                     }
                     Ok(_) => {
                         return Err(bad(
-                            dir,
                             format!(
                                 "cannot create {}: {} is not a directory",
                                 dir.display(),
@@ -119,7 +116,7 @@ pub fn check_destination(dir: &Path, names: &[&str]) -> Result<(), Error> {
                     Err(_) => up = a.parent(),
                 }
             }
-            Err(bad(dir, format!("cannot create {}", dir.display())))
+            Err(bad(format!("cannot create {}", dir.display())))
         }
     }
 }
