@@ -355,7 +355,7 @@ fn mutated_missions_and_vehicles_are_valid_or_bad_input_never_a_panic() {
 
 #[test]
 fn the_mutations_do_what_they_say() {
-    assert_eq!(numbers("a = [1.5, -2e3] # 7"), [(5, 8), (10, 15)]);
+    assert_eq!(numbers("a = [1.5, -2e3] # 7"), [(5, 8), (10, 14)]);
     assert_eq!(numbers("name = \"ch6-m1\""), []);
     let text = "a = 1.0\nb = [1, 2]\n";
     let mut seen = std::collections::BTreeSet::new();

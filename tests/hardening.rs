@@ -124,11 +124,11 @@ fn implausible_numbers_are_bad_input_in_check_and_plan() {
         ("start.velocity_mps=[20000, 0, 0]", &["start.velocity_mps", "escape speed"]),
         ("vacuum.gravity_reference={ radius_km = 100 }", &["radius_km", "[6378.137, 46378.137] km"]),
         ("target.eccentricity=0.999", &["[0, 0.99]"]),
-        ("planet.mu_m3_s2=1e30", &["planet.mu_m3_s2", "[100000000000, 1e18]"]),
+        ("planet.mu_m3_s2=1e30", &["planet.mu_m3_s2", "[1e11, 1e18]"]),
         ("truth.thrust_scale=1e6", &["truth.thrust_scale", "[0.5, 2]"]),
         ("guidance.cycle_s=1e9", &["guidance.cycle_s", "[0.01, 60] s"]),
-        ("vehicle.liftoff_mass_kg=1e30", &["liftoff_mass_kg", "(0, 10000000] kg"]),
-        ("vehicle.segments[1].vacuum_thrust_n=1e20", &["vacuum_thrust_n", "(0, 100000000] N"]),
+        ("vehicle.liftoff_mass_kg=1e30", &["liftoff_mass_kg", "(0, 1e7] kg"]),
+        ("vehicle.segments[1].vacuum_thrust_n=1e20", &["vacuum_thrust_n", "(0, 1e8] N"]),
         ("vehicle.segments[1].mass_flow_kg_s=1e4", &["exhaust speed"]),
     ] {
         bad_input(&ascent(&["check", &m1, "--set", set]), words);

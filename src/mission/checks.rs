@@ -32,7 +32,7 @@ pub(crate) fn join(prefix: &str, key: &str) -> String {
 /// notation for huge or tiny ones (`1e300`, not three hundred digits).
 pub(crate) fn num(v: f64) -> String {
     let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&a) {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&a) {
         format!("{v}")
     } else {
         format!("{v:e}")
@@ -94,7 +94,9 @@ pub(crate) fn closed(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Check
         Err(issue(
             field,
             format!(
-                "expected a value in [{lo}, {hi}]{}, got {v}",
+                "expected a value in [{}, {}]{}, got {v}",
+                num(lo),
+                num(hi),
                 unit_suffix(unit)
             ),
         ))
@@ -136,7 +138,9 @@ pub(crate) fn above_upto(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> C
         Err(issue(
             field,
             format!(
-                "expected a value in ({lo}, {hi}]{}, got {v}",
+                "expected a value in ({}, {}]{}, got {v}",
+                num(lo),
+                num(hi),
                 unit_suffix(unit)
             ),
         ))
