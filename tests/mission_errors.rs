@@ -176,7 +176,7 @@ fn wrong_type_and_missing_field() {
         &["expected one of `four`, `five`, `elements`"],
     );
     let e = mission_err(&format!("{MISSION}\n[endo]\nnodes = 10.5\n"));
-    check(&e, "mission.toml", ":11:9", "endo.nodes", &["invalid type"]);
+    check(&e, "mission.toml", ":11:9", "endo.nodes", &["expected a whole number >= 0"]);
 }
 
 #[test]
@@ -198,7 +198,7 @@ fn thrust_mass_flow_and_propellant_must_be_positive() {
         "vehicle.toml",
         &at(&v, "= -2303000.0", "-"),
         "segments[0].vacuum_thrust_n",
-        &["> 0 N", "got -2303000"],
+        &["(0, 1e8] N", "got -2303000"],
     );
     let v = edit(
         &generic(),
@@ -211,7 +211,7 @@ fn thrust_mass_flow_and_propellant_must_be_positive() {
         "vehicle.toml",
         &at(&v, "mass_flow_kg_s = 0.0", "0.0"),
         "segments[1].mass_flow_kg_s",
-        &["> 0 kg/s", "got 0"],
+        &["(0, 100000] kg/s", "got 0"],
     );
     let v = edit(
         &generic(),
@@ -224,7 +224,7 @@ fn thrust_mass_flow_and_propellant_must_be_positive() {
         "vehicle.toml",
         &at(&v, "= -6000.0", "-"),
         "segments[2].propellant_kg",
-        &["> 0 kg", "got -6000"],
+        &["(0, 1e7] kg", "got -6000"],
     );
     let v = edit(
         &generic(),
@@ -280,7 +280,7 @@ fn eccentricity_outside_zero_one() {
             "mission.toml",
             ":7:16",
             "target.eccentricity",
-            &["[0, 1)"],
+            &["[0, 0.99]"],
         );
     }
 }
@@ -344,7 +344,7 @@ fn insertion_altitude_below_80_km() {
         "mission.toml",
         ":6:25",
         "target.insertion_altitude_km",
-        &[">= 80 km", "79.9"],
+        &["[80, 40000] km", "79.9"],
     );
     let ok = edit(
         MISSION,
@@ -457,7 +457,7 @@ fn propellant_override_must_leave_mass() {
         "mission.toml",
         ":11:10",
         "propellant_kg.stage2",
-        &["> 0 kg"],
+        &["(0, 1e7] kg"],
     );
 }
 
@@ -496,7 +496,7 @@ fn start_state_checks() {
         "mission.toml",
         ":12:14",
         "start.position_m",
-        &["|r| >= 6378137 m"],
+        &["|r| in [6378137, 46378137] m"],
     );
 }
 
@@ -632,7 +632,7 @@ fn errors_from_set_name_the_override() {
         "mission.toml",
         "",
         "target.eccentricity",
-        &["[0, 1)", "(from --set target.eccentricity=1.5)"],
+        &["[0, 0.99]", "(from --set target.eccentricity=1.5)"],
     );
     let e = case.load(&["target.inclination=51.6"]).unwrap_err();
     check(

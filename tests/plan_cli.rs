@@ -150,7 +150,8 @@ fn sweep_writes_one_row_per_case_and_failures_are_rows() {
         .args(["--over", "vacuum.max_iterations=1:2:1", "--format", "jsonl"])
         .output()
         .unwrap();
-    assert!(st.status.success());
+    // Not every case converged: exit 1, every row still written.
+    assert_eq!(st.status.code(), Some(1));
     let text = String::from_utf8_lossy(&st.stdout);
     let rows: Vec<serde_json::Value> = text
         .lines()

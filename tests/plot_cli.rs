@@ -234,7 +234,8 @@ fn sweep_plot_draws_three_panels_and_keeps_stdout_for_results() {
 fn sweep_plot_notes_failed_cases() {
     let d = tmpdir("sweepfail");
     let svg = d.join("sweep.svg");
-    ok(ascent()
+    // Every case fails: the sweep exits 1 after writing its rows and the plot.
+    let o = ascent()
         .arg("sweep")
         .arg(mission("ch6-m1.toml"))
         .args([
@@ -244,7 +245,8 @@ fn sweep_plot_notes_failed_cases() {
         .args(["--set", "vacuum.max_iterations=2", "--quiet", "--plot"])
         .arg(&svg)
         .output()
-        .unwrap());
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
     let texts = svg_texts(&svg);
     assert!(
         texts.iter().any(|t| t == "2 failed case(s) left out"),

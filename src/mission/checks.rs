@@ -32,7 +32,7 @@ pub(crate) fn join(prefix: &str, key: &str) -> String {
 /// notation for huge or tiny ones (`1e300`, not three hundred digits).
 pub(crate) fn num(v: f64) -> String {
     let a = v.abs();
-    if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&a) {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e7).contains(&a) {
         format!("{v}")
     } else {
         format!("{v:e}")
