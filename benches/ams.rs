@@ -15,7 +15,7 @@ fn mission(alt_km: f64) -> ascent::mission::Mission {
 
 fn bench(c: &mut Criterion) {
     let m = mission(152.383325);
-    let start = ascent::run::plan::vacuum_start(&m).expect("vacuum mission");
+    let start = ascent::app::plan::vacuum_start(&m).expect("vacuum mission");
     c.bench_function("ams_solve_ch6_m1_152km", |b| {
         b.iter(|| solve_cold(&m, &start).expect("converges"))
     });

@@ -5,7 +5,7 @@
 //! `cargo bench --bench fly`; README quotes the medians.
 
 use ascent::mission::load_mission;
-use ascent::run::fly::fly;
+use ascent::app::fly::fly;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 

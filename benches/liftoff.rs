@@ -2,7 +2,7 @@
 //! from the default cold start: `cargo bench --bench liftoff`. README quotes the medians.
 
 use ascent::mission::load_mission;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 

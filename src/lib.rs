@@ -1,43 +1,35 @@
 //! `ascent`: propellant-optimal launch-vehicle ascent planning after
 //! "A fixed-point framework for launch vehicle ascent guidance" (the dissertation).
 //!
+//! The modules follow the data flow (docs/architecture.md):
+//! mission file -> [`mission`] -> [`model`] -> solvers ([`endo`], [`vacuum`]) ->
+//! [`junction`] -> closed loop ([`fly`]) -> [`output`]; [`app`] runs the jobs the command
+//! line ([`cli`]) asks for. Below them: [`numerics`] (integration, Kepler coast) and
+//! [`truth`] (the inverse-square truth simulator).
+//!
 //! Module map (paper section -> module):
-//! - Sec. 3.2 nondimensionalisation: [`units`]; planet and launch site: [`planet`]
-//! - Sec. 3.1-3.2 atmosphere (US76, exponential): [`atmosphere`]
-//! - Eqs. 3.3-3.8, Appendix B aerodynamics: [`aero`]
-//! - Eqs. 3.5, 3.37-3.42, 4.36-4.47 propulsion and throttle laws: [`propulsion`]
-//! - Sec. 3.3 frames, Eqs. 3.9-3.22: [`frames`]; orbital elements: [`elements`]
-//! - Sec. 5.3.2 Kepler coast by f and g: [`kepler`]
-//! - error-controlled integration with events: [`integrate`]
+//! - Sec. 3.2 nondimensionalisation, planet, atmosphere, aerodynamics (Eqs. 3.3-3.8,
+//!   Appendix B), propulsion and throttle laws (Eqs. 3.37-3.42, 4.36-4.47), frames
+//!   (Eqs. 3.9-3.22), orbital elements: [`model`]
+//! - integration with events, Kepler coast by f and g (Sec. 5.3.2): [`numerics`]
 //! - Eq. 3.1 truth simulation: [`truth`]
-//! - vehicle and mission files: [`vehicle`], [`mission`]
+//! - mission and vehicle files: [`mission`]
+//! - Sec. 5.2 atmospheric solvers (FD, FPI): [`endo`]
 //! - Ch. 4, Sec. 5.3, Appendix A vacuum guidance (AMS): [`vacuum`]
+//! - Sec. 5.1 junction iteration, homotopy, throttle fixed point: [`junction`]
 //! - Sec. 6.3.3-6.3.4 closed-loop guidance (`ascent fly`): [`fly`]
-//! - outputs: [`output`]; figures (`ascent plot`): [`plot`]; progress bars: [`progress`]
-//! - the command line (`ascent check`, ...): [`cli`]
+//! - outputs and figures (`ascent plot`): [`output`]
+//! - the jobs behind the subcommands: [`app`]; the command line: [`cli`]
 
-pub mod aero;
-pub mod atmosphere;
+pub mod app;
 pub mod cli;
-pub mod elements;
 pub mod endo;
 pub mod error;
 pub mod fly;
-pub mod frames;
-pub mod integrate;
 pub mod junction;
-pub mod junction_accel;
-pub mod junction_homotopy;
-pub mod junction_throttle;
-pub mod kepler;
 pub mod mission;
+pub mod model;
+pub mod numerics;
 pub mod output;
-pub mod planet;
-pub mod plot;
-pub mod progress;
-pub mod propulsion;
-pub mod run;
 pub mod truth;
-pub mod units;
 pub mod vacuum;
-pub mod vehicle;

@@ -4,7 +4,7 @@
 //! orbit reaches the ground before 3000 s).
 
 mod common;
-use ascent::kepler::{propagate_series, propagate_universal};
+use ascent::numerics::kepler::{propagate_series, propagate_universal};
 use ascent::truth::{start_state, Phase, TruthModel, TruthSettings, TruthState};
 use nalgebra::Vector3;
 
@@ -12,7 +12,7 @@ use nalgebra::Vector3;
 fn coast_matches_the_truth_simulator_from_10_to_3000_s() {
     let m = common::mission("ch6-m1", &[]);
     let mu = m.planet.mu_m3_s2;
-    let out = ascent::run::plan::plan(&m).unwrap();
+    let out = ascent::app::plan::plan(&m).unwrap();
     // The plan's insertion row (152 x 218 km orbit).
     let meco = out.rows.last().unwrap();
     let r0 = Vector3::new(meco.x_m, meco.y_m, meco.z_m);

@@ -4,7 +4,7 @@
 
 mod common;
 
-use ascent::run::fly::fly;
+use ascent::app::fly::fly;
 
 /// Mission 7 (Table 6.12 row 2) flown with FD: every cycle converges, the first stage is
 /// re-planned each second up to HANDOVER_S before tau_1, and the insertion is within

@@ -8,7 +8,7 @@ use ascent::fly::{
     FlightState, FlyError, GuidancePlan, Replan, ReplanFailure, Replanner, SolveStats,
     VacuumReplanner,
 };
-use ascent::run::fly::fly_with;
+use ascent::app::fly::fly_with;
 
 /// The vacuum re-planner, made to fail on the given calls (call k is cycle k in a flight
 /// from a vacuum start).

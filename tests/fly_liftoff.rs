@@ -8,9 +8,9 @@
 mod common;
 
 use ascent::fly::CutoffReason;
-use ascent::run::fly::fly;
+use ascent::app::fly::fly;
 
-fn check(name: &str) -> ascent::run::fly::FlyOutput {
+fn check(name: &str) -> ascent::app::fly::FlyOutput {
     let m = common::mission(
         name,
         &[

@@ -8,7 +8,7 @@ mod common;
 use ascent::fly::{CutoffReason, EnergyCutoff, FlightEventKind};
 use ascent::mission::CutoffRule;
 use ascent::output::flight::InsertionPrecision;
-use ascent::run::fly::{fly, FlyOutput};
+use ascent::app::fly::{fly, FlyOutput};
 
 /// Table 6.12 precision (issue 5 item 3); Omega only where the target fixes it.
 fn assert_precise(e: &InsertionPrecision, what: &str) {

@@ -5,8 +5,8 @@
 
 mod common;
 
-use ascent::run::fly::fly;
-use ascent::run::plan::plan;
+use ascent::app::fly::fly;
+use ascent::app::plan::plan;
 
 fn final_mass(name: &str, alt: f64, solver: &str) -> (f64, f64, f64) {
     let m = common::mission(

@@ -13,10 +13,10 @@
 
 mod common;
 
-use ascent::aero::{AeroModel, RationalFit};
+use ascent::model::aero::{AeroModel, RationalFit};
 use ascent::mission::Mission;
 use ascent::output::summary::Summary;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 
 fn solve(mission: &Mission) -> Summary {
     plan(mission)

@@ -3,7 +3,7 @@
 
 mod common;
 use ascent::mission::JunctionGuess;
-use ascent::units::Scales;
+use ascent::model::units::Scales;
 use ascent::vacuum::liftoff;
 
 /// (r_1 km, v_1 m/s, gamma_1 deg, i deg), Initial Guesses 1-16.

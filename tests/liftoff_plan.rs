@@ -2,7 +2,7 @@
 //! iteration of Sec. 5.1.
 
 mod common;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 
 #[test]
 fn fd_plans_mission_4_open_loop_from_the_default_guess_and_the_truth_reaches_the_orbit() {

@@ -2,14 +2,14 @@
 //! numbers (Table 6.1, Appendix B, MODEL.md), defaults are applied, and `--set`
 //! overrides reach the value they name.
 
-use ascent::aero::AeroModel;
-use ascent::atmosphere::Atmosphere;
-use ascent::frames::AeroFrame;
+use ascent::model::aero::AeroModel;
+use ascent::model::atmosphere::Atmosphere;
+use ascent::model::frames::AeroFrame;
 use ascent::mission::{
     load_mission, load_vehicle, CoastMethod, EndoSolver, GravityReference, Mission, Start,
     TargetKind,
 };
-use ascent::vehicle::BurnLength;
+use ascent::model::vehicle::BurnLength;
 use std::path::{Path, PathBuf};
 
 fn shipped(name: &str) -> PathBuf {
@@ -160,8 +160,8 @@ fn liftoff_missions_load_37168_39_kg_in_stage_2() {
 #[test]
 fn defaults_are_applied() {
     let m = mission("ch6-m3.toml", &[]);
-    assert_eq!(m.planet, ascent::planet::Planet::default());
-    assert_eq!(m.site, ascent::planet::LaunchSite::default());
+    assert_eq!(m.planet, ascent::model::planet::Planet::default());
+    assert_eq!(m.site, ascent::model::planet::LaunchSite::default());
     assert_eq!(m.atmosphere, Atmosphere::Us76);
     assert!(m.vacuum.coast);
     assert_eq!(m.vacuum.coast_method, CoastMethod::Universal);

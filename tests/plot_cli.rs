@@ -68,7 +68,7 @@ fn sheet_from_a_real_plan_has_every_panel_and_the_events() {
         .unwrap());
     assert!(String::from_utf8_lossy(&out.stdout).contains("plot.svg"));
     let texts = svg_texts(&run.join("plot.svg"));
-    for panel in ascent::plot::layout::SHEET {
+    for panel in ascent::output::plot::layout::SHEET {
         assert!(
             texts.iter().any(|t| t == panel.title),
             "no panel '{}'",

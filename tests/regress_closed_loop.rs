@@ -34,7 +34,7 @@
 mod common;
 
 use ascent::output::flight::FlightSummary;
-use ascent::run::fly::fly;
+use ascent::app::fly::fly;
 
 /// One table row: the dissertation's m(tau_f) and our measured flight.
 struct Row {

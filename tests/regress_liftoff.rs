@@ -18,7 +18,7 @@
 //!   (i = 28.5 deg) above both, and the coast and stage-3 burn grow with altitude.
 
 mod common;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 
 /// (mission, altitude km, dissertation FD m(tau_f) kg, this model's m(tau_f) kg).
 const ROWS: [(&str, f64, f64, f64); 12] = [

@@ -4,7 +4,7 @@
 
 mod common;
 use ascent::mission::{EndoSolver, JunctionGuess, Mission};
-use ascent::run::robustness::{
+use ascent::app::robustness::{
     builtin_guesses, cases, run_case_guarded, run_matrix, MatrixRow, Pass, Status, Verdict,
 };
 use ascent::vacuum::{guess, liftoff};

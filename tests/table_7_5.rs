@@ -14,7 +14,7 @@
 
 mod common;
 
-use ascent::run::fly::fly;
+use ascent::app::fly::fly;
 
 fn flight(r1_km: f64, v1_mps: f64, gamma1_deg: f64, i_deg: f64) -> (f64, f64) {
     let set = [

@@ -2,7 +2,7 @@
 
 mod truth_support;
 
-use ascent::kepler::propagate_universal;
+use ascent::numerics::kepler::propagate_universal;
 use ascent::truth::{EventKind, Phase, TruthState};
 use nalgebra::Vector3;
 use truth_support::*;

@@ -12,7 +12,8 @@
 mod truth_support;
 
 use ascent::mission::load_mission;
-use ascent::truth::{guidance_y_axis, start_state, EventKind, TruthModel, TruthSettings};
+use ascent::mission::guidance_y_axis;
+use ascent::truth::{start_state, EventKind, TruthModel, TruthSettings};
 use std::path::Path;
 use truth_support::*;
 

@@ -3,9 +3,9 @@
 
 mod truth_support;
 
-use ascent::atmosphere::Atmosphere;
+use ascent::model::atmosphere::Atmosphere;
 use ascent::mission::{TruthOptions, WindProfile};
-use ascent::planet::{LaunchSite, Planet};
+use ascent::model::planet::{LaunchSite, Planet};
 use ascent::truth::{Command, TruthModel, TruthSettings, TruthState};
 use nalgebra::Vector3;
 use truth_support::*;

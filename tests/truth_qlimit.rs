@@ -3,7 +3,7 @@
 
 mod truth_support;
 
-use ascent::planet::{LaunchSite, Planet};
+use ascent::model::planet::{LaunchSite, Planet};
 use ascent::truth::{EventKind, Trajectory, TruthSettings, TruthState};
 use truth_support::*;
 

@@ -4,7 +4,7 @@
 mod truth_support;
 
 use ascent::truth::{Command, EventKind, Phase, SteeringTable, TruthSettings, TruthState};
-use ascent::units::G_STD_MPS2;
+use ascent::model::units::G_STD_MPS2;
 use nalgebra::Vector3;
 use truth_support::*;
 

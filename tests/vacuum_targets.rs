@@ -2,7 +2,7 @@
 //! Eqs. 4.13-4.14) and general arc sequences of the vacuum solver.
 
 mod common;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 use common::mission;
 
 fn elements_plan(extra: &[&str]) -> ascent::output::summary::Summary {
@@ -113,7 +113,7 @@ fn solve(pb: &Problem) -> (nalgebra::DVector<f64>, f64) {
 /// One reference radius for every arc, so that splitting an arc changes nothing.
 fn single_radius_setup() -> ascent::vacuum::plan::VacuumSetup {
     let m = mission("ch6-m1", &[r#"vacuum.gravity_reference="mean""#]);
-    let start = ascent::run::plan::vacuum_start(&m).unwrap();
+    let start = ascent::app::plan::vacuum_start(&m).unwrap();
     ascent::vacuum::plan::setup(&m, &start, true).unwrap()
 }
 

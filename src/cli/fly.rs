@@ -2,7 +2,7 @@
 
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::run::fly::{fly_with_progress, write};
+use crate::app::fly::{fly_with_progress, write};
 use clap::Args;
 use std::path::PathBuf;
 

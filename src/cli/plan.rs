@@ -2,7 +2,7 @@
 
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::run::plan::{plan, write};
+use crate::app::plan::{plan, write};
 use clap::Args;
 use std::path::PathBuf;
 

@@ -3,8 +3,8 @@
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
 use crate::output::write_atomic;
-use crate::planet::Planet;
-use crate::plot::{plot_dirs, SheetOptions};
+use crate::model::planet::Planet;
+use crate::output::plot::{plot_dirs, SheetOptions};
 use clap::Args;
 use std::path::PathBuf;
 

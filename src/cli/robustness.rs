@@ -4,8 +4,8 @@
 use crate::error::{Error, InputError};
 use crate::mission::{load_guesses, load_mission, EndoSolver, Mission, RobustnessGuess};
 use crate::output::write_atomic;
-use crate::progress::progress;
-use crate::run::robustness::{
+use crate::app::progress::progress;
+use crate::app::robustness::{
     builtin_guesses, cases, render, run_case_guarded, run_case_in_child, run_matrix, Format, Worker,
 };
 use clap::{Args, ValueEnum};

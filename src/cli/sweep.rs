@@ -4,9 +4,9 @@
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
 use crate::output::write_atomic;
-use crate::plot::render_sweep;
-use crate::progress::progress;
-use crate::run::sweep::{parse_over, render, sweep};
+use crate::output::plot::render_sweep;
+use crate::app::progress::progress;
+use crate::app::sweep::{parse_over, render, sweep};
 use clap::{Args, ValueEnum};
 use std::io::Write;
 use std::path::PathBuf;

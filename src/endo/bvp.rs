@@ -1,7 +1,6 @@
 //! The problem both atmospheric solvers see: y' = f(tau, y) (Eq. 5.2) with the control
 //! already eliminated through the optimality condition.
 
-use super::model::Found;
 use nalgebra::{SMatrix, SVector};
 
 /// y = (r, V, p_r, p_V).
@@ -14,6 +13,10 @@ pub type Half = SVector<f64, 6>;
 /// The right-hand side of Eq. 5.2: f = (f1, f2), f1 the state equations (Eq. 3.2), f2 the
 /// costate equations (Eq. 3.27).
 pub trait Rhs {
+    /// What [`Rhs::rhs_memo`] at one (tau, y) found that [`Rhs::jacobian_memo`] at the same
+    /// (tau, y) can reuse (the atmospheric model keeps its optimal control, the search of
+    /// Eqs. 3.28-3.33 being the dearest part of both); `()` for a model that keeps nothing.
+    type Memo: Copy + Default;
     /// f(tau, y).
     fn rhs(&self, tau: f64, y: &Y) -> Y;
     /// df/dy at (tau, y). The default is central differences of [`Rhs::rhs`] with a
@@ -23,24 +26,16 @@ pub trait Rhs {
     }
     /// f(tau, y) with what [`Rhs::jacobian_memo`] at the same (tau, y) can reuse. The
     /// default remembers nothing.
-    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
-        (self.rhs(tau, y), Memo::default())
+    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Self::Memo) {
+        (self.rhs(tau, y), Self::Memo::default())
     }
     /// df/dy at (tau, y), given the `memo` that [`Rhs::rhs_memo`] returned at the same
     /// (tau, y) (bitwise; the result is then the same as [`Rhs::jacobian`]'s). The default
     /// ignores it.
-    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Memo) -> Jac {
+    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Self::Memo) -> Jac {
         let _ = memo;
         self.jacobian(tau, y)
     }
-}
-
-/// What a right-hand side found at one (tau, y) that its Jacobian there can reuse: the
-/// atmospheric model's optimal control (the search of Eqs. 3.28-3.33 is the dearest part
-/// of both) and the local atmosphere, Mach fits and thrust. Empty by default.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Memo {
-    pub(crate) found: Option<Found>,
 }
 
 /// df/dy by central differences of `f` with a relative step of 1e-7, jump-aware: where the

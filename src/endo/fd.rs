@@ -21,7 +21,7 @@
 //! ([`FdError::Stalled`]; off by default).
 
 use super::block::{Block, SingularBlock, Staircase};
-use super::bvp::{split, Boundary, Half, Memo, Rhs, Y};
+use super::bvp::{split, Boundary, Half, Rhs, Y};
 use super::grid::{self, Counted, SetupError};
 use std::time::Instant;
 use thiserror::Error;
@@ -157,7 +157,7 @@ fn residual<R: Rhs + ?Sized>(
     bc: &Boundary,
     y: &[Y],
     e: &mut [Y],
-    memo: &mut [Memo],
+    memo: &mut [R::Memo],
 ) -> Result<(f64, f64), usize> {
     let h = bc.h();
     let n = bc.n;
@@ -198,7 +198,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     let mut dy = vec![Y::zeros(); n + 1];
     let mut ws = Staircase::new(n);
     // The memos of the residual at y and at the trial profile (swapped with them).
-    let mut memo = vec![Memo::default(); n];
+    let mut memo = vec![R::Memo::default(); n];
     let mut memo_trial = memo.clone();
     let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e, &mut memo)
         .map_err(|interval| FdError::NonFiniteResidual { interval })?;
@@ -304,6 +304,7 @@ mod tests {
     }
 
     impl Rhs for Overshoot {
+        type Memo = ();
         fn rhs(&self, _tau: f64, y: &Y) -> Y {
             y.map(|v| 2.0 * (v - v.atan()) / self.h)
         }

@@ -2,7 +2,7 @@
 //! tau_{i-1/2} = tau_i - h/2), the checks of a [`Boundary`] and of an initial profile, and
 //! evaluation counting.
 
-use super::bvp::{Boundary, Jac, Memo, Rhs, Y};
+use super::bvp::{Boundary, Jac, Rhs, Y};
 use std::cell::Cell;
 use thiserror::Error;
 
@@ -100,6 +100,7 @@ impl<'a, R: Rhs + ?Sized> Counted<'a, R> {
 }
 
 impl<R: Rhs + ?Sized> Rhs for Counted<'_, R> {
+    type Memo = R::Memo;
     fn rhs(&self, tau: f64, y: &Y) -> Y {
         self.rhs_calls.set(self.rhs_calls.get() + 1);
         self.inner.rhs(tau, y)
@@ -108,11 +109,11 @@ impl<R: Rhs + ?Sized> Rhs for Counted<'_, R> {
         self.jacobian_calls.set(self.jacobian_calls.get() + 1);
         self.inner.jacobian(tau, y)
     }
-    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
+    fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, R::Memo) {
         self.rhs_calls.set(self.rhs_calls.get() + 1);
         self.inner.rhs_memo(tau, y)
     }
-    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &Memo) -> Jac {
+    fn jacobian_memo(&self, tau: f64, y: &Y, memo: &R::Memo) -> Jac {
         self.jacobian_calls.set(self.jacobian_calls.get() + 1);
         self.inner.jacobian_memo(tau, y, memo)
     }

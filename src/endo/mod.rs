@@ -11,9 +11,6 @@ pub mod anderson;
 pub mod block;
 pub mod fd;
 pub mod fpi;
-#[cfg(test)]
-mod fpi_accel_tests;
-pub mod fpi_options;
 pub mod grid;
 #[cfg(test)]
 mod mission_k_tests;
@@ -26,5 +23,5 @@ mod solver_tests;
 #[cfg(test)]
 mod test_models;
 
-// The atmospheric optimal-control model (Ch. 3).
-pub mod model;
+// The atmospheric optimal-control problem (Ch. 3): dynamics, costates, control, Jacobian.
+pub mod problem;

@@ -139,6 +139,7 @@ fn fd_newton_count_from_perturbed_profile() {
 struct NoJacobian(Burn);
 
 impl super::bvp::Rhs for NoJacobian {
+    type Memo = ();
     fn rhs(&self, tau: f64, y: &Y) -> Y {
         self.0.rhs(tau, y)
     }
@@ -168,6 +169,7 @@ fn fd_with_difference_jacobian_matches_analytic() {
 fn fd_reports_singular_blocks_and_non_finite_residuals() {
     struct Scaled(f64);
     impl super::bvp::Rhs for Scaled {
+        type Memo = ();
         fn rhs(&self, _tau: f64, y: &Y) -> Y {
             y * self.0
         }
@@ -244,7 +246,7 @@ const RULES: [Relaxation; 4] = [
 type KRow = (usize, &'static str, Option<(usize, usize, f64, usize)>);
 
 fn k_table(
-    rhs: &dyn super::bvp::Rhs,
+    rhs: &dyn super::bvp::Rhs<Memo = ()>,
     bc_of: impl Fn(usize) -> Boundary,
     base: FpiOptions,
 ) -> Vec<KRow> {

@@ -77,6 +77,7 @@ impl Linear {
 }
 
 impl Rhs for Linear {
+    type Memo = ();
     fn rhs(&self, _tau: f64, y: &Y) -> Y {
         let (x, p) = split(y);
         let mut f = Y::zeros();
@@ -184,6 +185,7 @@ fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Half {
 }
 
 impl Rhs for Burn {
+    type Memo = ();
     fn rhs(&self, tau: f64, y: &Y) -> Y {
         let w2 = self.w * self.w;
         let mut f = Y::zeros();

@@ -4,7 +4,7 @@
 //! the atmospheric stage the rest of the ascent is re-planned from the simulated state
 //! (atmospheric solver on [t, tau_1] + AMS joined by Sec. 5.1, the throttle history
 //! re-based on the flight and, with the q-limit, the laws' throttle from the current
-//! state: [`crate::junction_throttle::replan_in_flight`]), warm-started from the newest
+//! state: [`crate::junction::throttle::replan_in_flight`]), warm-started from the newest
 //! plan. Re-planning in the first stage stops at the last cycle at least [`HANDOVER_S`]
 //! before the planned tau_1 (the grid there would be a few seconds long); the vacuum
 //! re-planner takes over at the first cycle after tau_1.
@@ -13,7 +13,7 @@ use super::open_loop::guidance_plan;
 use super::plan::GuidancePlan;
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::junction::{AscentPlan, JunctionOptions};
-use crate::junction_throttle::{plan_with_path_constraints, replan_in_flight};
+use crate::junction::throttle::{plan_with_path_constraints, replan_in_flight};
 use crate::mission::{EndoSolver, Mission};
 
 /// No first-stage re-plan within this time (s) of the planned tau_1.

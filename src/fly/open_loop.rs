@@ -1,6 +1,6 @@
 //! The open-loop first stage (mission `guidance.first_stage = "open_loop"`): the whole
 //! ascent planned once on the pad (atmospheric solver + AMS joined by Sec. 5.1, with the
-//! path constraints inside the plan, [`crate::junction_throttle`]), the atmospheric
+//! path constraints inside the plan, [`crate::junction::throttle`]), the atmospheric
 //! stage flown on that plan's steering, and the vacuum re-planner taking over at the
 //! first cycle after tau_1, warm-started from the plan's vacuum solution. This is the
 //! guidance scheme of the dissertation's Sec. 1 (open loop in the dense atmosphere,
@@ -9,7 +9,7 @@
 use super::plan::{GuidancePlan, PlannedPhase};
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::junction::{AscentPlan, JunctionOptions};
-use crate::junction_throttle::plan_with_path_constraints;
+use crate::junction::throttle::plan_with_path_constraints;
 use crate::mission::{EndoSolver, Mission};
 use crate::truth::SteeringTable;
 
@@ -81,7 +81,7 @@ pub fn guidance_plan(
     start_t_s: f64,
     from_segment: usize,
 ) -> Result<GuidancePlan, String> {
-    let (rows, points) = crate::run::endo_profile::sample(ap, m, TABLE_STEP_S);
+    let (rows, points) = crate::junction::sampling::sample(ap, m, TABLE_STEP_S);
     let table = SteeringTable::new(
         &points
             .iter()

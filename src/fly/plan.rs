@@ -3,7 +3,7 @@
 
 use crate::mission::Mission;
 use crate::truth::{Command, SteeringTable, TruthState};
-use crate::units::Scales;
+use crate::model::units::Scales;
 use crate::vacuum::costate::{self, Costate};
 use crate::vacuum::plan::VacuumPlan;
 use crate::vacuum::shooting::{Arc, Duration};

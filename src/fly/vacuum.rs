@@ -229,7 +229,7 @@ mod tests {
     #[test]
     fn a_coast_in_progress_becomes_a_free_coast_before_the_last_burn() {
         let m = mission();
-        let start = crate::run::plan::vacuum_start(&m).unwrap();
+        let start = crate::app::plan::vacuum_start(&m).unwrap();
         let old = solve_cold(&m, &start).unwrap();
         assert_eq!(old.setup.arc_segments, [Some(1), None, Some(2)]);
         let now = on_plan(&old, 1, true);
@@ -254,7 +254,7 @@ mod tests {
     #[test]
     fn mid_burn_warm_start_keeps_the_remaining_propellant() {
         let m = mission();
-        let start = crate::run::plan::vacuum_start(&m).unwrap();
+        let start = crate::app::plan::vacuum_start(&m).unwrap();
         let old = solve_cold(&m, &start).unwrap();
         // 50 s into stage 2 on the plan: propagate arc 0 and book the propellant used.
         let (x0, p0) = old.setup.problem.arc_start(&old.z, 0);
@@ -300,7 +300,7 @@ mod tests {
     #[test]
     fn a_sequence_that_is_not_a_tail_gets_no_warm_start() {
         let m = mission();
-        let start = crate::run::plan::vacuum_start(&m).unwrap();
+        let start = crate::app::plan::vacuum_start(&m).unwrap();
         let old = solve_cold(&m, &start).unwrap();
         let mut nocoast = m.clone();
         nocoast.vacuum.coast = false;

@@ -1,8 +1,10 @@
-//! Quantities that follow from a validated mission: launch azimuth (Eqs. 3.9-3.10) and
-//! the insertion point of the target orbit (Eqs. 4.15-4.16), in SI units.
+//! Quantities that follow from a validated mission: launch azimuth (Eqs. 3.9-3.10), the
+//! guidance-frame Y axis (Eq. 3.17) and the insertion point of the target orbit (Eqs. 4.15-4.16), in SI units.
 
-use super::Target;
-use crate::planet::Planet;
+use super::{Mission, Target};
+use crate::model::frames::{launch_azimuth_rad, t_eg, FrameError};
+use crate::model::planet::Planet;
+use nalgebra::Vector3;
 
 /// Slack in the reachability test |cos i| <= cos(latitude): an inclination equal to the
 /// latitude (28.5 deg from KSC) must pass despite rounding.
@@ -29,6 +31,19 @@ pub fn launch_azimuth_deg(
     let ratio = inclination_deg.to_radians().cos() / latitude_deg.to_radians().cos();
     let az = ratio.clamp(-1.0, 1.0).asin().to_degrees();
     Some(if descending { 180.0 - az } else { az })
+}
+
+/// Y_G for a mission: row 2 of T_EG (Eq. 3.17) at the launch site with the launch azimuth
+/// of Eqs. 3.9-3.10 for the target inclination.
+pub fn guidance_y_axis(mission: &Mission) -> Result<Vector3<f64>, FrameError> {
+    let lat = mission.site.latitude_deg.to_radians();
+    let lon = mission.site.longitude_deg.to_radians();
+    let azimuth = launch_azimuth_rad(
+        mission.target.inclination_deg.to_radians(),
+        lat,
+        mission.target.descending,
+    )?;
+    Ok(t_eg(lon, lat, azimuth).row(1).transpose())
 }
 
 impl Target {

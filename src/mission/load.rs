@@ -11,7 +11,7 @@ use super::validate::validate_mission;
 use super::vehicle_file::validate_vehicle;
 use super::{Mission, RobustnessGuess};
 use crate::error::InputError;
-use crate::vehicle::Vehicle;
+use crate::model::vehicle::Vehicle;
 use serde::de::DeserializeOwned;
 use std::path::Path;
 use toml::de::{DeTable, DeValue};

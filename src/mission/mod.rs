@@ -5,6 +5,7 @@
 
 mod checks;
 pub mod derived;
+mod guess;
 pub mod load;
 pub mod overrides;
 pub mod raw;
@@ -12,13 +13,13 @@ mod robustness;
 pub mod validate;
 pub mod vehicle_file;
 
-pub use derived::{inclination_reachable, launch_azimuth_deg};
+pub use derived::{guidance_y_axis, inclination_reachable, launch_azimuth_deg};
 pub use load::{load_guesses, load_mission, load_vehicle};
 
-use crate::atmosphere::Atmosphere;
-use crate::frames::AeroFrame;
-use crate::planet::{LaunchSite, Planet};
-use crate::vehicle::Vehicle;
+use crate::model::atmosphere::Atmosphere;
+use crate::model::frames::AeroFrame;
+use crate::model::planet::{LaunchSite, Planet};
+use crate::model::vehicle::Vehicle;
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::path::PathBuf;
@@ -185,7 +186,7 @@ pub struct EndoOptions {
     /// Anderson depth accelerating Eq. 5.1 (0 = plain).
     pub junction_anderson_depth: usize,
     /// Where an atmospheric solve fails, retry it by continuation in the aerodynamic
-    /// forces from 0 to 1 ([`crate::junction_homotopy`]).
+    /// forces from 0 to 1 ([`crate::junction::homotopy`]).
     pub aero_continuation: bool,
     /// Vertical rise (s) after lift-off: the body axis is the pad's vertical, fixed in
     /// ECI, before guidance steers (MODEL.md open point). Default 10 s; 0 gives the
@@ -320,7 +321,7 @@ pub struct Mission {
     /// Closed-loop guidance (`[guidance]`, `ascent fly`).
     pub guidance: GuidanceOptions,
     /// Convention for alpha and 1_n (`[model] aero_frame`), used by the planner and the
-    /// truth model alike; see [`crate::frames`] ("aero").
+    /// truth model alike; see [`crate::model::frames`] ("aero").
     pub aero_frame: AeroFrame,
     /// The atmosphere the planner's atmospheric model uses (`[model] planner_atmosphere`):
     /// [`Atmosphere::smoothed`] of `atmosphere` by default ("smooth"), or `atmosphere`

@@ -4,10 +4,10 @@
 
 use super::checks::{issue, join, Checked};
 use super::raw::{RawEndoSolver, RawGuess, RawRobustness};
-use super::validate::validate_guess;
+use super::guess::validate_guess;
 use super::{EndoSolver, RobustnessGuess, Start};
-use crate::planet::LaunchSite;
-use crate::vehicle::Vehicle;
+use crate::model::planet::LaunchSite;
+use crate::model::vehicle::Vehicle;
 
 /// Check every entry of `[robustness]` (see docs/mission-format.md).
 pub(crate) fn validate_robustness(

@@ -5,12 +5,12 @@
 use super::checks::{
     closed, count, finite, issue, join, non_negative, positive, table, tolerance, Checked,
 };
-use super::derived::inclination_reachable;
+use super::guess::{reachable_inclination, validate_guess};
 use super::raw::*;
 use super::vehicle_file::mass_budget;
 use super::*;
-use crate::frames::AeroFrame;
-use crate::planet::{LaunchSite, Planet};
+use crate::model::frames::AeroFrame;
+use crate::model::planet::{LaunchSite, Planet};
 use std::path::Path;
 
 /// Lowest insertion altitude accepted (km): below it the "vacuum" arc is not one.
@@ -161,24 +161,6 @@ fn validate_atmosphere(raw: &RawAtmosphere) -> Checked<Atmosphere> {
             })
         }
     }
-}
-
-/// Inclination in [0, 180] deg that some azimuth from the site reaches (Eq. 3.9).
-fn reachable_inclination(field: &str, i_deg: f64, site: &LaunchSite) -> Checked<f64> {
-    let i_deg = closed(field, i_deg, 0.0, 180.0, "deg")?;
-    if !inclination_reachable(site.latitude_deg, i_deg) {
-        let lo = site.latitude_deg.abs();
-        return Err(issue(
-            field,
-            format!(
-                "no launch azimuth from latitude {} deg reaches inclination {i_deg} deg \
-                 (Eq. 3.9 needs |cos i| <= cos(latitude): expected i in [{lo}, {}] deg)",
-                site.latitude_deg,
-                180.0 - lo
-            ),
-        ));
-    }
-    Ok(i_deg)
 }
 
 fn validate_target(raw: &RawTarget, site: &LaunchSite) -> Checked<Target> {
@@ -404,48 +386,6 @@ fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<Start
         mass_kg,
         segment,
         segment_propellant_used_kg: used,
-    })
-}
-
-/// A `[guess]`-like table at `prefix` (`guess`, `robustness.guesses[2]`).
-pub(super) fn validate_guess(
-    prefix: &str,
-    raw: &RawGuess,
-    site: &LaunchSite,
-    start: &Start,
-    v: &Vehicle,
-) -> Checked<JunctionGuess> {
-    if let Start::State(s) = start {
-        if !v.segments[s.segment].atmospheric {
-            return Err(issue(
-                prefix,
-                format!("[{prefix}] seeds the atmospheric solver, but [start] begins in a vacuum segment"),
-            ));
-        }
-    }
-    let r1_km = raw.r1_km;
-    if !(r1_km.is_finite() && r1_km > 0.0 && r1_km <= 1000.0) {
-        return Err(issue(
-            join(prefix, "r1_km"),
-            format!("expected a junction altitude in (0, 1000] km, got {r1_km}"),
-        ));
-    }
-    let gamma1_deg = raw.gamma1_deg;
-    if !(gamma1_deg.is_finite() && gamma1_deg.abs() < 90.0) {
-        return Err(issue(
-            join(prefix, "gamma1_deg"),
-            format!("expected a flight-path angle in (-90, 90) deg, got {gamma1_deg}"),
-        ));
-    }
-    Ok(JunctionGuess {
-        r1_km,
-        v1_mps: positive(&join(prefix, "v1_mps"), raw.v1_mps, "m/s")?,
-        gamma1_deg,
-        inclination_deg: reachable_inclination(
-            &join(prefix, "inclination_deg"),
-            raw.inclination_deg,
-            site,
-        )?,
     })
 }
 

@@ -3,9 +3,9 @@
 
 use super::checks::{closed, finite, issue, join, non_negative, positive, table, Checked};
 use super::raw::{RawAero, RawAeroModel, RawBurn, RawFit, RawLimits, RawSegment, RawVehicle};
-use crate::aero::{AeroModel, RationalAero, RationalFit};
-use crate::units::G_STD_MPS2;
-use crate::vehicle::{BackPressure, BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
+use crate::model::aero::{AeroModel, RationalAero, RationalFit};
+use crate::model::units::G_STD_MPS2;
+use crate::model::vehicle::{BackPressure, BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
 
 /// Default prescribed throttle eta_0 (MODEL.md).
 pub const DEFAULT_NOMINAL_THROTTLE: f64 = 1.0;

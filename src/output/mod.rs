@@ -3,8 +3,10 @@
 //! half-written file.
 
 pub mod flight;
+pub mod plot;
 pub mod profile;
 pub mod summary;
+pub mod sweep;
 
 use crate::error::Error;
 use std::path::Path;

@@ -1,35 +1,6 @@
 //! `profile.csv`: one row at least every second and at every event (SI units, ECI).
 
-use serde::Serialize;
-
-/// One row of profile.csv; field names are the column names.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ProfileRow {
-    pub t_s: f64,
-    pub phase: String,
-    pub x_m: f64,
-    pub y_m: f64,
-    pub z_m: f64,
-    pub vx_mps: f64,
-    pub vy_mps: f64,
-    pub vz_mps: f64,
-    pub mass_kg: f64,
-    pub throttle: f64,
-    pub thrust_n: f64,
-    pub ub_x: f64,
-    pub ub_y: f64,
-    pub ub_z: f64,
-    pub altitude_m: f64,
-    pub speed_mps: f64,
-    pub vrel_mps: f64,
-    pub fpa_deg: f64,
-    pub alpha_deg: f64,
-    pub pitch_deg: f64,
-    pub yaw_deg: f64,
-    pub q_pa: f64,
-    pub axial_accel_g: f64,
-    pub mach: f64,
-}
+pub use crate::truth::observables::ProfileRow;
 
 /// Render rows as CSV with a header.
 pub fn to_csv(rows: &[ProfileRow]) -> Result<Vec<u8>, csv::Error> {
@@ -38,82 +9,4 @@ pub fn to_csv(rows: &[ProfileRow]) -> Result<Vec<u8>, csv::Error> {
         w.serialize(r)?;
     }
     w.into_inner().map_err(|e| e.into_error().into())
-}
-
-use crate::frames;
-use crate::mission::Mission;
-use crate::units::G_STD_MPS2;
-use nalgebra::{Matrix3, Vector3};
-
-/// What turns a state into a row: the planet, the atmosphere and the guidance frame.
-#[derive(Debug, Clone)]
-pub struct RowContext {
-    mission: Mission,
-    /// ECI -> guidance frame at lift-off (Eq. 3.17).
-    t_eg: Matrix3<f64>,
-}
-
-impl RowContext {
-    pub fn new(mission: &Mission) -> Self {
-        let lat = mission.site.latitude_deg.to_radians();
-        let lon = mission.site.longitude_deg.to_radians();
-        let az = frames::launch_azimuth_rad(
-            mission.target.inclination_deg.to_radians(),
-            lat,
-            mission.target.descending,
-        )
-        .unwrap_or(std::f64::consts::FRAC_PI_2);
-        Self {
-            mission: mission.clone(),
-            t_eg: frames::t_eg(lon, lat, az),
-        }
-    }
-
-    /// One row from an ECI state (SI).
-    #[allow(clippy::too_many_arguments)]
-    pub fn row(
-        &self,
-        t_s: f64,
-        phase: &str,
-        r: &Vector3<f64>,
-        v: &Vector3<f64>,
-        mass_kg: f64,
-        throttle: f64,
-        thrust_n: f64,
-        ub: &Vector3<f64>,
-    ) -> ProfileRow {
-        let planet = &self.mission.planet;
-        let altitude_m = r.norm() - planet.radius_m;
-        let vrel = v - planet.omega_vec().cross(r);
-        let atm = self.mission.atmosphere.sample(altitude_m);
-        let y_g = self.t_eg.row(1).transpose();
-        let geo = frames::aero_geometry_with(self.mission.aero_frame, ub, &vrel, &y_g);
-        let (pitch, yaw) = frames::pitch_yaw_from_body_axis(&(self.t_eg * ub));
-        ProfileRow {
-            t_s,
-            phase: phase.to_string(),
-            x_m: r.x,
-            y_m: r.y,
-            z_m: r.z,
-            vx_mps: v.x,
-            vy_mps: v.y,
-            vz_mps: v.z,
-            mass_kg,
-            throttle,
-            thrust_n,
-            ub_x: ub.x,
-            ub_y: ub.y,
-            ub_z: ub.z,
-            altitude_m,
-            speed_mps: v.norm(),
-            vrel_mps: vrel.norm(),
-            fpa_deg: crate::elements::flight_path_angle_rad(r, v).to_degrees(),
-            alpha_deg: geo.alpha_rad.to_degrees(),
-            pitch_deg: pitch.to_degrees(),
-            yaw_deg: yaw.to_degrees(),
-            q_pa: 0.5 * atm.density_kg_m3 * vrel.norm_squared(),
-            axial_accel_g: thrust_n / mass_kg / G_STD_MPS2,
-            mach: vrel.norm() / atm.sound_speed_mps,
-        }
-    }
 }

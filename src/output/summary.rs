@@ -1,8 +1,8 @@
 //! `summary.json`: the plan (or flight) in numbers (SI units; angles in degrees).
 
-use crate::elements;
+use crate::model::elements;
 use crate::mission::{Target, TargetKind};
-use crate::planet::Planet;
+use crate::model::planet::Planet;
 use nalgebra::Vector3;
 use serde::Serialize;
 

@@ -1,7 +1,7 @@
 //! Errors of the truth simulator.
 
-use crate::frames::FrameError;
-use crate::integrate::IntegrateError;
+use crate::model::frames::FrameError;
+use crate::numerics::integrate::IntegrateError;
 use thiserror::Error;
 
 /// Why a truth simulation failed.

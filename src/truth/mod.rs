@@ -21,21 +21,22 @@
 //! (including DeltaT) times `thrust_scale`, mass flow times `mass_flow_scale`, density
 //! (and its slope) times `density_scale`, C_A, C_N (and the heads-up side force C_Y)
 //! times `aero_scale`. alpha, 1_n and the side force follow the mission's
-//! `model.aero_frame` ([`crate::frames`], "aero").
+//! `model.aero_frame` ([`crate::model::frames`], "aero").
 //!
-//! Integration: [`crate::integrate::Dopri5`] with `truth.rel_tol` / `truth.abs_tol`
+//! Integration: [`crate::numerics::integrate::Dopri5`] with `truth.rel_tol` / `truth.abs_tol`
 //! (mission defaults 1e-10 / 1e-12) on the state (r/R0, V/sqrt(R0 g0), m/m_start), time in
 //! seconds; burnout located to [`EVENT_TOL_S`] on the dense output.
 
 mod error;
 mod model;
+pub mod observables;
 mod sim;
 mod state;
 mod steering;
 mod system;
 
 pub use error::TruthError;
-pub use model::{guidance_y_axis, Flow, TruthModel, TruthSettings};
+pub use model::{Flow, TruthModel, TruthSettings};
 pub use sim::{start_state, EVENT_TOL_S};
 pub use state::{EventKind, Phase, Sample, Trajectory, TruthEvent, TruthState};
 pub use steering::{Command, Steering, SteeringTable};

@@ -4,16 +4,16 @@
 use super::error::TruthError;
 use super::state::TruthState;
 use super::steering::Command;
-use crate::atmosphere::Atmosphere;
-use crate::frames::{
-    aero_geometry_with, launch_azimuth_rad, side_force_coefficient, t_eg, AeroFrame,
+use crate::model::atmosphere::Atmosphere;
+use crate::model::frames::{
+    aero_geometry_with, side_force_coefficient, AeroFrame,
 };
-use crate::mission::{Mission, TruthOptions, WindProfile};
-use crate::planet::Planet;
-use crate::propulsion::{
+use crate::mission::{guidance_y_axis, Mission, TruthOptions, WindProfile};
+use crate::model::planet::Planet;
+use crate::model::propulsion::{
     axial_limited_throttle, q_limited_throttle, q_rate_coefficients, Engine, QRateInputs,
 };
-use crate::vehicle::{ThrottleLimits, Vehicle};
+use crate::model::vehicle::{ThrottleLimits, Vehicle};
 use nalgebra::Vector3;
 
 /// Settings of the truth simulator that are not part of the mission file.
@@ -101,7 +101,7 @@ pub struct TruthModel {
     pub truth: TruthOptions,
     /// Guidance-frame Y axis in ECI (row 2 of T_EG, Eq. 3.17): fixes the sign of alpha.
     pub y_g: Vector3<f64>,
-    /// Convention for alpha and 1_n ([`crate::frames`], "aero"); the mission's
+    /// Convention for alpha and 1_n ([`crate::model::frames`], "aero"); the mission's
     /// `model.aero_frame` in [`TruthModel::from_mission`], heads-up from [`TruthModel::new`].
     pub aero_frame: AeroFrame,
     pub settings: TruthSettings,
@@ -111,19 +111,6 @@ pub struct TruthModel {
     /// interpolated [`super::SteeringTable`]); the integrator lands on each of them, so no
     /// step straddles one ([`TruthModel::with_breakpoints`]). Empty by default.
     breakpoints_s: Vec<f64>,
-}
-
-/// Y_G for a mission: row 2 of T_EG (Eq. 3.17) at the launch site with the launch azimuth
-/// of Eqs. 3.9-3.10 for the target inclination.
-pub fn guidance_y_axis(mission: &Mission) -> Result<Vector3<f64>, TruthError> {
-    let lat = mission.site.latitude_deg.to_radians();
-    let lon = mission.site.longitude_deg.to_radians();
-    let azimuth = launch_azimuth_rad(
-        mission.target.inclination_deg.to_radians(),
-        lat,
-        mission.target.descending,
-    )?;
-    Ok(t_eg(lon, lat, azimuth).row(1).transpose())
 }
 
 impl TruthModel {

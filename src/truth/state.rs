@@ -1,6 +1,6 @@
 //! States, flight phases and the output of the truth simulator (SI units, ECI).
 
-use crate::integrate::Stats;
+use crate::numerics::integrate::Stats;
 use nalgebra::Vector3;
 use serde::Serialize;
 

@@ -1,7 +1,7 @@
 //! One flight phase as an ODE system for the integrator: Eq. 3.1 in scaled variables.
 //!
 //! State y = (r / R0, V / sqrt(R0 g0), m / m_ref) with R0 and sqrt(R0 g0) the Sec. 3.2
-//! units ([`crate::units::Scales`]) and m_ref the mass at the start of the flight, so that
+//! units ([`crate::model::units::Scales`]) and m_ref the mass at the start of the flight, so that
 //! every component is O(1) and one relative and one absolute tolerance fit them all. Time
 //! stays in seconds, so event times and the stop time are exact in seconds.
 
@@ -9,8 +9,8 @@ use super::error::TruthError;
 use super::model::{Flow, TruthModel};
 use super::state::{Sample, TruthState};
 use super::steering::Steering;
-use crate::integrate::{Direction, EventSpec, OdeSystem};
-use crate::units::{Scales, G_STD_MPS2};
+use crate::numerics::integrate::{Direction, EventSpec, OdeSystem};
+use crate::model::units::{Scales, G_STD_MPS2};
 use nalgebra::{SVector, Vector3};
 
 /// Dimension of the integrated state.

@@ -5,7 +5,7 @@
 
 use super::burn::{ArcEnd, State};
 use super::costate::{self, Costate};
-use crate::kepler::{self, KeplerError};
+use crate::numerics::kepler::{self, KeplerError};
 use crate::mission::CoastMethod;
 use nalgebra::{Matrix6, Vector3};
 

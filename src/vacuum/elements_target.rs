@@ -261,7 +261,7 @@ mod tests {
     #[test]
     fn elements_vanish_on_their_orbit() {
         // A state on a = 1.05, e = 0.02, i = 0.9, Omega = -1.8, w = 0.7 at perigee.
-        let el = crate::elements::Elements {
+        let el = crate::model::elements::Elements {
             semi_major_axis_m: 1.05,
             eccentricity: 0.02,
             inclination_rad: 0.9,
@@ -269,7 +269,7 @@ mod tests {
             arg_perigee_rad: 0.7,
             true_anomaly_rad: 0.0,
         };
-        let (r, v) = crate::elements::to_rv(&el, 1.0);
+        let (r, v) = crate::model::elements::to_rv(&el, 1.0);
         let x = Vector6::new(r.x, r.y, r.z, v.x, v.y, v.z);
         for c in all() {
             assert!(

@@ -14,7 +14,7 @@ use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
 use crate::mission::{CoastMethod, JunctionGuess, Mission, OrbitElement, TargetKind};
-use crate::units::Scales;
+use crate::model::units::Scales;
 use nalgebra::{DVector, Vector3};
 
 /// Primer elevations (deg above the start horizontal) tried in turn: a lift-off primer

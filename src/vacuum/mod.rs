@@ -1,6 +1,6 @@
 //! Vacuum guidance by Analytical Multiple Shooting (AMS): Ch. 4, Sec. 5.3, Appendix A.
 //!
-//! Everything here works in the nondimensional units of Sec. 3.2 (see [`crate::units`]):
+//! Everything here works in the nondimensional units of Sec. 3.2 (see [`crate::model::units`]):
 //! mu = 1, accelerations in g0, masses in kg, mass flow in kg per unit time.
 //!
 //! - [`costate`]: the analytical costate of Eq. 5.66 under linear gravity (Eq. 4.2).

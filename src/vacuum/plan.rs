@@ -1,5 +1,5 @@
 //! From a mission to a solved vacuum plan: SI inputs converted once through
-//! [`crate::units::Scales`], the arc sequence built from the vehicle's segments, the
+//! [`crate::model::units::Scales`], the arc sequence built from the vehicle's segments, the
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
@@ -10,7 +10,7 @@ use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
 use crate::mission::{GravityReference, Mission};
-use crate::units::Scales;
+use crate::model::units::Scales;
 use nalgebra::DVector;
 
 /// Where the vacuum phase starts (SI): the mission's given-state type.
@@ -79,7 +79,7 @@ pub fn setup(
         });
     }
     let last = segs.len() - 1;
-    if segs[last].burn != crate::vehicle::BurnLength::Free {
+    if segs[last].burn != crate::model::vehicle::BurnLength::Free {
         return Err(PlanError::LastNotFree(segs[last].name.clone()));
     }
     let g0 = scales.accel_mps2;

@@ -5,7 +5,7 @@ use super::costate;
 use super::plan::VacuumPlan;
 use super::shooting::Arc;
 use crate::mission::Mission;
-use crate::output::profile::{ProfileRow, RowContext};
+use crate::truth::observables::{ProfileRow, RowContext};
 use nalgebra::Vector3;
 
 /// One commanded point of the planned steering: time (s), unit body axis (ECI), throttle.

@@ -20,7 +20,7 @@ use super::elements_target;
 use super::quadrature::Milne;
 use super::terminal::{self, TerminalTarget};
 use super::thrust::BurnThrust;
-use crate::kepler::KeplerError;
+use crate::numerics::kepler::KeplerError;
 use crate::mission::CoastMethod;
 use nalgebra::{DMatrix, DVector, Vector6};
 

@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use ascent::mission::{load_mission, Mission};
-use ascent::run::plan::{plan, PlanOutput};
+use ascent::app::plan::{plan, PlanOutput};
 use std::path::PathBuf;
 
 pub fn mission_path(name: &str) -> PathBuf {

@@ -2,14 +2,14 @@
 //! (MODEL.md) with a drag-only aerodynamic model, and model builders.
 #![allow(dead_code)]
 
-use ascent::aero::AeroModel;
-use ascent::atmosphere::Atmosphere;
-use ascent::frames::t_eg;
+use ascent::model::aero::AeroModel;
+use ascent::model::atmosphere::Atmosphere;
+use ascent::model::frames::t_eg;
 use ascent::mission::TruthOptions;
-use ascent::planet::{LaunchSite, Planet};
+use ascent::model::planet::{LaunchSite, Planet};
 use ascent::truth::{Command, Phase, Steering, TruthModel, TruthSettings, TruthState};
-use ascent::units::G_STD_MPS2;
-use ascent::vehicle::{BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
+use ascent::model::units::G_STD_MPS2;
+use ascent::model::vehicle::{BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
 use nalgebra::Vector3;
 
 pub fn segment(

@@ -1,0 +1,130 @@
+//! `ascent fly`: the closed-loop flight, written as summary.json, cycles.csv and
+//! profile.csv.
+
+use crate::error::Error;
+use crate::fly::{cycles_csv, Flight, FlyError, Replanner};
+use crate::mission::Mission;
+use crate::output::flight::FlightSummary;
+use crate::output::profile::{self, ProfileRow};
+use crate::truth::observables::RowContext;
+use crate::output::write_atomic;
+use crate::truth::Sample;
+use std::path::Path;
+
+/// A finished flight and its outputs (nothing is written).
+#[derive(Debug, Clone)]
+pub struct FlyOutput {
+    pub summary: FlightSummary,
+    pub rows: Vec<ProfileRow>,
+    pub flight: Flight,
+}
+
+/// Fly a mission in closed loop with its own re-planners ([`crate::fly::replanners`]).
+pub fn fly(mission: &Mission) -> Result<FlyOutput, Error> {
+    fly_with(mission, &mut crate::fly::replanners(mission))
+}
+
+/// [`fly`] with a progress bar of the guidance cycles on stderr (a terminal only, not with
+/// `quiet`; [`crate::app::progress`]): its length is the newest plan's time to go in cycles.
+pub fn fly_with_progress(mission: &Mission, quiet: bool) -> Result<FlyOutput, Error> {
+    let bar = crate::app::progress::progress_in(0, quiet, "cycles");
+    let mut wrapped: Vec<Box<dyn Replanner>> = crate::fly::replanners(mission)
+        .into_iter()
+        .map(|inner| {
+            Box::new(Counted {
+                inner,
+                bar: bar.clone(),
+                cycle_s: mission.guidance.cycle_s,
+            }) as Box<dyn Replanner>
+        })
+        .collect();
+    let out = fly_with(mission, &mut wrapped);
+    bar.finish();
+    out
+}
+
+/// A re-planner that advances a progress bar at each re-plan.
+struct Counted {
+    inner: Box<dyn Replanner>,
+    bar: crate::app::progress::Progress,
+    cycle_s: f64,
+}
+
+impl Replanner for Counted {
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+    fn handles(&self, now: &crate::fly::FlightState, has_plan: bool) -> bool {
+        self.inner.handles(now, has_plan)
+    }
+    fn replan(
+        &mut self,
+        now: &crate::fly::FlightState,
+        last: Option<&crate::fly::GuidancePlan>,
+    ) -> Result<crate::fly::Replan, crate::fly::ReplanFailure> {
+        let r = self.inner.replan(now, last);
+        if let Ok(p) = &r {
+            let cycle = (now.state.t_s / self.cycle_s).round() as u64;
+            let to_go = ((p.plan.final_t_s() - now.state.t_s) / self.cycle_s)
+                .ceil()
+                .max(0.0);
+            self.bar.set_length(cycle + to_go as u64 + 1);
+        }
+        self.bar.inc();
+        r
+    }
+}
+
+/// Fly with the given re-planners (the first that handles a state re-plans).
+pub fn fly_with(
+    mission: &Mission,
+    replanners: &mut [Box<dyn Replanner>],
+) -> Result<FlyOutput, Error> {
+    let flight = crate::fly::fly(mission, replanners).map_err(|e| match e {
+        FlyError::NoPlan { .. } => Error::NotConverged(format!("{}: {e}", mission.name)),
+        _ => Error::Other(format!("{}: {e}", mission.name)),
+    })?;
+    let ctx = RowContext::new(mission);
+    let rows = flight
+        .samples
+        .iter()
+        .map(|s| row(&ctx, mission, s))
+        .collect();
+    Ok(FlyOutput {
+        summary: FlightSummary::new(mission, &flight),
+        rows,
+        flight,
+    })
+}
+
+/// A profile row from a truth sample: the planner's row of that state, with the
+/// quantities the truth knows better (relative speed with the wind, q and Mach with the
+/// off-nominal density, the angle of attack flown, the thrust acceleration) taken from
+/// the sample.
+fn row(ctx: &RowContext, mission: &Mission, s: &Sample) -> ProfileRow {
+    let phase = match s.segment {
+        Some(k) => mission.vehicle.segments[k].name.as_str(),
+        None => "coast",
+    };
+    ProfileRow {
+        vrel_mps: s.vrel_mps,
+        alpha_deg: s.alpha_deg,
+        q_pa: s.q_pa,
+        axial_accel_g: s.axial_accel_g,
+        mach: s.mach,
+        ..ctx.row(
+            s.t_s, phase, &s.r_m, &s.v_mps, s.mass_kg, s.throttle, s.thrust_n, &s.ub,
+        )
+    }
+}
+
+/// Write `DIR/summary.json`, `DIR/cycles.csv` and `DIR/profile.csv` (atomically).
+pub fn write(out: &FlyOutput, dir: &Path) -> Result<(), Error> {
+    let other = |e: &dyn std::fmt::Display| Error::Other(e.to_string());
+    let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| other(&e))?;
+    let cycles = cycles_csv(&out.flight.cycles).map_err(|e| other(&e))?;
+    let csv = profile::to_csv(&out.rows).map_err(|e| other(&e))?;
+    write_atomic(&dir.join("profile.csv"), &csv)?;
+    write_atomic(&dir.join("cycles.csv"), &cycles)?;
+    write_atomic(&dir.join("summary.json"), &json)
+}

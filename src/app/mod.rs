@@ -1,0 +1,11 @@
+//! The jobs behind the subcommands, as library functions (the CLI only parses and maps
+//! errors to exit codes).
+
+pub mod fly;
+pub mod isolate;
+pub mod plan;
+pub mod progress;
+pub mod robustness;
+pub mod robustness_table;
+pub mod sweep;
+pub mod truth_check;

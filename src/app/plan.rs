@@ -1,0 +1,162 @@
+//! `ascent plan`: solve the ascent, write summary.json and profile.csv.
+
+use crate::error::Error;
+use crate::mission::{Mission, Start};
+use crate::output::summary::{Events, Insertion, Peaks, SolverStats, Summary};
+use crate::output::{profile, write_atomic};
+use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
+use crate::vacuum::profile::{sample, SteeringPoint};
+use crate::vacuum::shooting::Arc;
+use nalgebra::Vector3;
+use std::path::Path;
+
+/// Sampling interval of profile.csv (s); every arc end is a row too.
+pub const PROFILE_STEP_S: f64 = 1.0;
+
+/// A finished plan: its summary, profile rows and steering history.
+#[derive(Debug, Clone)]
+pub struct PlanOutput {
+    pub summary: Summary,
+    pub rows: Vec<profile::ProfileRow>,
+    pub steering: Vec<SteeringPoint>,
+    pub vacuum: VacuumPlan,
+}
+
+/// The vacuum start of a mission that starts from a given state.
+pub fn vacuum_start(mission: &Mission) -> Result<VacuumStart, Error> {
+    match &mission.start {
+        Start::State(s) => Ok(s.clone()),
+        Start::Liftoff => Err(Error::Other(format!(
+            "{}: planning from lift-off needs the atmospheric solver (FPI/FD), which this build does not have yet; \
+             give a [start] state to plan the vacuum ascent",
+            mission.file.display()
+        ))),
+    }
+}
+
+/// Solve a mission and build its outputs (nothing is written).
+pub fn plan(mission: &Mission) -> Result<PlanOutput, Error> {
+    if mission.start == Start::Liftoff {
+        return plan_liftoff(mission);
+    }
+    let start = vacuum_start(mission)?;
+    let vac = solve_cold(mission, &start)
+        .map_err(|e| Error::NotConverged(format!("{}: {e}", mission.name)))?;
+    let (rows, steering) = sample(&vac, mission, PROFILE_STEP_S);
+    let mut summary = summarize(mission, &vac, &rows);
+    summary.truth_check = Some(super::truth_check::truth_check(mission, &vac, &steering)?);
+    Ok(PlanOutput {
+        summary,
+        rows,
+        steering,
+        vacuum: vac,
+    })
+}
+
+/// The whole ascent from lift-off: atmospheric solver + AMS joined by Sec. 5.1, with the
+/// path constraints inside the plan when `endo.q_limit` is on.
+pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
+    let opts = crate::junction::JunctionOptions::from_mission(mission);
+    let (ap, updates) = crate::junction::throttle::plan_with_path_constraints(mission, &opts)
+        .map_err(|e| Error::NotConverged(format!("{}: {e}", mission.name)))?;
+    let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, mission, PROFILE_STEP_S);
+    let (vrows, vsteer) = sample(&ap.vacuum, mission, PROFILE_STEP_S);
+    // The vacuum profile starts at tau_1, which the atmospheric profile already holds.
+    rows.pop();
+    steering.pop();
+    rows.extend(vrows);
+    steering.extend(vsteer);
+    let mut summary = summarize(mission, &ap.vacuum, &rows);
+    let w = |s: &crate::junction::SolverWork, converged: bool| SolverStats {
+        name: s.name.clone(),
+        converged,
+        iterations: s.iterations,
+        residual_norm: s.residual_norm,
+        wall_ms: s.wall_ms,
+    };
+    summary.solvers = vec![
+        w(&ap.endo_work, true),
+        w(&ap.vacuum_work, true),
+        SolverStats {
+            iterations: ap.junction_work.iterations + updates,
+            ..w(&ap.junction_work, true)
+        },
+    ];
+    summary.truth_check = Some(super::truth_check::truth_check(
+        mission, &ap.vacuum, &steering,
+    )?);
+    Ok(PlanOutput {
+        summary,
+        rows,
+        steering,
+        vacuum: ap.vacuum,
+    })
+}
+
+fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) -> Summary {
+    let pb = &vac.setup.problem;
+    let durs = vac.durations_s();
+    let t0 = vac.setup.start.time_s;
+    let n = pb.arcs.len();
+    let coast_idx = pb.arcs.iter().position(|a| matches!(a, Arc::Coast { .. }));
+    let mut ends = Vec::with_capacity(n);
+    let mut t = t0;
+    for d in &durs {
+        t += d;
+        ends.push(t);
+    }
+    let last = rows.last().cloned();
+    let (r, v, mass) = last
+        .as_ref()
+        .map(|l| {
+            (
+                Vector3::new(l.x_m, l.y_m, l.z_m),
+                Vector3::new(l.vx_mps, l.vy_mps, l.vz_mps),
+                l.mass_kg,
+            )
+        })
+        .unwrap_or((Vector3::zeros(), Vector3::zeros(), f64::NAN));
+    let insertion = Insertion::from_rv(&r, &v, &mission.planet);
+    let errors = insertion.errors(&mission.target, &mission.planet);
+    let meco = if n >= 2 {
+        Some(ends[n - 2 - usize::from(coast_idx.is_some())])
+    } else {
+        None
+    };
+    Summary {
+        mission: mission.name.clone(),
+        converged: vac.report.converged(),
+        solvers: vec![SolverStats {
+            name: "ams".into(),
+            converged: vac.report.converged(),
+            iterations: vac.report.iterations,
+            residual_norm: vac.report.residual_norm,
+            wall_ms: vac.report.wall_ms,
+        }],
+        events: Events {
+            tau1_s: Some(t0),
+            meco_s: meco,
+            oms_s: coast_idx.map(|k| ends[k]),
+            final_s: ends[n - 1],
+        },
+        coast_s: coast_idx.map_or(0.0, |k| durs[k]),
+        stage3_burn_s: durs[n - 1],
+        final_mass_kg: mass,
+        insertion,
+        errors,
+        peaks: Peaks {
+            q_pa: rows.iter().map(|r| r.q_pa).fold(0.0, f64::max),
+            axial_accel_g: rows.iter().map(|r| r.axial_accel_g).fold(0.0, f64::max),
+        },
+        gravity_reference_radius_m: vac.setup.reference_radius_m.clone(),
+        truth_check: None,
+    }
+}
+
+/// Write `DIR/summary.json` and `DIR/profile.csv` (atomically).
+pub fn write(out: &PlanOutput, dir: &Path) -> Result<(), Error> {
+    let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| Error::Other(e.to_string()))?;
+    let csv = profile::to_csv(&out.rows).map_err(|e| Error::Other(e.to_string()))?;
+    write_atomic(&dir.join("profile.csv"), &csv)?;
+    write_atomic(&dir.join("summary.json"), &json)
+}

@@ -1,0 +1,699 @@
+//! The junction of the atmospheric and vacuum portions, Sec. 5.1: a fixed-point iteration
+//! on the state at tau_1.
+//!
+//! 1. From x(tau_1)^(k) the vacuum solver (AMS) returns p(tau_1)^(k) (the costate at the
+//!    start of its first arc).
+//! 2. The atmospheric solver (FD or FPI) solves the TPBVP with x(0) = x0 (Eq. 5.3) and
+//!    p(tau_1) = p(tau_1)^(k) (Eq. 5.4); its x_N is the new x~(tau_1).
+//! 3. Stop when |x~ - x^(k)| <= delta, else x^(k+1) = eps x~ + (1 - eps) x^(k) (Eq. 5.1).
+//!
+//! At convergence state and costate are continuous at tau_1. Each step warm-starts both
+//! solvers from the previous one; with `endo.fpi_acceleration` the FPI solves are inexact
+//! until the last ([`FPI_REDUCTION`]) and hand their stored nodal Jacobians and outer
+//! Anderson differences on ([`FpiWorkspace`]). The first x(tau_1) and the atmospheric profile come
+//! from the lift-off vacuum guess of Sec. 7.3 ([`crate::vacuum::liftoff`]), its time
+//! rescaled onto [0, tau_1]; the first costate profile is the vacuum costate (Eq. 5.66)
+//! run back from p(tau_1).
+
+pub mod accel;
+pub mod homotopy;
+pub mod sampling;
+pub mod throttle;
+
+use crate::endo::bvp::{join, split, Boundary, Half, Y};
+use crate::endo::fd::{solve_fd, FdOptions};
+use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
+use crate::endo::problem::{EndoModel, ThrustHistory};
+use crate::mission::{EndoSolver, Mission, StartState};
+use crate::vacuum::costate;
+use crate::vacuum::liftoff::{self, LiftoffSolution};
+use crate::vacuum::plan::{self as vplan, VacuumPlan};
+use nalgebra::Vector3;
+use serde::Serialize;
+use std::time::Instant;
+
+/// Inexact FPI solves inside the junction (with `endo.fpi_acceleration`; not in the
+/// dissertation): each atmospheric solve is one step of the junction's own fixed-point
+/// iteration, so solving it far more finely than x(tau_1) still moves is wasted work.
+/// Junction iteration k > 0 solves to FPI_REDUCTION times the last jump (Eq. 5.13 sum,
+/// at least the mission's outer tolerance), iteration 0 until the outer residual has
+/// fallen by this factor; the solve whose jump meets the tolerance is repeated tight
+/// unless it already was. 0.1 measured best among 0.01-0.3 on Missions 3-5 (q-limit on
+/// and off, fewest right-hand sides).
+pub const FPI_REDUCTION: f64 = 0.1;
+
+/// The same for FD (not in the dissertation): junction iteration k > 0 stops Newton once
+/// |E|_inf and the last correction are below FD_REDUCTION times the last jump (at least
+/// the defaults of [`FdOptions`]); the solve whose jump meets the tolerance is repeated
+/// tight unless it already was. The first solve (no jump known) is tight. Newton's
+/// quadratic convergence makes the saving about one iteration in four.
+pub const FD_REDUCTION: f64 = 1e-2;
+
+/// How finely one junction iteration solves the FPI (or FD) problem ([`FPI_REDUCTION`],
+/// [`FD_REDUCTION`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Accuracy {
+    /// To the mission's outer tolerance.
+    Tight,
+    /// Until the outer residual falls by [`FPI_REDUCTION`] (no jump known yet).
+    Relative,
+    /// To [`FPI_REDUCTION`] times the last junction jump.
+    Jump(f64),
+}
+
+/// Settings of the junction iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct JunctionOptions {
+    /// eps of Eq. 5.1, in (0, 1].
+    pub relaxation: f64,
+    /// delta: largest |x~(tau_1) - x(tau_1)| (nondimensional, Euclidean) at convergence.
+    pub tolerance: f64,
+    pub max_iterations: usize,
+    /// Anderson depth of [`crate::junction::accel`]; 0 is the plain Eq. 5.1.
+    pub anderson_depth: usize,
+    /// Least residual tolerance of the atmospheric solves (FD |E|_inf and correction, FPI
+    /// outer residual; nondimensional): 0 (default) leaves the solvers' own. A plan that
+    /// is an intermediate iterate of an outer fixed point (the throttle updates of
+    /// [`crate::junction::throttle`]) needs its atmospheric solves no finer than a fraction
+    /// of its loose junction tolerance.
+    pub endo_floor: f64,
+}
+
+impl JunctionOptions {
+    /// The mission's `[endo]` junction settings.
+    pub fn from_mission(mission: &Mission) -> Self {
+        let e = &mission.endo;
+        Self {
+            relaxation: e.junction_relaxation,
+            tolerance: e.junction_tolerance,
+            max_iterations: Self::default().max_iterations,
+            anderson_depth: e.junction_anderson_depth,
+            endo_floor: 0.0,
+        }
+    }
+}
+
+/// The FPI settings of a mission: [`FpiOptions::default`] with `endo.fpi_acceleration`
+/// (the project's accelerations, plus nodal starts from the previous junction
+/// iteration's profile), else [`FpiOptions::dissertation`] (Sec. 5.2.5); the algorithm
+/// and the relaxations as `[endo]` says.
+pub fn fpi_options(mission: &Mission) -> FpiOptions {
+    use crate::endo::fpi::Algorithm;
+    use crate::endo::relax::Relaxation;
+    use crate::mission::{FpiAlgorithm, RelaxationChoice as R};
+    let d = if mission.endo.fpi_acceleration {
+        FpiOptions {
+            guess_start: true,
+            ..FpiOptions::default()
+        }
+    } else {
+        FpiOptions::dissertation()
+    };
+    let map = |r: R, dp: Relaxation| match r {
+        R::None => Relaxation::None,
+        R::DirectProportion => dp,
+        R::SpectralRadius => Relaxation::SpectralRadius,
+        R::MatrixNorm => Relaxation::MatrixNorm,
+        R::FullMatrix => Relaxation::FullMatrix,
+    };
+    let dp = match d.outer {
+        Relaxation::DirectProportion { c } => Relaxation::DirectProportion { c },
+        _ => Relaxation::DirectProportion { c: 0.9 },
+    };
+    FpiOptions {
+        algorithm: match mission.endo.algorithm {
+            FpiAlgorithm::F1 => Algorithm::F1,
+            FpiAlgorithm::F2 => Algorithm::F2,
+        },
+        inner: map(mission.endo.inner_relaxation, dp),
+        outer: map(mission.endo.outer_relaxation, dp),
+        ..d
+    }
+}
+
+impl Default for JunctionOptions {
+    fn default() -> Self {
+        Self {
+            relaxation: 1.0,
+            tolerance: 1e-9,
+            max_iterations: 60,
+            anderson_depth: 4,
+            endo_floor: 0.0,
+        }
+    }
+}
+
+/// Where the solve failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum JunctionError {
+    #[error("lift-off guess (vacuum solution to r1, v1, gamma1, i): {0}")]
+    Guess(vplan::PlanError),
+    #[error("vacuum solver (AMS) at junction iteration {iteration}: {source}")]
+    Vacuum {
+        iteration: usize,
+        source: vplan::PlanError,
+    },
+    #[error("vacuum solver (AMS) at junction iteration {iteration} did not converge: residual norm {residual:.3e} after {iterations} iterations")]
+    VacuumWarm {
+        iteration: usize,
+        residual: f64,
+        iterations: usize,
+    },
+    #[error("atmospheric solver ({solver}) at junction iteration {iteration}: {message}")]
+    Endo {
+        solver: &'static str,
+        iteration: usize,
+        message: String,
+    },
+    #[error("atmospheric model: {0}")]
+    Model(String),
+    #[error("junction iteration (Sec. 5.1) did not converge: |x~(tau_1) - x(tau_1)| = {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e})")]
+    NotConverged {
+        residual: f64,
+        iterations: usize,
+        tolerance: f64,
+    },
+}
+
+/// Work done by one of the solvers, summed over the junction iterations.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SolverWork {
+    pub name: String,
+    pub iterations: usize,
+    pub residual_norm: f64,
+    pub wall_ms: f64,
+}
+
+/// A converged ascent from lift-off.
+#[derive(Debug, Clone)]
+pub struct AscentPlan {
+    pub model: EndoModel,
+    pub boundary: Boundary,
+    /// The atmospheric solution at the nodes tau_i = i h (Eq. 5.5).
+    pub nodes: Vec<Y>,
+    pub vacuum: VacuumPlan,
+    pub endo_work: SolverWork,
+    pub vacuum_work: SolverWork,
+    pub junction_work: SolverWork,
+    /// The costate jump |p_endo(tau_1) - p_vac(tau_1)| (zero up to the atmospheric
+    /// boundary condition) and state jump at the last iteration.
+    pub state_jump: f64,
+}
+
+impl AscentPlan {
+    /// The atmospheric solution interpolated linearly in time between the nodes at `tau`
+    /// (clamped to [tau0, tau_1]).
+    pub fn node_at(&self, tau: f64) -> Y {
+        let bc = &self.boundary;
+        let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, bc.n as f64);
+        let j = (s.floor() as usize).min(bc.n - 1);
+        let w = s - j as f64;
+        self.nodes[j] * (1.0 - w) + self.nodes[j + 1] * w
+    }
+}
+
+fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
+    let sc = model.scales();
+    let first_vac = mission.vehicle.first_vacuum_segment();
+    StartState {
+        time_s: sc.time_s(model.tau1()),
+        position_m: sc.pos_m(&Vector3::new(x1[0], x1[1], x1[2])),
+        velocity_mps: sc.vel_mps(&Vector3::new(x1[3], x1[4], x1[5])),
+        mass_kg: model.history().mass_after_tau1_kg(),
+        segment: first_vac,
+        segment_propellant_used_kg: 0.0,
+    }
+}
+
+/// `plan`'s nodes interpolated linearly in time at the n + 1 nodes of [tau0, tau1]
+/// (clamped to its own grid where the new one reaches beyond it).
+fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y> {
+    (0..=n)
+        .map(|i| plan.node_at(tau0 + (tau1 - tau0) * i as f64 / n as f64))
+        .collect()
+}
+
+/// `plan`'s nodes at the n + 1 nodes of [0, tau_1] of `history` (a new throttle history of
+/// the same vehicle from lift-off), each taken where `plan` had burned the same propellant
+/// ([`ThrustHistory::time_at_same_burn`]), interpolated linearly in time: a throttle change
+/// stretches the trajectory where it acts, not uniformly.
+fn resample_by_burn(plan: &AscentPlan, history: &ThrustHistory, n: usize) -> Vec<Y> {
+    let old = plan.model.history();
+    let tau1 = history.tau1();
+    (0..=n)
+        .map(|i| plan.node_at(old.time_at_same_burn(history, tau1 * i as f64 / n as f64)))
+        .collect()
+}
+
+/// The initial atmospheric profile from the lift-off guess: states rescaled in time onto
+/// the grid, costates by Eq. 5.66 run back from p1 (Schuler frequency at the pad).
+fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
+    let r_pad = bc.x0.fixed_rows::<3>(0).norm();
+    let w = r_pad.powf(-1.5);
+    (0..=bc.n)
+        .map(|i| {
+            let s = i as f64 / bc.n as f64;
+            let x = guess.state_at_fraction(s);
+            let p = costate::propagate(w, &bc.p1, bc.tau1 * (s - 1.0));
+            join(&x, &p)
+        })
+        .collect()
+}
+
+/// One run of the mission's atmospheric solver on `model`.
+#[allow(clippy::too_many_arguments)]
+fn run_solver(
+    mission: &Mission,
+    model: &EndoModel,
+    solver: EndoSolver,
+    bc: &Boundary,
+    guess: &[Y],
+    fd: &FdOptions,
+    accuracy: Accuracy,
+    floor: f64,
+    work: &mut FpiWorkspace,
+) -> crate::junction::homotopy::SolveResult {
+    let base = fpi_options(mission);
+    let (outer_tol, outer_reduction) = match accuracy {
+        Accuracy::Tight => (base.outer_tol, 0.0),
+        Accuracy::Relative => (base.outer_tol, FPI_REDUCTION),
+        Accuracy::Jump(jump) => (base.outer_tol.max(FPI_REDUCTION * jump), 0.0),
+    };
+    let outer_tol = outer_tol.max(floor);
+    let fpi = FpiOptions {
+        outer_tol,
+        outer_reduction,
+        ..base
+    };
+    let fd = match accuracy {
+        Accuracy::Jump(jump) => FdOptions {
+            residual_tol: fd.residual_tol.max(FD_REDUCTION * jump),
+            step_tol: fd.step_tol.max(FD_REDUCTION * jump),
+            ..*fd
+        },
+        Accuracy::Tight | Accuracy::Relative => *fd,
+    };
+    let fd = FdOptions {
+        residual_tol: fd.residual_tol.max(floor),
+        step_tol: fd.step_tol.max(floor),
+        ..fd
+    };
+    match solver {
+        EndoSolver::Fd => {
+            let t = Instant::now();
+            let out = solve_fd(model, bc, guess, &fd);
+            if std::env::var("ASCENT_DEBUG").is_ok() {
+                match &out {
+                    Ok((_, r)) => eprintln!(
+                        "  fd n {} s {}: {} its, {} halvings, {} rhs, {} jac, {:.2} ms",
+                        bc.n,
+                        model.aero_scale(),
+                        r.iterations,
+                        r.halvings,
+                        r.rhs_evaluations,
+                        r.jacobian_evaluations,
+                        r.wall_ms
+                    ),
+                    Err(e) => eprintln!(
+                        "  fd n {} s {}: failed after {:.2} ms: {e}",
+                        bc.n,
+                        model.aero_scale(),
+                        t.elapsed().as_secs_f64() * 1e3
+                    ),
+                }
+            }
+            out.map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
+                .map_err(|e| e.to_string())
+        }
+        EndoSolver::Fpi => solve_fpi_with(model, bc, guess, &fpi, work)
+            .map(|(y, r)| {
+                if std::env::var("ASCENT_DEBUG").is_ok() {
+                    let k = &r.first_costate_sweep;
+                    eprintln!(
+                        "  fpi: {} outer iterations, inner {} + {}, {} nodes by the full-matrix \
+                         fallback, {} Anderson restarts; first costate sweep K max {} min {} \
+                         avg {:.1}; {} rhs {} jac; {:.0} ms",
+                        r.outer_iterations,
+                        r.inner_state_iterations,
+                        r.inner_costate_iterations,
+                        r.newton_nodes,
+                        r.anderson_restarts,
+                        k.k_max,
+                        k.k_min,
+                        k.k_avg,
+                        r.rhs_evaluations,
+                        r.jacobian_evaluations,
+                        r.wall_ms
+                    );
+                }
+                (y, r.outer_iterations, r.outer_residual, r.wall_ms)
+            })
+            .map_err(|e| e.to_string()),
+    }
+}
+
+/// Consecutive stalled FD iterations (accepted step below [`crate::endo::fd::STALL_LAMBDA`])
+/// after which the direct FD solve from the cold start gives up for the continuations.
+/// From the lift-off vacuum guess a direct solve that fails stalls first (Mission 3 at
+/// 185.2 km: |E|_inf stuck at 1.26-1.42 from iteration 4 with steps 1/64 ... 1/2048, line
+/// search failure at 20 without the limit; with it the solve stops at iteration 9, and
+/// with [`crate::endo::fd::STALL_LAMBDA`] = 1/64 it stopped at 11, a third of the whole
+/// q-limited plan's work); the direct solves that converge (the 12 Table 6.9-6.11 cases,
+/// the Ch. 7 robustness matrices, whose pinned counts did not move when STALL_LAMBDA went
+/// from 1/64 to 1/32) have no three stalled iterations in a row.
+pub const COLD_START_MAX_STALLED: usize = 3;
+
+/// The atmospheric solve of one junction iteration: directly from `guess` (FD with
+/// `direct_fd`), and where that fails and `endo.aero_continuation` is on, by the
+/// continuation of [`crate::junction::homotopy`] from the same guess (FD with the default
+/// options). FPI solves to `accuracy` and starts from (and updates) `work`.
+#[allow(clippy::too_many_arguments)]
+fn solve_endo(
+    mission: &Mission,
+    model: &EndoModel,
+    solver: EndoSolver,
+    bc: &Boundary,
+    guess: &[Y],
+    iteration: usize,
+    direct_fd: &FdOptions,
+    accuracy: Accuracy,
+    floor: f64,
+    work: &mut FpiWorkspace,
+) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
+    let fd = FdOptions::default();
+    let name = match solver {
+        EndoSolver::Fd => "fd",
+        EndoSolver::Fpi => "fpi",
+    };
+    let fail = |message| JunctionError::Endo {
+        solver: name,
+        iteration,
+        message,
+    };
+    match run_solver(
+        mission, model, solver, bc, guess, direct_fd, accuracy, floor, work,
+    ) {
+        Ok(done) => Ok(done),
+        Err(direct) if mission.endo.aero_continuation => {
+            let mesh = crate::junction::homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
+                run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
+            });
+            let mesh_error = match mesh {
+                Ok(done) => return Ok(done),
+                Err(e) => e,
+            };
+            if std::env::var("ASCENT_DEBUG").is_ok() {
+                eprintln!("mesh continuation after \"{direct}\": {mesh_error}");
+            }
+            let (result, record) =
+                crate::junction::homotopy::continue_in_air(model, bc, guess, |m, b, g| {
+                    run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
+                });
+            if std::env::var("ASCENT_DEBUG").is_ok() {
+                eprintln!("continuation after \"{direct}\": {:?}", record.path);
+            }
+            result.map_err(|e| {
+                fail(format!(
+                    "{direct}; mesh continuation: {mesh_error}; aerodynamic continuation: {e}"
+                ))
+            })
+        }
+        Err(direct) => Err(fail(direct)),
+    }
+}
+
+/// Plan the whole ascent from lift-off with the mission's atmospheric solver, at the
+/// full-throttle (prescribed) throttle history.
+pub fn plan_from_liftoff(
+    mission: &Mission,
+    opts: &JunctionOptions,
+) -> Result<AscentPlan, JunctionError> {
+    let (history, _) =
+        ThrustHistory::full_throttle(mission).map_err(|e| JunctionError::Model(e.to_string()))?;
+    plan_with_history(mission, history, opts, None)
+}
+
+/// Plan with a given throttle history, optionally warm-started from a previous plan.
+pub fn plan_with_history(
+    mission: &Mission,
+    history: ThrustHistory,
+    opts: &JunctionOptions,
+    warm: Option<&AscentPlan>,
+) -> Result<AscentPlan, JunctionError> {
+    plan_leg(mission, history, opts, warm, None)
+}
+
+/// Where an in-flight re-plan starts (Sec. 6.3: guidance re-solves the rest of the ascent
+/// from the current state): nondimensional time tau0 in (0, tau_1) and state x(tau0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InFlightStart {
+    pub tau0: f64,
+    pub x0: Half,
+}
+
+/// Re-plan the rest of the ascent from an in-flight state with a given (re-based, see
+/// [`ThrustHistory::rebased`]) throttle history, warm-started from the plan being flown.
+pub fn plan_in_flight(
+    mission: &Mission,
+    history: ThrustHistory,
+    opts: &JunctionOptions,
+    flown: &AscentPlan,
+    start: &InFlightStart,
+) -> Result<AscentPlan, JunctionError> {
+    plan_leg(mission, history, opts, Some(flown), Some(start))
+}
+
+/// Fewest grid intervals of an in-flight re-plan.
+pub const MIN_INFLIGHT_NODES: usize = 10;
+
+/// The junction iteration of Sec. 5.1 on [tau0, tau_1]: from lift-off (`start` None,
+/// tau0 = 0, x0 the pad) or from an in-flight state, which needs `warm` (the plan being
+/// flown; its nodes, interpolated in time onto the new grid, start the solver). In flight
+/// the grid keeps the mission's step: n = max(N (tau_1 - tau0) / tau_1, 10).
+fn plan_leg(
+    mission: &Mission,
+    history: ThrustHistory,
+    opts: &JunctionOptions,
+    warm: Option<&AscentPlan>,
+    start: Option<&InFlightStart>,
+) -> Result<AscentPlan, JunctionError> {
+    let t_start = Instant::now();
+    let model =
+        EndoModel::new(mission, history).map_err(|e| JunctionError::Model(e.to_string()))?;
+    let tau1 = model.tau1();
+    let (tau0, x0) = match start {
+        Some(s) => (s.tau0, s.x0),
+        None => (0.0, EndoModel::x0_from_mission(mission)),
+    };
+    if !(tau0 >= 0.0 && tau0 < tau1) {
+        return Err(JunctionError::Model(format!(
+            "re-plan time {:.3} s is not before the end of the atmospheric stage ({:.3} s)",
+            model.scales().time_s(tau0),
+            model.scales().time_s(tau1)
+        )));
+    }
+    let n = match start {
+        Some(_) => ((mission.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
+            .max(MIN_INFLIGHT_NODES),
+        None => mission.endo.nodes,
+    };
+    let solver = mission.endo.solver;
+    let solver_name = match solver {
+        EndoSolver::Fd => "fd",
+        EndoSolver::Fpi => "fpi",
+    };
+    // First x(tau_1) and profile.
+    let (mut x1, mut profile, mut vac): (Half, Option<Vec<Y>>, Option<VacuumPlan>) = match warm {
+        Some(w) => {
+            let prof = match start {
+                Some(_) => {
+                    let mut p = resample_in_time(w, tau0, tau1, n);
+                    let (_, p0) = split(&p[0]);
+                    p[0] = join(&x0, &p0);
+                    p
+                }
+                None => resample_by_burn(w, model.history(), n),
+            };
+            (
+                split(prof.last().expect("nodes")).0,
+                Some(prof),
+                Some(w.vacuum.clone()),
+            )
+        }
+        None if start.is_some() => {
+            return Err(JunctionError::Model(
+                "an in-flight re-plan needs the plan being flown as its start".into(),
+            ))
+        }
+        None => {
+            let g = mission
+                .guess
+                .clone()
+                .unwrap_or_else(|| liftoff::default_guess(mission));
+            let sol = liftoff::solve(mission, &g).map_err(JunctionError::Guess)?;
+            let x = sol.state_at_fraction(1.0);
+            // Keep the guess for the first profile.
+            let bc = Boundary {
+                tau0: 0.0,
+                tau1,
+                n,
+                x0,
+                p1: Half::zeros(),
+            };
+            let prof: Vec<Y> = initial_profile(&sol, &bc);
+            (x, Some(prof), None)
+        }
+    };
+    let mut endo_work = SolverWork {
+        name: solver_name.into(),
+        iterations: 0,
+        residual_norm: f64::NAN,
+        wall_ms: 0.0,
+    };
+    let mut vac_work = SolverWork {
+        name: "ams".into(),
+        iterations: 0,
+        residual_norm: f64::NAN,
+        wall_ms: 0.0,
+    };
+    let mut first_profile_costate_pending = warm.is_none();
+    let mut accel = crate::junction::accel::Anderson::new(opts.anderson_depth, opts.relaxation);
+    let (mut tight, mut last_jump) = (false, None);
+    // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
+    let mut work = FpiWorkspace::default();
+    for k in 0..opts.max_iterations {
+        // Step 2 of Sec. 5.1: the vacuum solver from x(tau_1).
+        let start = vacuum_start(&model, mission, &x1);
+        let plan = match vac.take() {
+            Some(prev) => {
+                let mut s = vplan::setup(mission, &start, mission.vacuum.coast).map_err(|e| {
+                    JunctionError::Vacuum {
+                        iteration: k,
+                        source: e,
+                    }
+                })?;
+                for (a, b) in s.problem.arcs.iter_mut().zip(&prev.setup.problem.arcs) {
+                    a.set_omega(b.omega());
+                }
+                let (p, ok) = vplan::solve_from(s, prev.z.clone(), mission);
+                if ok {
+                    p
+                } else {
+                    vplan::solve_cold(mission, &start).map_err(|e| JunctionError::Vacuum {
+                        iteration: k,
+                        source: e,
+                    })?
+                }
+            }
+            None => vplan::solve_cold(mission, &start).map_err(|e| JunctionError::Vacuum {
+                iteration: k,
+                source: e,
+            })?,
+        };
+        vac_work.iterations += plan.report.iterations;
+        vac_work.residual_norm = plan.report.residual_norm;
+        vac_work.wall_ms += plan.report.wall_ms;
+        let (_, p1) = plan.setup.problem.arc_start(&plan.z, 0);
+        // Step 3: the atmospheric TPBVP with x(tau0) = x0, p(tau_1) = p1.
+        let bc = Boundary {
+            tau0,
+            tau1,
+            n,
+            x0,
+            p1,
+        };
+        let mut guess = profile.take().expect("profile");
+        if first_profile_costate_pending {
+            let w = x0.fixed_rows::<3>(0).norm().powf(-1.5);
+            for (i, y) in guess.iter_mut().enumerate() {
+                let (x, _) = split(y);
+                let t = tau1 * (i as f64 / n as f64 - 1.0);
+                *y = join(&x, &costate::propagate(w, &p1, t));
+            }
+            first_profile_costate_pending = false;
+        }
+        // The cold start's direct FD solve gives up once it stalls.
+        let direct_fd = FdOptions {
+            max_stalled_iterations: if warm.is_none() && k == 0 {
+                COLD_START_MAX_STALLED
+            } else {
+                FdOptions::default().max_stalled_iterations
+            },
+            ..FdOptions::default()
+        };
+        let accuracy = match last_jump {
+            _ if tight => Accuracy::Tight,
+            _ if solver == EndoSolver::Fpi && !mission.endo.fpi_acceleration => Accuracy::Tight,
+            None => Accuracy::Relative,
+            Some(j) => Accuracy::Jump(j),
+        };
+        let (nodes, its, res, ms) = solve_endo(
+            mission,
+            &model,
+            solver,
+            &bc,
+            &guess,
+            k,
+            &direct_fd,
+            accuracy,
+            opts.endo_floor,
+            &mut work,
+        )?;
+        endo_work.iterations += its;
+        endo_work.residual_norm = res;
+        endo_work.wall_ms += ms;
+        let (x1_new, _) = split(nodes.last().expect("nodes"));
+        let jump = (x1_new - x1).norm();
+        if std::env::var("ASCENT_DEBUG").is_ok() {
+            eprintln!(
+                "junction {k}: jump {jump:.3e} endo its {its} res {res:.2e} ams its {}",
+                plan.report.iterations
+            );
+        }
+        // An inexact solve (FPI_REDUCTION, FD_REDUCTION) is repeated tight before the plan
+        // is accepted.
+        let precise = accuracy == Accuracy::Tight
+            || match solver {
+                EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(opts.endo_floor),
+                EndoSolver::Fpi => res <= fpi_options(mission).outer_tol.max(opts.endo_floor),
+            };
+        tight |= jump <= opts.tolerance;
+        last_jump = Some(jump);
+        if jump <= opts.tolerance && precise {
+            let junction_work = SolverWork {
+                name: "junction".into(),
+                iterations: k + 1,
+                residual_norm: jump,
+                wall_ms: t_start.elapsed().as_secs_f64() * 1e3,
+            };
+            return Ok(AscentPlan {
+                model,
+                boundary: bc,
+                nodes,
+                vacuum: plan,
+                endo_work,
+                vacuum_work: vac_work,
+                junction_work,
+                state_jump: jump,
+            });
+        }
+        // Eq. 5.1, Anderson-accelerated (depth 0: the plain relaxation).
+        x1 = accel.next(&x1, &x1_new);
+        profile = Some(nodes);
+        vac = Some(plan);
+        if k + 1 == opts.max_iterations {
+            return Err(JunctionError::NotConverged {
+                residual: jump,
+                iterations: k + 1,
+                tolerance: opts.tolerance,
+            });
+        }
+    }
+    Err(JunctionError::NotConverged {
+        residual: f64::NAN,
+        iterations: opts.max_iterations,
+        tolerance: opts.tolerance,
+    })
+}
+
+pub use homotopy::regrid;

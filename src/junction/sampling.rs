@@ -1,0 +1,54 @@
+//! Sampling the atmospheric part of a plan: the nodal solution of Eq. 5.5 interpolated
+//! linearly in time to every second (and tau_1), the body axis from the optimality
+//! condition (Eq. 3.32) at each sample.
+
+use crate::endo::bvp::split;
+use super::AscentPlan;
+use crate::mission::Mission;
+use crate::truth::observables::{ProfileRow, RowContext};
+use crate::vacuum::profile::SteeringPoint;
+use nalgebra::Vector3;
+
+/// Rows and steering points on [tau0, tau_1] (tau0 = 0 from lift-off; the row at tau_1
+/// included), at the multiples of `step_s` and at tau0.
+pub fn sample(
+    plan: &AscentPlan,
+    mission: &Mission,
+    step_s: f64,
+) -> (Vec<ProfileRow>, Vec<SteeringPoint>) {
+    let ctx = RowContext::new(mission);
+    let sc = plan.model.scales();
+    let (tau0, tau1) = (plan.boundary.tau0, plan.boundary.tau1);
+    let (t0_s, t1_s) = (sc.time_s(tau0), sc.time_s(tau1));
+    let first = (t0_s / step_s).floor() as usize;
+    let count = (t1_s / step_s).ceil() as usize;
+    let mut rows = Vec::with_capacity(count + 1 - first);
+    let mut steer = Vec::with_capacity(count + 1 - first);
+    for k in first..=count {
+        let t_s = (k as f64 * step_s).clamp(t0_s, t1_s);
+        let tau = sc.time_nd(t_s);
+        let y = plan.node_at(tau);
+        let (x, _) = split(&y);
+        let a = plan.model.aero_state(tau, &y);
+        let r = sc.pos_m(&Vector3::new(x[0], x[1], x[2]));
+        let v = sc.vel_mps(&Vector3::new(x[3], x[4], x[5]));
+        let thrust_n = a.thrust_g0 * a.mass_kg * sc.accel_mps2;
+        let phase = &mission.vehicle.segments[a.segment].name;
+        rows.push(ctx.row(
+            t_s,
+            phase,
+            &r,
+            &v,
+            a.mass_kg,
+            a.throttle,
+            thrust_n,
+            &a.body_axis,
+        ));
+        steer.push(SteeringPoint {
+            t_s,
+            body_axis: a.body_axis,
+            throttle: a.throttle,
+        });
+    }
+    (rows, steer)
+}
