@@ -6,6 +6,7 @@ pub mod isolate;
 pub mod plan;
 pub mod progress;
 pub mod robustness;
+pub mod robustness_row;
 pub mod robustness_table;
 pub mod sweep;
 pub mod truth_check;

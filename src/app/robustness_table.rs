@@ -1,7 +1,7 @@
 //! The built-in guesses of Tables 7.2-7.4 (`ascent robustness --guesses builtin`) and the
 //! renderings of the work/fail matrix (CSV, JSON lines, markdown).
 
-use super::robustness::{MatrixRow, Status, Verdict};
+use super::robustness_row::{MatrixRow, Status, Verdict};
 use crate::error::Error;
 use crate::mission::{EndoSolver, JunctionGuess, RobustnessGuess};
 

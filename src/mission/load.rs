@@ -10,7 +10,7 @@ use super::robustness::validate_robustness;
 use super::validate::validate_mission;
 use super::vehicle_file::validate_vehicle;
 use super::{Mission, RobustnessGuess};
-use crate::error::InputError;
+use super::InputError;
 use crate::model::vehicle::Vehicle;
 use serde::de::DeserializeOwned;
 use std::path::Path;

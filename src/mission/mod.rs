@@ -6,6 +6,7 @@
 mod checks;
 pub mod derived;
 mod guess;
+mod input_error;
 pub mod load;
 pub mod overrides;
 pub mod raw;
@@ -13,6 +14,7 @@ mod robustness;
 pub mod validate;
 pub mod vehicle_file;
 
+pub use input_error::InputError;
 pub use derived::{guidance_y_axis, inclination_reachable, launch_azimuth_deg};
 pub use load::{load_guesses, load_mission, load_vehicle};
 

@@ -6,7 +6,7 @@
 //! Everything an override inserts carries the span [`SET_SPAN`], which lies outside any
 //! file, so errors about it are reported as coming from the command line.
 
-use crate::error::InputError;
+use super::InputError;
 use std::borrow::Cow;
 use toml::de::{DeArray, DeTable, DeValue};
 use toml::Spanned;
