@@ -4,8 +4,8 @@
 //! every second (FD or FPI + AMS + junction on [t, tau_1]), then AMS every second. Run with
 //! `cargo bench --bench fly`; README quotes the medians.
 
-use ascent::mission::load_mission;
 use ascent::app::fly::fly;
+use ascent::mission::load_mission;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 

@@ -1,8 +1,8 @@
 //! Benchmarks of whole plans from lift-off (atmospheric solver + AMS + junction, Sec. 5.1)
 //! from the default cold start: `cargo bench --bench liftoff`. README quotes the medians.
 
-use ascent::mission::load_mission;
 use ascent::app::plan::plan;
+use ascent::mission::load_mission;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 

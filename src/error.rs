@@ -7,18 +7,41 @@ use thiserror::Error;
 
 pub use crate::mission::InputError;
 
-/// Everything the binary can fail with.
+/// Everything the binary can fail with, one variant per layer (the text a user sees is
+/// the layer's own message, prefixed by the mission where there is one).
 #[derive(Debug, Error)]
 pub enum Error {
     #[error("bad input: {0}")]
     Input(#[from] InputError),
-    #[error("{0}")]
-    NotConverged(String),
+    /// The vacuum solver (AMS, Sec. 5.3) of a vacuum-only plan.
+    #[error("{mission}: {source}")]
+    Vacuum {
+        mission: String,
+        source: crate::vacuum::plan::PlanError,
+    },
+    /// The lift-off plan: the junction iteration (Sec. 5.1) and the solvers inside it.
+    #[error("{mission}: {source}")]
+    Junction {
+        mission: String,
+        source: crate::junction::JunctionError,
+    },
+    /// The closed loop (Sec. 6.3).
+    #[error("{mission}: {source}")]
+    Fly {
+        mission: String,
+        source: crate::fly::FlyError,
+    },
+    /// The open-loop truth flight of a plan.
+    #[error("truth check: {0}")]
+    Truth(#[from] crate::truth::TruthError),
     #[error("i/o error on {path}: {source}")]
     Io {
         path: String,
         source: std::io::Error,
     },
+    /// Rendering an output (JSON, CSV, SVG) failed.
+    #[error("{0}")]
+    Output(String),
     #[error("{0}")]
     Other(String),
 }

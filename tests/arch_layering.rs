@@ -66,7 +66,9 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 /// True for files that hold only tests.
 fn is_test_file(rel: &Path) -> bool {
     let name = rel.file_name().unwrap().to_string_lossy();
-    name.contains("tests") || name == "test_models.rs" || rel.components().any(|c| c.as_os_str() == "tests")
+    name.contains("tests")
+        || name == "test_models.rs"
+        || rel.components().any(|c| c.as_os_str() == "tests")
 }
 
 /// The code of a file without comments, string literals and `#[cfg(test)]` items.
@@ -135,7 +137,13 @@ fn strip_comment(line: &str) -> String {
 
 /// Top-level module of a file (`src/endo/fd.rs` -> `endo`; `src/error.rs` -> `error`).
 fn top_module(rel: &Path) -> String {
-    let first = rel.components().next().unwrap().as_os_str().to_string_lossy().into_owned();
+    let first = rel
+        .components()
+        .next()
+        .unwrap()
+        .as_os_str()
+        .to_string_lossy()
+        .into_owned();
     first.trim_end_matches(".rs").to_string()
 }
 
@@ -233,7 +241,10 @@ fn scan_tree(root: &Path) -> Scan {
             }
         }
         // `super::x` and `self::x` edges within a folder.
-        for (prefix, base) in [("super::", parent_module_dir(&rel)), ("self::", own_module_dir(&rel))] {
+        for (prefix, base) in [
+            ("super::", parent_module_dir(&rel)),
+            ("self::", own_module_dir(&rel)),
+        ] {
             let Some(base) = base else { continue };
             let mut rest = code.as_str();
             while let Some(i) = rest.find(prefix) {
@@ -320,7 +331,11 @@ fn file_cycles(edges: &BTreeMap<PathBuf, BTreeSet<PathBuf>>) -> Vec<String> {
 fn every_top_level_module_is_placed_in_the_layering() {
     let lib = std::fs::read_to_string(src().join("lib.rs")).unwrap();
     for line in lib.lines() {
-        if let Some(name) = line.trim().strip_prefix("pub mod ").and_then(|s| s.strip_suffix(';')) {
+        if let Some(name) = line
+            .trim()
+            .strip_prefix("pub mod ")
+            .and_then(|s| s.strip_suffix(';'))
+        {
             assert!(
                 LAYERED.contains(&name),
                 "src/lib.rs declares `{name}`, which tests/arch_layering.rs does not place in a layer"
@@ -361,22 +376,37 @@ fn the_checker_catches_the_old_back_edges() {
     };
     write("lib.rs", "pub mod vacuum;\npub mod output;\npub mod fly;\npub mod app;\npub mod endo;\npub mod junction;\npub mod mission;\n");
     write("vacuum/mod.rs", "pub mod profile;\n");
-    write("vacuum/profile.rs", "use crate::output::profile::ProfileRow;\n");
+    write(
+        "vacuum/profile.rs",
+        "use crate::output::profile::ProfileRow;\n",
+    );
     write("output/mod.rs", "pub mod profile;\n");
     write("output/profile.rs", "pub struct ProfileRow;\n");
     write("fly/mod.rs", "pub mod open_loop;\n");
-    write("fly/open_loop.rs", "fn f() { crate::app::endo_profile::sample(); }\n");
+    write(
+        "fly/open_loop.rs",
+        "fn f() { crate::app::endo_profile::sample(); }\n",
+    );
     write("app/mod.rs", "pub mod endo_profile;\n");
     write("app/endo_profile.rs", "pub fn sample() {}\n");
-    write("endo/mod.rs", "pub mod bvp;\npub mod problem;\npub mod fpi;\npub mod fpi_options;\n");
+    write(
+        "endo/mod.rs",
+        "pub mod bvp;\npub mod problem;\npub mod fpi;\npub mod fpi_options;\n",
+    );
     write("endo/bvp.rs", "use super::problem::Found;\n");
     write("endo/problem.rs", "use crate::endo::bvp::Y;\nuse crate::junction::plan;\n#[cfg(test)]\nmod tests {\n    use crate::app::x;\n}\n");
     write("endo/fpi.rs", "pub use super::fpi_options::FpiOptions;\n");
     write("endo/fpi_options.rs", "use super::fpi::FpiError;\n");
     write("junction/mod.rs", "pub fn plan() {}\n");
     write("mission/mod.rs", "mod robustness;\nmod validate;\n");
-    write("mission/robustness.rs", "use super::validate::validate_guess;\n");
-    write("mission/validate.rs", "fn f() { super::robustness::validate_robustness(); } // crate::app in a comment\n");
+    write(
+        "mission/robustness.rs",
+        "use super::validate::validate_guess;\n",
+    );
+    write(
+        "mission/validate.rs",
+        "fn f() { super::robustness::validate_robustness(); } // crate::app in a comment\n",
+    );
     let scan = scan_tree(&dir);
     let v = scan.violations.join("\n");
     for needle in [
@@ -386,7 +416,11 @@ fn the_checker_catches_the_old_back_edges() {
     ] {
         assert!(v.contains(needle), "missed {needle}:\n{v}");
     }
-    assert_eq!(scan.violations.len(), 3, "test code and comments are not checked:\n{v}");
+    assert_eq!(
+        scan.violations.len(),
+        3,
+        "test code and comments are not checked:\n{v}"
+    );
     let cycles = file_cycles(&scan.edges).join("\n");
     for needle in [
         "src/endo/bvp.rs <-> src/endo/problem.rs",

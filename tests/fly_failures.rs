@@ -4,11 +4,11 @@
 
 mod common;
 
+use ascent::app::fly::fly_with;
 use ascent::fly::{
     FlightState, FlyError, GuidancePlan, Replan, ReplanFailure, Replanner, SolveStats,
     VacuumReplanner,
 };
-use ascent::app::fly::fly_with;
 
 /// The vacuum re-planner, made to fail on the given calls (call k is cycle k in a flight
 /// from a vacuum start).

@@ -7,8 +7,8 @@
 
 mod common;
 
-use ascent::fly::CutoffReason;
 use ascent::app::fly::fly;
+use ascent::fly::CutoffReason;
 
 fn check(name: &str) -> ascent::app::fly::FlyOutput {
     let m = common::mission(

@@ -5,10 +5,10 @@
 
 mod common;
 
+use ascent::app::fly::{fly, FlyOutput};
 use ascent::fly::{CutoffReason, EnergyCutoff, FlightEventKind};
 use ascent::mission::CutoffRule;
 use ascent::output::flight::InsertionPrecision;
-use ascent::app::fly::{fly, FlyOutput};
 
 /// Table 6.12 precision (issue 5 item 3); Omega only where the target fixes it.
 fn assert_precise(e: &InsertionPrecision, what: &str) {

@@ -13,10 +13,10 @@
 
 mod common;
 
-use ascent::model::aero::{AeroModel, RationalFit};
-use ascent::mission::Mission;
-use ascent::output::summary::Summary;
 use ascent::app::plan::plan;
+use ascent::mission::Mission;
+use ascent::model::aero::{AeroModel, RationalFit};
+use ascent::output::summary::Summary;
 
 fn solve(mission: &Mission) -> Summary {
     plan(mission)

@@ -2,13 +2,13 @@
 //! numbers (Table 6.1, Appendix B, MODEL.md), defaults are applied, and `--set`
 //! overrides reach the value they name.
 
-use ascent::model::aero::AeroModel;
-use ascent::model::atmosphere::Atmosphere;
-use ascent::model::frames::AeroFrame;
 use ascent::mission::{
     load_mission, load_vehicle, CoastMethod, EndoSolver, GravityReference, Mission, Start,
     TargetKind,
 };
+use ascent::model::aero::AeroModel;
+use ascent::model::atmosphere::Atmosphere;
+use ascent::model::frames::AeroFrame;
 use ascent::model::vehicle::BurnLength;
 use std::path::{Path, PathBuf};
 

@@ -33,8 +33,8 @@
 
 mod common;
 
-use ascent::output::flight::FlightSummary;
 use ascent::app::fly::fly;
+use ascent::output::flight::FlightSummary;
 
 /// One table row: the dissertation's m(tau_f) and our measured flight.
 struct Row {

@@ -3,10 +3,10 @@
 //! here, and `ascent robustness` is checked end to end (time cap, failure rows, bad input).
 
 mod common;
-use ascent::mission::{EndoSolver, JunctionGuess, Mission};
 use ascent::app::robustness::{
     builtin_guesses, cases, run_case_guarded, run_matrix, MatrixRow, Pass, Status, Verdict,
 };
+use ascent::mission::{EndoSolver, JunctionGuess, Mission};
 use ascent::vacuum::{guess, liftoff};
 use nalgebra::Vector3;
 use std::process::Command;

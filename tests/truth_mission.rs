@@ -11,8 +11,8 @@
 
 mod truth_support;
 
-use ascent::mission::load_mission;
 use ascent::mission::guidance_y_axis;
+use ascent::mission::load_mission;
 use ascent::truth::{start_state, EventKind, TruthModel, TruthSettings};
 use std::path::Path;
 use truth_support::*;

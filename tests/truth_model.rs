@@ -3,8 +3,8 @@
 
 mod truth_support;
 
-use ascent::model::atmosphere::Atmosphere;
 use ascent::mission::{TruthOptions, WindProfile};
+use ascent::model::atmosphere::Atmosphere;
 use ascent::model::planet::{LaunchSite, Planet};
 use ascent::truth::{Command, TruthModel, TruthSettings, TruthState};
 use nalgebra::Vector3;

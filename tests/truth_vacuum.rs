@@ -3,8 +3,8 @@
 
 mod truth_support;
 
-use ascent::truth::{Command, EventKind, Phase, SteeringTable, TruthSettings, TruthState};
 use ascent::model::units::G_STD_MPS2;
+use ascent::truth::{Command, EventKind, Phase, SteeringTable, TruthSettings, TruthState};
 use nalgebra::Vector3;
 use truth_support::*;
 

@@ -2,12 +2,12 @@
 //! profile.csv.
 
 use crate::error::Error;
-use crate::fly::{cycles_csv, Flight, FlyError, Replanner};
+use crate::fly::{cycles_csv, Flight, Replanner};
 use crate::mission::Mission;
 use crate::output::flight::FlightSummary;
 use crate::output::profile::{self, ProfileRow};
-use crate::truth::observables::RowContext;
 use crate::output::write_atomic;
+use crate::truth::observables::RowContext;
 use crate::truth::Sample;
 use std::path::Path;
 
@@ -80,9 +80,9 @@ pub fn fly_with(
     mission: &Mission,
     replanners: &mut [Box<dyn Replanner>],
 ) -> Result<FlyOutput, Error> {
-    let flight = crate::fly::fly(mission, replanners).map_err(|e| match e {
-        FlyError::NoPlan { .. } => Error::NotConverged(format!("{}: {e}", mission.name)),
-        _ => Error::Other(format!("{}: {e}", mission.name)),
+    let flight = crate::fly::fly(mission, replanners).map_err(|source| Error::Fly {
+        mission: mission.name.clone(),
+        source,
     })?;
     let ctx = RowContext::new(mission);
     let rows = flight

@@ -40,8 +40,10 @@ pub fn plan(mission: &Mission) -> Result<PlanOutput, Error> {
         return plan_liftoff(mission);
     }
     let start = vacuum_start(mission)?;
-    let vac = solve_cold(mission, &start)
-        .map_err(|e| Error::NotConverged(format!("{}: {e}", mission.name)))?;
+    let vac = solve_cold(mission, &start).map_err(|source| Error::Vacuum {
+        mission: mission.name.clone(),
+        source,
+    })?;
     let (rows, steering) = sample(&vac, mission, PROFILE_STEP_S);
     let mut summary = summarize(mission, &vac, &rows);
     summary.truth_check = Some(super::truth_check::truth_check(mission, &vac, &steering)?);
@@ -58,7 +60,10 @@ pub fn plan(mission: &Mission) -> Result<PlanOutput, Error> {
 pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
     let opts = crate::junction::JunctionOptions::from_mission(mission);
     let (ap, updates) = crate::junction::throttle::plan_with_path_constraints(mission, &opts)
-        .map_err(|e| Error::NotConverged(format!("{}: {e}", mission.name)))?;
+        .map_err(|source| Error::Junction {
+            mission: mission.name.clone(),
+            source,
+        })?;
     let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, mission, PROFILE_STEP_S);
     let (vrows, vsteer) = sample(&ap.vacuum, mission, PROFILE_STEP_S);
     // The vacuum profile starts at tau_1, which the atmospheric profile already holds.
@@ -155,8 +160,8 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
 
 /// Write `DIR/summary.json` and `DIR/profile.csv` (atomically).
 pub fn write(out: &PlanOutput, dir: &Path) -> Result<(), Error> {
-    let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| Error::Other(e.to_string()))?;
-    let csv = profile::to_csv(&out.rows).map_err(|e| Error::Other(e.to_string()))?;
+    let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| Error::Output(e.to_string()))?;
+    let csv = profile::to_csv(&out.rows).map_err(|e| Error::Output(e.to_string()))?;
     write_atomic(&dir.join("profile.csv"), &csv)?;
     write_atomic(&dir.join("summary.json"), &json)
 }

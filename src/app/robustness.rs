@@ -13,8 +13,8 @@
 
 use super::isolate::{run_capped, ChildOutcome};
 use crate::error::Error;
-use crate::junction::{plan_from_liftoff, AscentPlan, JunctionError, JunctionOptions};
 use crate::junction::throttle::constrain_cold_plan;
+use crate::junction::{plan_from_liftoff, AscentPlan, JunctionError, JunctionOptions};
 use crate::mission::{EndoSolver, Mission, RobustnessGuess};
 use rayon::prelude::*;
 use std::path::PathBuf;

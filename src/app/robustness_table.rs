@@ -130,7 +130,7 @@ fn markdown(rows: &[MatrixRow]) -> String {
 
 /// Render the matrix.
 pub fn render(rows: &[MatrixRow], format: Format) -> Result<Vec<u8>, Error> {
-    let other = |e: &dyn std::fmt::Display| Error::Other(e.to_string());
+    let other = |e: &dyn std::fmt::Display| Error::Output(e.to_string());
     match format {
         Format::Markdown => Ok(markdown(rows).into_bytes()),
         Format::Jsonl => {

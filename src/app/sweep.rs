@@ -5,8 +5,8 @@
 use super::plan::plan;
 use crate::error::Error;
 use crate::mission::Mission;
-use rayon::prelude::*;
 pub use crate::output::sweep::{render, SweepRow};
+use rayon::prelude::*;
 
 /// Parse `KEY=START:STOP:STEP` into the key and its values (STOP included when the steps
 /// land on it within 1e-9 of a step).

@@ -20,7 +20,6 @@ pub fn truth_check(
     plan: &VacuumPlan,
     steering: &[SteeringPoint],
 ) -> Result<TruthCheck, Error> {
-    let fail = |e: crate::truth::TruthError| Error::Other(format!("truth check: {e}"));
     // From lift-off the atmospheric segments burn to depletion first, under the q-limit law
     // when the plan has it inside (`endo.q_limit`).
     let settings = TruthSettings {
@@ -29,10 +28,10 @@ pub fn truth_check(
     };
     // The table's knots are the breakpoints of its linear interpolation.
     let model = TruthModel::from_mission(mission, settings)
-        .map_err(fail)?
+        .map_err(Error::Truth)?
         .with_breakpoints(steering.iter().map(|p| p.t_s).collect());
     let rows: Vec<_> = steering.iter().map(|p| (p.t_s, p.body_axis, 1.0)).collect();
-    let table = SteeringTable::new(&rows).map_err(fail)?;
+    let table = SteeringTable::new(&rows).map_err(Error::Truth)?;
     let nominal = mission.vehicle.limits.nominal;
     let mut law = |t: f64, _s: &TruthState| Command {
         throttle: nominal,
@@ -82,7 +81,7 @@ pub fn truth_check(
     }
     let traj = model
         .fly(&start_state(mission), &schedule, &mut law)
-        .map_err(fail)?;
+        .map_err(Error::Truth)?;
     let f = &traj.final_state;
     let insertion = Insertion::from_rv(&f.position_m, &f.velocity_mps, &mission.planet);
     let errors = insertion.errors(&mission.target, &mission.planet);

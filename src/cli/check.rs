@@ -3,13 +3,13 @@
 //! (Eqs. 3.9-3.10), target orbit and insertion point (Eqs. 4.15-4.16), solver options.
 //! Writes no files.
 
-use crate::model::aero::AeroModel;
-use crate::model::atmosphere::Atmosphere;
 use crate::error::Error;
 use crate::mission::{
     launch_azimuth_deg, load_mission, CoastMethod, EndoSolver, GravityReference, Mission, Start,
     TargetKind,
 };
+use crate::model::aero::AeroModel;
+use crate::model::atmosphere::Atmosphere;
 use crate::model::units::G_STD_MPS2;
 use crate::model::vehicle::{BurnLength, Vehicle};
 use clap::Args;

@@ -1,8 +1,8 @@
 //! `ascent fly MISSION [-o DIR] [--set K=V ...] [--quiet]`.
 
+use crate::app::fly::{fly_with_progress, write};
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::app::fly::{fly_with_progress, write};
 use clap::Args;
 use std::path::PathBuf;
 

@@ -1,8 +1,8 @@
 //! `ascent plan MISSION [-o DIR] [--set K=V ...]`.
 
+use crate::app::plan::{plan, write};
 use crate::error::Error;
 use crate::mission::load_mission;
-use crate::app::plan::{plan, write};
 use clap::Args;
 use std::path::PathBuf;
 

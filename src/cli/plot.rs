@@ -2,9 +2,9 @@
 
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
-use crate::output::write_atomic;
 use crate::model::planet::Planet;
 use crate::output::plot::{plot_dirs, SheetOptions};
+use crate::output::write_atomic;
 use clap::Args;
 use std::path::PathBuf;
 

@@ -1,13 +1,13 @@
 //! `ascent robustness MISSION [--solver fd|fpi|both] [--guesses FILE|builtin] [--guess ID]...
 //! [--max-seconds S] [--jobs N] [--set K=V]... [--format csv|jsonl|markdown] [-o FILE] [--quiet]`.
 
-use crate::error::{Error, InputError};
-use crate::mission::{load_guesses, load_mission, EndoSolver, Mission, RobustnessGuess};
-use crate::output::write_atomic;
 use crate::app::progress::progress;
 use crate::app::robustness::{
     builtin_guesses, cases, render, run_case_guarded, run_case_in_child, run_matrix, Format, Worker,
 };
+use crate::error::{Error, InputError};
+use crate::mission::{load_guesses, load_mission, EndoSolver, Mission, RobustnessGuess};
+use crate::output::write_atomic;
 use clap::{Args, ValueEnum};
 use std::io::Write;
 use std::path::{Path, PathBuf};

@@ -1,12 +1,12 @@
 //! `ascent sweep MISSION --over KEY=START:STOP:STEP [--format csv|jsonl] [-o FILE]
 //! [--plot FILE.svg] [--quiet]`.
 
-use crate::error::{Error, InputError};
-use crate::mission::load_mission;
-use crate::output::write_atomic;
-use crate::output::plot::render_sweep;
 use crate::app::progress::progress;
 use crate::app::sweep::{parse_over, render, sweep};
+use crate::error::{Error, InputError};
+use crate::mission::load_mission;
+use crate::output::plot::render_sweep;
+use crate::output::write_atomic;
 use clap::{Args, ValueEnum};
 use std::io::Write;
 use std::path::PathBuf;

@@ -12,8 +12,8 @@
 use super::open_loop::guidance_plan;
 use super::plan::GuidancePlan;
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
-use crate::junction::{AscentPlan, JunctionOptions};
 use crate::junction::throttle::{plan_with_path_constraints, replan_in_flight};
+use crate::junction::{AscentPlan, JunctionOptions};
 use crate::mission::{EndoSolver, Mission};
 
 /// No first-stage re-plan within this time (s) of the planned tau_1.

@@ -8,8 +8,8 @@
 
 use super::plan::{GuidancePlan, PlannedPhase};
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
-use crate::junction::{AscentPlan, JunctionOptions};
 use crate::junction::throttle::plan_with_path_constraints;
+use crate::junction::{AscentPlan, JunctionOptions};
 use crate::mission::{EndoSolver, Mission};
 use crate::truth::SteeringTable;
 

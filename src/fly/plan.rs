@@ -2,8 +2,8 @@
 //! the steering (body axis, throttle) the truth simulator flies until the next plan.
 
 use crate::mission::Mission;
-use crate::truth::{Command, SteeringTable, TruthState};
 use crate::model::units::Scales;
+use crate::truth::{Command, SteeringTable, TruthState};
 use crate::vacuum::costate::{self, Costate};
 use crate::vacuum::plan::VacuumPlan;
 use crate::vacuum::shooting::{Arc, Duration};

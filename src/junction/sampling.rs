@@ -2,8 +2,8 @@
 //! linearly in time to every second (and tau_1), the body axis from the optimality
 //! condition (Eq. 3.32) at each sample.
 
-use crate::endo::bvp::split;
 use super::AscentPlan;
+use crate::endo::bvp::split;
 use crate::mission::Mission;
 use crate::truth::observables::{ProfileRow, RowContext};
 use crate::vacuum::profile::SteeringPoint;

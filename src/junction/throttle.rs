@@ -9,16 +9,15 @@
 
 use crate::endo::bvp::Half;
 use crate::endo::problem::ThrustHistory;
+use crate::junction::homotopy::COARSE_NODES;
 use crate::junction::{
     plan_from_liftoff, plan_in_flight, plan_with_history, AscentPlan, InFlightStart, JunctionError,
     JunctionOptions,
 };
-use crate::junction::homotopy::COARSE_NODES;
-use crate::mission::{Mission, TruthOptions};
 use crate::mission::guidance_y_axis;
+use crate::mission::{Mission, TruthOptions};
 use crate::truth::{
-    start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings,
-    TruthState,
+    start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings, TruthState,
 };
 use nalgebra::Vector3;
 

@@ -14,8 +14,8 @@ mod robustness;
 pub mod validate;
 pub mod vehicle_file;
 
-pub use input_error::InputError;
 pub use derived::{guidance_y_axis, inclination_reachable, launch_azimuth_deg};
+pub use input_error::InputError;
 pub use load::{load_guesses, load_mission, load_vehicle};
 
 use crate::model::atmosphere::Atmosphere;

@@ -3,8 +3,8 @@
 //! (`robustness.guesses[2].v1_mps`), with unique ids.
 
 use super::checks::{issue, join, Checked};
-use super::raw::{RawEndoSolver, RawGuess, RawRobustness};
 use super::guess::validate_guess;
+use super::raw::{RawEndoSolver, RawGuess, RawRobustness};
 use super::{EndoSolver, RobustnessGuess, Start};
 use crate::model::planet::LaunchSite;
 use crate::model::vehicle::Vehicle;

@@ -1,7 +1,7 @@
 //! `summary.json`: the plan (or flight) in numbers (SI units; angles in degrees).
 
-use crate::model::elements;
 use crate::mission::{Target, TargetKind};
+use crate::model::elements;
 use crate::model::planet::Planet;
 use nalgebra::Vector3;
 use serde::Serialize;

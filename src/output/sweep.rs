@@ -24,14 +24,14 @@ pub fn render(rows: &[SweepRow], jsonl: bool) -> Result<Vec<u8>, Error> {
     if jsonl {
         let mut out = Vec::new();
         for r in rows {
-            serde_json::to_writer(&mut out, r).map_err(|e| Error::Other(e.to_string()))?;
+            serde_json::to_writer(&mut out, r).map_err(|e| Error::Output(e.to_string()))?;
             out.push(b'\n');
         }
         return Ok(out);
     }
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
-        w.serialize(r).map_err(|e| Error::Other(e.to_string()))?;
+        w.serialize(r).map_err(|e| Error::Output(e.to_string()))?;
     }
-    w.into_inner().map_err(|e| Error::Other(e.to_string()))
+    w.into_inner().map_err(|e| Error::Output(e.to_string()))
 }

@@ -1,8 +1,8 @@
 //! The truth simulator on a non-planar atmospheric ascent in both aerodynamic frames.
 
 use super::*;
-use crate::model::frames::AeroFrame;
 use crate::mission::{load_mission, Mission};
+use crate::model::frames::AeroFrame;
 use crate::model::planet::Planet;
 use nalgebra::Vector3;
 use std::path::Path;

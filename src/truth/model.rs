@@ -4,11 +4,9 @@
 use super::error::TruthError;
 use super::state::TruthState;
 use super::steering::Command;
-use crate::model::atmosphere::Atmosphere;
-use crate::model::frames::{
-    aero_geometry_with, side_force_coefficient, AeroFrame,
-};
 use crate::mission::{guidance_y_axis, Mission, TruthOptions, WindProfile};
+use crate::model::atmosphere::Atmosphere;
+use crate::model::frames::{aero_geometry_with, side_force_coefficient, AeroFrame};
 use crate::model::planet::Planet;
 use crate::model::propulsion::{
     axial_limited_throttle, q_limited_throttle, q_rate_coefficients, Engine, QRateInputs,

@@ -36,7 +36,6 @@ pub struct ProfileRow {
     pub mach: f64,
 }
 
-
 /// What turns a state into a row: the planet, the atmosphere and the guidance frame.
 #[derive(Debug, Clone)]
 pub struct RowContext {

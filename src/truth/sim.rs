@@ -6,9 +6,9 @@ use super::model::TruthModel;
 use super::state::{EventKind, Phase, Sample, Trajectory, TruthEvent, TruthState};
 use super::steering::Steering;
 use super::system::{PhaseSystem, StateScale, EVENT_CUTOFF, EVENT_DEPLETION, EVENT_IMPACT};
-use crate::numerics::integrate::{Dopri5, IntegrateError, Options, Stats, StopReason};
 use crate::mission::{Mission, Start};
 use crate::model::units::Scales;
+use crate::numerics::integrate::{Dopri5, IntegrateError, Options, Stats, StopReason};
 
 /// Event-location tolerance (s) for burnout: the root finder's bracket width.
 pub const EVENT_TOL_S: f64 = 1e-12;

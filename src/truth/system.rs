@@ -9,8 +9,8 @@ use super::error::TruthError;
 use super::model::{Flow, TruthModel};
 use super::state::{Sample, TruthState};
 use super::steering::Steering;
-use crate::numerics::integrate::{Direction, EventSpec, OdeSystem};
 use crate::model::units::{Scales, G_STD_MPS2};
+use crate::numerics::integrate::{Direction, EventSpec, OdeSystem};
 use nalgebra::{SVector, Vector3};
 
 /// Dimension of the integrated state.

@@ -5,8 +5,8 @@
 
 use super::burn::{ArcEnd, State};
 use super::costate::{self, Costate};
-use crate::numerics::kepler::{self, KeplerError};
 use crate::mission::CoastMethod;
+use crate::numerics::kepler::{self, KeplerError};
 use nalgebra::{Matrix6, Vector3};
 
 /// Propagate a coast of duration `t` (mu = 1).

@@ -20,8 +20,8 @@ use super::elements_target;
 use super::quadrature::Milne;
 use super::terminal::{self, TerminalTarget};
 use super::thrust::BurnThrust;
-use crate::numerics::kepler::KeplerError;
 use crate::mission::CoastMethod;
+use crate::numerics::kepler::KeplerError;
 use nalgebra::{DMatrix, DVector, Vector6};
 
 /// Duration of an arc.

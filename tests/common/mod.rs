@@ -1,8 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use ascent::mission::{load_mission, Mission};
 use ascent::app::plan::{plan, PlanOutput};
+use ascent::mission::{load_mission, Mission};
 use std::path::PathBuf;
 
 pub fn mission_path(name: &str) -> PathBuf {

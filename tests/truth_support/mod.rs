@@ -2,14 +2,14 @@
 //! (MODEL.md) with a drag-only aerodynamic model, and model builders.
 #![allow(dead_code)]
 
+use ascent::mission::TruthOptions;
 use ascent::model::aero::AeroModel;
 use ascent::model::atmosphere::Atmosphere;
 use ascent::model::frames::t_eg;
-use ascent::mission::TruthOptions;
 use ascent::model::planet::{LaunchSite, Planet};
-use ascent::truth::{Command, Phase, Steering, TruthModel, TruthSettings, TruthState};
 use ascent::model::units::G_STD_MPS2;
 use ascent::model::vehicle::{BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
+use ascent::truth::{Command, Phase, Steering, TruthModel, TruthSettings, TruthState};
 use nalgebra::Vector3;
 
 pub fn segment(

@@ -74,13 +74,13 @@ pub use thrust::{SegmentSpan, ThrustHistory};
 
 use self::aero_terms::{AlphaSlice, Forces, Local, MachFits};
 use self::control::{optimal_axis, Plane};
+use crate::endo::bvp::{Half, Jac, Rhs, Y};
+use crate::mission::guidance_y_axis;
+use crate::mission::Mission;
 use crate::model::aero::AeroModel;
 use crate::model::atmosphere::Atmosphere;
-use crate::endo::bvp::{Half, Jac, Rhs, Y};
 use crate::model::frames::{AeroFrame, FrameError};
-use crate::mission::Mission;
 use crate::model::propulsion::Engine;
-use crate::mission::guidance_y_axis;
 use crate::model::units::Scales;
 use nalgebra::Vector3;
 use std::cell::Cell;

@@ -61,7 +61,7 @@ pub(crate) fn segments(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
 
 /// Turn a plotters failure into the crate error.
 pub(crate) fn drawing_error(e: Box<dyn std::error::Error>) -> Error {
-    Error::Other(format!("drawing the plot: {e}"))
+    Error::Output(format!("drawing the plot: {e}"))
 }
 
 /// Header: a title line and a legend line (one coloured stroke and name per run).

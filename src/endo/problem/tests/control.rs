@@ -1,10 +1,10 @@
 //! The optimal body axis (Eqs. 3.28-3.33).
 
 use super::*;
-use crate::model::aero::AeroModel;
 use crate::endo::problem::aero_terms::AlphaSlice;
 use crate::endo::problem::control::{Plane, BRACKET_MARGIN_RAD};
 use crate::endo::problem::ControlCase;
+use crate::model::aero::AeroModel;
 use crate::model::frames::AeroFrame;
 
 /// h'(beta) and h''(beta) of the in-plane search against central differences of h and h'

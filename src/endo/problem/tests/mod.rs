@@ -10,10 +10,10 @@ mod plans;
 mod thrust;
 
 use super::{EndoModel, ThrustHistory};
-use crate::model::aero::AeroModel;
 use crate::endo::bvp::{join, Half, Y};
-use crate::model::frames::AeroFrame;
 use crate::mission::{load_mission, Mission};
+use crate::model::aero::AeroModel;
+use crate::model::frames::AeroFrame;
 use nalgebra::{Vector2, Vector3};
 use std::path::Path;
 

@@ -1,8 +1,8 @@
 //! Whole plans (atmospheric FD solver + AMS, Sec. 5.1) in both aerodynamic frames.
 
-use crate::model::frames::AeroFrame;
-use crate::mission::load_mission;
 use crate::app::plan::plan;
+use crate::mission::load_mission;
+use crate::model::frames::AeroFrame;
 use std::path::Path;
 
 /// Final mass (kg) of Mission 4 planned with FD, no q limit, and `set`.
