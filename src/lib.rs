@@ -12,6 +12,7 @@
 //!   Appendix B), propulsion and throttle laws (Eqs. 3.37-3.42, 4.36-4.47), frames
 //!   (Eqs. 3.9-3.22), orbital elements: [`model`]
 //! - integration with events, Kepler coast by f and g (Sec. 5.3.2): [`numerics`]
+//! - the shape all solvers share (termination, report, observer): [`solver`]
 //! - Eq. 3.1 truth simulation: [`truth`]
 //! - mission and vehicle files: [`mission`]
 //! - Sec. 5.2 atmospheric solvers (FD, FPI): [`endo`]
@@ -31,5 +32,6 @@ pub mod mission;
 pub mod model;
 pub mod numerics;
 pub mod output;
+pub mod solver;
 pub mod truth;
 pub mod vacuum;

@@ -3,7 +3,7 @@
 //! each other (directly or through a longer cycle).
 //!
 //! Layers, bottom up (a module may use its own layer and the layers below it, as the table
-//! in [`allowed`] says): model, numerics -> mission -> truth -> endo, vacuum -> junction ->
+//! in [`allowed`] says): model, numerics, solver -> mission -> truth -> endo, vacuum -> junction ->
 //! fly -> error -> output -> app -> cli (-> main.rs). Test code (files named `*tests*.rs`,
 //! `test_models.rs`, folders `tests/`, and `#[cfg(test)] mod tests` blocks) may build its
 //! fixtures with any layer and is not checked.
@@ -14,28 +14,31 @@ use std::path::{Path, PathBuf};
 /// Which top-level modules a top-level module may use (besides itself).
 fn allowed(module: &str) -> &'static [&'static str] {
     match module {
-        "model" => &[],
+        "model" | "solver" => &[],
         "numerics" => &["model"],
-        "mission" => &["model", "numerics"],
-        "truth" => &["model", "numerics", "mission"],
-        "endo" | "vacuum" => &["model", "numerics", "mission", "truth"],
-        "junction" => &["model", "numerics", "mission", "truth", "endo", "vacuum"],
+        "mission" => &["model", "numerics", "solver"],
+        "truth" => &["model", "numerics", "solver", "mission"],
+        "endo" | "vacuum" => &["model", "numerics", "solver", "mission", "truth"],
+        "junction" => &[
+            "model", "numerics", "solver", "mission", "truth", "endo", "vacuum",
+        ],
         "fly" => &[
-            "model", "numerics", "mission", "truth", "endo", "vacuum", "junction",
+            "model", "numerics", "solver", "mission", "truth", "endo", "vacuum", "junction",
         ],
         "error" => &[
-            "model", "numerics", "mission", "truth", "endo", "vacuum", "junction", "fly",
+            "model", "numerics", "solver", "mission", "truth", "endo", "vacuum", "junction", "fly",
         ],
         "output" => &[
-            "model", "numerics", "mission", "truth", "endo", "vacuum", "junction", "fly", "error",
+            "model", "numerics", "solver", "mission", "truth", "endo", "vacuum", "junction", "fly",
+            "error",
         ],
         "app" => &[
-            "model", "numerics", "mission", "truth", "endo", "vacuum", "junction", "fly", "error",
-            "output",
+            "model", "numerics", "solver", "mission", "truth", "endo", "vacuum", "junction", "fly",
+            "error", "output",
         ],
         "cli" => &[
-            "model", "numerics", "mission", "truth", "endo", "vacuum", "junction", "fly", "error",
-            "output", "app",
+            "model", "numerics", "solver", "mission", "truth", "endo", "vacuum", "junction", "fly",
+            "error", "output", "app",
         ],
         _ => &[],
     }
@@ -44,8 +47,8 @@ fn allowed(module: &str) -> &'static [&'static str] {
 /// Every module the crate root declares must have a row in [`allowed`] (a new top-level
 /// module has to be placed in the layering on purpose).
 const LAYERED: &[&str] = &[
-    "model", "numerics", "mission", "truth", "endo", "vacuum", "junction", "fly", "error",
-    "output", "app", "cli",
+    "model", "numerics", "solver", "mission", "truth", "endo", "vacuum", "junction", "fly",
+    "error", "output", "app", "cli",
 ];
 
 fn src() -> PathBuf {

@@ -4,6 +4,7 @@ use crate::error::Error;
 use crate::mission::{Mission, Start};
 use crate::output::summary::{Events, Insertion, Peaks, SolverStats, Summary};
 use crate::output::{profile, write_atomic};
+use crate::solver::Reported;
 use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
 use crate::vacuum::profile::{sample, SteeringPoint};
 use crate::vacuum::shooting::Arc;
@@ -36,9 +37,18 @@ pub fn vacuum_start(mission: &Mission) -> Result<VacuumStart, Error> {
 
 /// Solve a mission and build its outputs (nothing is written).
 pub fn plan(mission: &Mission) -> Result<PlanOutput, Error> {
-    if mission.start == Start::Liftoff {
-        return plan_liftoff(mission);
-    }
+    let started = std::time::Instant::now();
+    let mut out = if mission.start == Start::Liftoff {
+        plan_liftoff(mission)?
+    } else {
+        plan_vacuum(mission)?
+    };
+    out.summary.total_wall_ms = started.elapsed().as_secs_f64() * 1e3;
+    Ok(out)
+}
+
+/// A vacuum-only plan from the mission's `[start]` state (AMS, Sec. 5.3).
+fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
     let start = vacuum_start(mission)?;
     let vac = solve_cold(mission, &start).map_err(|source| Error::Vacuum {
         mission: mission.name.clone(),
@@ -72,19 +82,18 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
     rows.extend(vrows);
     steering.extend(vsteer);
     let mut summary = summarize(mission, &ap.vacuum, &rows);
-    let w = |s: &crate::junction::SolverWork, converged: bool| SolverStats {
-        name: s.name.clone(),
-        converged,
-        iterations: s.iterations,
-        residual_norm: s.residual_norm,
-        wall_ms: s.wall_ms,
+    // A returned plan converged: each solver's last solve did (their reports sum the work of
+    // every junction iteration, whose intermediate solves may stop early by design).
+    let converged = |r: &crate::solver::SolveReport| SolverStats {
+        converged: true,
+        ..SolverStats::from(r)
     };
     summary.solvers = vec![
-        w(&ap.endo_work, true),
-        w(&ap.vacuum_work, true),
+        converged(&ap.endo_work),
+        converged(&ap.vacuum_work),
         SolverStats {
             iterations: ap.junction_work.iterations + updates,
-            ..w(&ap.junction_work, true)
+            ..converged(&ap.junction_work)
         },
     ];
     summary.truth_check = Some(super::truth_check::truth_check(
@@ -131,13 +140,7 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
     Summary {
         mission: mission.name.clone(),
         converged: vac.report.converged(),
-        solvers: vec![SolverStats {
-            name: "ams".into(),
-            converged: vac.report.converged(),
-            iterations: vac.report.iterations,
-            residual_norm: vac.report.residual_norm,
-            wall_ms: vac.report.wall_ms,
-        }],
+        solvers: vec![SolverStats::from(&vac.report.solve_report())],
         events: Events {
             tau1_s: Some(t0),
             meco_s: meco,
@@ -154,6 +157,7 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
             axial_accel_g: rows.iter().map(|r| r.axial_accel_g).fold(0.0, f64::max),
         },
         gravity_reference_radius_m: vac.setup.reference_radius_m.clone(),
+        total_wall_ms: 0.0,
         truth_check: None,
     }
 }

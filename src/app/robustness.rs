@@ -44,13 +44,6 @@ pub fn cases(guesses: &[RobustnessGuess], solvers: &[EndoSolver]) -> Vec<Case> {
         .collect()
 }
 
-fn solver_name(s: EndoSolver) -> &'static str {
-    match s {
-        EndoSolver::Fd => "fd",
-        EndoSolver::Fpi => "fpi",
-    }
-}
-
 impl MatrixRow {
     /// A row for `case` with nothing measured yet.
     fn blank(mission: &str, case: &Case, status: Status, wall: Duration) -> Self {
@@ -62,7 +55,7 @@ impl MatrixRow {
             v1_mps: g.v1_mps,
             gamma1_deg: g.gamma1_deg,
             inclination_deg: g.inclination_deg,
-            solver: solver_name(case.solver).into(),
+            solver: case.solver.name().into(),
             table: case.guess.table_works.as_ref().map(|w| {
                 if w.contains(&case.solver) {
                     Verdict::Works
@@ -103,6 +96,9 @@ pub fn short_reason(e: &JunctionError) -> String {
             format!("AMS warm start failed at junction iteration {iteration}")
         }
         JunctionError::Endo {
+            solver, iteration, ..
+        }
+        | JunctionError::Continuation {
             solver, iteration, ..
         } => format!(
             "{} failed at junction iteration {iteration}",
@@ -208,7 +204,7 @@ pub fn run_case_in_child(worker: &Worker, mission: &str, case: &Case) -> MatrixR
         .arg("--guess")
         .arg(case.guess.id.to_string())
         .arg("--solver")
-        .arg(solver_name(case.solver));
+        .arg(case.solver.name());
     let blank = |status, wall| MatrixRow::blank(mission, case, status, wall);
     match run_capped(cmd, worker.cap) {
         Err(e) => blank(Status::Crashed, Duration::ZERO).failed(

@@ -23,6 +23,7 @@
 use super::block::{Block, SingularBlock, Staircase};
 use super::bvp::{split, Boundary, Half, Rhs, Y};
 use super::grid::{self, Counted, SetupError};
+use crate::solver::{Reported, SolveReport, Termination};
 use std::time::Instant;
 use thiserror::Error;
 
@@ -115,6 +116,22 @@ pub struct FdReport {
     pub wall_ms: f64,
     /// |E|_inf of the initial profile and after each iteration.
     pub history: Vec<f64>,
+}
+
+impl Reported for FdReport {
+    /// The Newton iteration's work in the common shape (the residual is |E|_inf).
+    fn solve_report(&self) -> SolveReport {
+        SolveReport {
+            solver: "fd",
+            termination: Termination::Converged,
+            iterations: self.iterations,
+            residual: self.residual_norm,
+            rhs_evaluations: self.rhs_evaluations,
+            jacobian_evaluations: self.jacobian_evaluations,
+            wall_ms: self.wall_ms,
+            history: self.history.clone(),
+        }
+    }
 }
 
 /// Why an FD solve failed.

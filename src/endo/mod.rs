@@ -25,3 +25,12 @@ mod test_models;
 
 // The atmospheric optimal-control problem (Ch. 3): dynamics, costates, control, Jacobian.
 pub mod problem;
+
+/// Why an atmospheric solve failed: the error of the solver that ran.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EndoError {
+    #[error("{0}")]
+    Fd(#[from] fd::FdError),
+    #[error("{0}")]
+    Fpi(#[from] fpi::FpiError),
+}

@@ -14,7 +14,7 @@ use super::plan::GuidancePlan;
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::junction::throttle::{plan_with_path_constraints, replan_in_flight};
 use crate::junction::{AscentPlan, JunctionOptions};
-use crate::mission::{EndoSolver, Mission};
+use crate::mission::Mission;
 
 /// No first-stage re-plan within this time (s) of the planned tau_1.
 pub const HANDOVER_S: f64 = 3.0;
@@ -29,10 +29,7 @@ pub struct ClosedLoopFirstStage {
 
 impl ClosedLoopFirstStage {
     pub fn new(mission: &Mission) -> Self {
-        let solver = match mission.endo.solver {
-            EndoSolver::Fd => "fd",
-            EndoSolver::Fpi => "fpi",
-        };
+        let solver = mission.endo.solver.name();
         Self {
             mission: mission.clone(),
             name: format!("{solver}+ams"),
@@ -93,7 +90,7 @@ impl Replanner for ClosedLoopFirstStage {
         let plan = guidance_plan(&ap, m, now.state.t_s, now.state.segment).map_err(fail)?;
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
-            residual: ap.junction_work.residual_norm,
+            residual: ap.junction_work.residual,
         };
         self.current = Some(ap);
         Ok(Replan { plan, stats })

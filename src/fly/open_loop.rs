@@ -10,7 +10,7 @@ use super::plan::{GuidancePlan, PlannedPhase};
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::junction::throttle::plan_with_path_constraints;
 use crate::junction::{AscentPlan, JunctionOptions};
-use crate::mission::{EndoSolver, Mission};
+use crate::mission::Mission;
 use crate::truth::SteeringTable;
 
 /// Spacing of the atmospheric steering table (s): the body axis from the optimality
@@ -26,10 +26,7 @@ pub struct OpenLoopFirstStage {
 
 impl OpenLoopFirstStage {
     pub fn new(mission: &Mission) -> Self {
-        let solver = match mission.endo.solver {
-            EndoSolver::Fd => "fd",
-            EndoSolver::Fpi => "fpi",
-        };
+        let solver = mission.endo.solver.name();
         Self {
             mission: mission.clone(),
             name: format!("{solver}+ams (lift-off plan)"),
@@ -66,7 +63,7 @@ impl Replanner for OpenLoopFirstStage {
         let plan = guidance_plan(&ap, m, 0.0, 0).map_err(fail)?;
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
-            residual: ap.junction_work.residual_norm,
+            residual: ap.junction_work.residual,
         };
         Ok(Replan { plan, stats })
     }

@@ -20,6 +20,8 @@
 
 use crate::endo::bvp::{Boundary, Y};
 use crate::endo::problem::EndoModel;
+use crate::endo::EndoError;
+use crate::solver::SolveReport;
 
 /// The first step in s.
 pub const FIRST_STEP: f64 = 0.25;
@@ -47,27 +49,29 @@ pub fn continue_in_mesh(
     bc: &Boundary,
     guess: &[Y],
     mut solve: impl FnMut(&EndoModel, &Boundary, &[Y]) -> SolveResult,
-) -> SolveResult {
+) -> ContinuationResult {
     let coarse_n = COARSE_NODES.min(bc.n / 2);
     if coarse_n < 2 {
-        return Err(format!(
-            "mesh continuation needs at least 4 intervals, have {}",
-            bc.n
-        ));
+        return Err(ContinuationError::TooFewIntervals { intervals: bc.n });
     }
     let coarse = Boundary {
         n: coarse_n,
         ..bc.clone()
     };
-    let (nodes, its, _, ms) = solve(model, &coarse, &regrid(guess, coarse_n))
-        .map_err(|e| format!("on the coarse grid of {coarse_n} intervals: {e}"))?;
-    let (fine, its_fine, res, ms_fine) = solve(model, bc, &regrid(&nodes, bc.n)).map_err(|e| {
-        format!(
-            "on the grid of {} intervals from the coarse solution: {e}",
-            bc.n
-        )
-    })?;
-    Ok((fine, its + its_fine, res, ms + ms_fine))
+    let (nodes, mut report) =
+        solve(model, &coarse, &regrid(guess, coarse_n)).map_err(|source| {
+            ContinuationError::Coarse {
+                intervals: coarse_n,
+                source,
+            }
+        })?;
+    let (fine, fine_report) =
+        solve(model, bc, &regrid(&nodes, bc.n)).map_err(|source| ContinuationError::Fine {
+            intervals: bc.n,
+            source,
+        })?;
+    report.absorb(&fine_report);
+    Ok((fine, report))
 }
 
 /// Resample a nodal profile onto `n` intervals (linear in the node index).
@@ -87,8 +91,30 @@ pub fn regrid(nodes: &[Y], n: usize) -> Vec<Y> {
         .collect()
 }
 
-/// One solve: (nodes, iterations, residual, wall ms) or a message.
-pub type SolveResult = Result<(Vec<Y>, usize, f64, f64), String>;
+/// One atmospheric solve: the nodes and the report, or the solver's error.
+pub type SolveResult = Result<(Vec<Y>, SolveReport), EndoError>;
+
+/// Why a continuation did not reach the full problem.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ContinuationError {
+    #[error("mesh continuation needs at least 4 intervals, have {intervals}")]
+    TooFewIntervals { intervals: usize },
+    #[error("on the coarse grid of {intervals} intervals: {source}")]
+    Coarse { intervals: usize, source: EndoError },
+    #[error("on the grid of {intervals} intervals from the coarse solution: {source}")]
+    Fine { intervals: usize, source: EndoError },
+    #[error(
+        "{source} (aerodynamic continuation stopped at scale {scale:.4} after {solves} solves)"
+    )]
+    Air {
+        source: EndoError,
+        scale: f64,
+        solves: usize,
+    },
+}
+
+/// A continuation's result: the nodes of the full problem with the summed work, or why not.
+pub type ContinuationResult = Result<(Vec<Y>, SolveReport), ContinuationError>;
 
 /// Continue in s from 0 to 1 from `guess`; `solve` runs the atmospheric solver on one
 /// model. Returns the s = 1 result with the summed iterations and wall time, or the
@@ -98,12 +124,12 @@ pub fn continue_in_air(
     bc: &Boundary,
     guess: &[Y],
     mut solve: impl FnMut(&EndoModel, &Boundary, &[Y]) -> SolveResult,
-) -> (SolveResult, Continuation) {
+) -> (ContinuationResult, Continuation) {
     let mut record = Continuation {
         solves: 0,
         path: Vec::new(),
     };
-    let (mut its, mut ms) = (0, 0.0);
+    let mut work: Option<SolveReport> = None;
     let mut nodes = guess.to_vec();
     let mut s = 0.0;
     let mut step = FIRST_STEP;
@@ -111,24 +137,28 @@ pub fn continue_in_air(
     loop {
         record.solves += 1;
         match solve(&model.with_aero_scale(target), bc, &nodes) {
-            Ok((y, i, res, t)) => {
-                its += i;
-                ms += t;
+            Ok((y, report)) => {
+                match &mut work {
+                    Some(w) => w.absorb(&report),
+                    None => work = Some(report),
+                }
                 nodes = y;
                 s = target;
                 record.path.push(s);
                 if s >= 1.0 {
-                    return (Ok((nodes, its, res, ms)), record);
+                    let work = work.expect("a solve converged");
+                    return (Ok((nodes, work)), record);
                 }
                 step *= GROWTH;
             }
-            Err(message) => {
+            Err(source) => {
                 if record.path.is_empty() || step / 2.0 < MIN_STEP {
-                    let msg = format!(
-                        "{message} (aerodynamic continuation stopped at scale {s:.4} after {} solves)",
-                        record.solves
-                    );
-                    return (Err(msg), record);
+                    let e = ContinuationError::Air {
+                        source,
+                        scale: s,
+                        solves: record.solves,
+                    };
+                    return (Err(e), record);
                 }
                 step /= 2.0;
             }

@@ -24,10 +24,13 @@ use crate::endo::bvp::{join, split, Boundary, Half, Y};
 use crate::endo::fd::{solve_fd, FdOptions};
 use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
 use crate::endo::problem::{EndoModel, ThrustHistory};
+use crate::endo::EndoError;
 use crate::mission::{EndoSolver, Mission, StartState};
+use crate::solver::{diagnostics, Reported, SolveReport, Termination};
 use crate::vacuum::costate;
 use crate::vacuum::liftoff::{self, LiftoffSolution};
 use crate::vacuum::plan::{self as vplan, VacuumPlan};
+use homotopy::ContinuationError;
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
@@ -159,11 +162,19 @@ pub enum JunctionError {
         residual: f64,
         iterations: usize,
     },
-    #[error("atmospheric solver ({solver}) at junction iteration {iteration}: {message}")]
+    #[error("atmospheric solver ({solver}) at junction iteration {iteration}: {source}")]
     Endo {
         solver: &'static str,
         iteration: usize,
-        message: String,
+        source: EndoError,
+    },
+    #[error("atmospheric solver ({solver}) at junction iteration {iteration}: {direct}; mesh continuation: {mesh}; aerodynamic continuation: {air}")]
+    Continuation {
+        solver: &'static str,
+        iteration: usize,
+        direct: EndoError,
+        mesh: ContinuationError,
+        air: ContinuationError,
     },
     #[error("atmospheric model: {0}")]
     Model(String),
@@ -175,15 +186,6 @@ pub enum JunctionError {
     },
 }
 
-/// Work done by one of the solvers, summed over the junction iterations.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SolverWork {
-    pub name: String,
-    pub iterations: usize,
-    pub residual_norm: f64,
-    pub wall_ms: f64,
-}
-
 /// A converged ascent from lift-off.
 #[derive(Debug, Clone)]
 pub struct AscentPlan {
@@ -192,9 +194,12 @@ pub struct AscentPlan {
     /// The atmospheric solution at the nodes tau_i = i h (Eq. 5.5).
     pub nodes: Vec<Y>,
     pub vacuum: VacuumPlan,
-    pub endo_work: SolverWork,
-    pub vacuum_work: SolverWork,
-    pub junction_work: SolverWork,
+    /// The atmospheric solver's work, summed over the junction iterations.
+    pub endo_work: SolveReport,
+    /// The vacuum solver's (AMS) work, summed over the junction iterations.
+    pub vacuum_work: SolveReport,
+    /// The junction iteration itself: iterations, the last jump |x~ - x| as residual.
+    pub junction_work: SolveReport,
     /// The costate jump |p_endo(tau_1) - p_vac(tau_1)| (zero up to the atmospheric
     /// boundary condition) and state jump at the last iteration.
     pub state_jump: f64,
@@ -302,10 +307,12 @@ fn run_solver(
         EndoSolver::Fd => {
             let t = Instant::now();
             let out = solve_fd(model, bc, guess, &fd);
-            if std::env::var("ASCENT_DEBUG").is_ok() {
-                match &out {
-                    Ok((_, r)) => eprintln!(
-                        "  fd n {} s {}: {} its, {} halvings, {} rhs, {} jac, {:.2} ms",
+            let observer = diagnostics();
+            match &out {
+                Ok((_, r)) => observer.event(
+                    "fd",
+                    format_args!(
+                        "n {} s {}: {} its, {} halvings, {} rhs, {} jac, {:.2} ms",
                         bc.n,
                         model.aero_scale(),
                         r.iterations,
@@ -314,23 +321,27 @@ fn run_solver(
                         r.jacobian_evaluations,
                         r.wall_ms
                     ),
-                    Err(e) => eprintln!(
-                        "  fd n {} s {}: failed after {:.2} ms: {e}",
+                ),
+                Err(e) => observer.event(
+                    "fd",
+                    format_args!(
+                        "n {} s {}: failed after {:.2} ms: {e}",
                         bc.n,
                         model.aero_scale(),
                         t.elapsed().as_secs_f64() * 1e3
                     ),
-                }
+                ),
             }
-            out.map(|(y, r)| (y, r.iterations, r.residual_norm, r.wall_ms))
-                .map_err(|e| e.to_string())
+            out.map(|(y, r)| (y, r.solve_report()))
+                .map_err(EndoError::from)
         }
         EndoSolver::Fpi => solve_fpi_with(model, bc, guess, &fpi, work)
             .map(|(y, r)| {
-                if std::env::var("ASCENT_DEBUG").is_ok() {
-                    let k = &r.first_costate_sweep;
-                    eprintln!(
-                        "  fpi: {} outer iterations, inner {} + {}, {} nodes by the full-matrix \
+                let k = &r.first_costate_sweep;
+                diagnostics().event(
+                    "fpi",
+                    format_args!(
+                        "{} outer iterations, inner {} + {}, {} nodes by the full-matrix \
                          fallback, {} Anderson restarts; first costate sweep K max {} min {} \
                          avg {:.1}; {} rhs {} jac; {:.0} ms",
                         r.outer_iterations,
@@ -344,11 +355,11 @@ fn run_solver(
                         r.rhs_evaluations,
                         r.jacobian_evaluations,
                         r.wall_ms
-                    );
-                }
-                (y, r.outer_iterations, r.outer_residual, r.wall_ms)
+                    ),
+                );
+                (y, r.solve_report())
             })
-            .map_err(|e| e.to_string()),
+            .map_err(EndoError::from),
     }
 }
 
@@ -379,17 +390,9 @@ fn solve_endo(
     accuracy: Accuracy,
     floor: f64,
     work: &mut FpiWorkspace,
-) -> Result<(Vec<Y>, usize, f64, f64), JunctionError> {
+) -> Result<(Vec<Y>, SolveReport), JunctionError> {
     let fd = FdOptions::default();
-    let name = match solver {
-        EndoSolver::Fd => "fd",
-        EndoSolver::Fpi => "fpi",
-    };
-    let fail = |message| JunctionError::Endo {
-        solver: name,
-        iteration,
-        message,
-    };
+    let name = solver.name();
     match run_solver(
         mission, model, solver, bc, guess, direct_fd, accuracy, floor, work,
     ) {
@@ -402,23 +405,31 @@ fn solve_endo(
                 Ok(done) => return Ok(done),
                 Err(e) => e,
             };
-            if std::env::var("ASCENT_DEBUG").is_ok() {
-                eprintln!("mesh continuation after \"{direct}\": {mesh_error}");
-            }
+            diagnostics().event(
+                "continuation",
+                format_args!("mesh continuation after \"{direct}\": {mesh_error}"),
+            );
             let (result, record) =
                 crate::junction::homotopy::continue_in_air(model, bc, guess, |m, b, g| {
                     run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
                 });
-            if std::env::var("ASCENT_DEBUG").is_ok() {
-                eprintln!("continuation after \"{direct}\": {:?}", record.path);
-            }
-            result.map_err(|e| {
-                fail(format!(
-                    "{direct}; mesh continuation: {mesh_error}; aerodynamic continuation: {e}"
-                ))
+            diagnostics().event(
+                "continuation",
+                format_args!("continuation after \"{direct}\": {:?}", record.path),
+            );
+            result.map_err(|air| JunctionError::Continuation {
+                solver: name,
+                iteration,
+                direct,
+                mesh: mesh_error,
+                air,
             })
         }
-        Err(direct) => Err(fail(direct)),
+        Err(source) => Err(JunctionError::Endo {
+            solver: name,
+            iteration,
+            source,
+        }),
     }
 }
 
@@ -498,10 +509,7 @@ fn plan_leg(
         None => mission.endo.nodes,
     };
     let solver = mission.endo.solver;
-    let solver_name = match solver {
-        EndoSolver::Fd => "fd",
-        EndoSolver::Fpi => "fpi",
-    };
+    let solver_name = solver.name();
     // First x(tau_1) and profile.
     let (mut x1, mut profile, mut vac): (Half, Option<Vec<Y>>, Option<VacuumPlan>) = match warm {
         Some(w) => {
@@ -544,21 +552,12 @@ fn plan_leg(
             (x, Some(prof), None)
         }
     };
-    let mut endo_work = SolverWork {
-        name: solver_name.into(),
-        iterations: 0,
-        residual_norm: f64::NAN,
-        wall_ms: 0.0,
-    };
-    let mut vac_work = SolverWork {
-        name: "ams".into(),
-        iterations: 0,
-        residual_norm: f64::NAN,
-        wall_ms: 0.0,
-    };
+    let mut endo_work = SolveReport::new(solver_name);
+    let mut vac_work = SolveReport::new("ams");
     let mut first_profile_costate_pending = warm.is_none();
     let mut accel = crate::junction::accel::Anderson::new(opts.anderson_depth, opts.relaxation);
     let (mut tight, mut last_jump) = (false, None);
+    let mut jumps = Vec::new();
     // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
     let mut work = FpiWorkspace::default();
     for k in 0..opts.max_iterations {
@@ -590,9 +589,7 @@ fn plan_leg(
                 source: e,
             })?,
         };
-        vac_work.iterations += plan.report.iterations;
-        vac_work.residual_norm = plan.report.residual_norm;
-        vac_work.wall_ms += plan.report.wall_ms;
+        vac_work.absorb(&plan.report.solve_report());
         let (_, p1) = plan.setup.problem.arc_start(&plan.z, 0);
         // Step 3: the atmospheric TPBVP with x(tau0) = x0, p(tau_1) = p1.
         let bc = Boundary {
@@ -627,7 +624,7 @@ fn plan_leg(
             None => Accuracy::Relative,
             Some(j) => Accuracy::Jump(j),
         };
-        let (nodes, its, res, ms) = solve_endo(
+        let (nodes, endo_report) = solve_endo(
             mission,
             &model,
             solver,
@@ -639,17 +636,18 @@ fn plan_leg(
             opts.endo_floor,
             &mut work,
         )?;
-        endo_work.iterations += its;
-        endo_work.residual_norm = res;
-        endo_work.wall_ms += ms;
+        let (its, res) = (endo_report.iterations, endo_report.residual);
+        endo_work.absorb(&endo_report);
         let (x1_new, _) = split(nodes.last().expect("nodes"));
         let jump = (x1_new - x1).norm();
-        if std::env::var("ASCENT_DEBUG").is_ok() {
-            eprintln!(
-                "junction {k}: jump {jump:.3e} endo its {its} res {res:.2e} ams its {}",
+        diagnostics().iteration("junction", k, jump);
+        diagnostics().event(
+            "junction",
+            format_args!(
+                "{k}: jump {jump:.3e} endo its {its} res {res:.2e} ams its {}",
                 plan.report.iterations
-            );
-        }
+            ),
+        );
         // An inexact solve (FPI_REDUCTION, FD_REDUCTION) is repeated tight before the plan
         // is accepted.
         let precise = accuracy == Accuracy::Tight
@@ -659,12 +657,15 @@ fn plan_leg(
             };
         tight |= jump <= opts.tolerance;
         last_jump = Some(jump);
+        jumps.push(jump);
         if jump <= opts.tolerance && precise {
-            let junction_work = SolverWork {
-                name: "junction".into(),
+            let junction_work = SolveReport {
+                termination: Termination::Converged,
                 iterations: k + 1,
-                residual_norm: jump,
+                residual: jump,
                 wall_ms: t_start.elapsed().as_secs_f64() * 1e3,
+                history: jumps.clone(),
+                ..SolveReport::new("junction")
             };
             return Ok(AscentPlan {
                 model,

@@ -16,6 +16,7 @@ use crate::junction::{
 };
 use crate::mission::guidance_y_axis;
 use crate::mission::{Mission, TruthOptions};
+use crate::solver::diagnostics;
 use crate::truth::{
     start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings, TruthState,
 };
@@ -138,9 +139,7 @@ pub fn throttle_samples_from(
         })
         .collect();
     let flight = law.fly(from, &phases, &mut steer).map_err(fail)?;
-    if std::env::var("ASCENT_DEBUG").is_ok() {
-        eprintln!("throttle flight: {:?}", flight.stats);
-    }
+    diagnostics().event("throttle", format_args!("flight: {:?}", flight.stats));
     let mut taus: Vec<f64> = Vec::with_capacity(flight.samples.len());
     let mut etas: Vec<f64> = Vec::with_capacity(flight.samples.len());
     for s in &flight.samples {
@@ -343,12 +342,14 @@ fn settle(
             ..*opts
         };
         k += 1;
-        if std::env::var("ASCENT_DEBUG").is_ok() {
-            eprintln!(
-                "throttle update {k}: change {change:.3e}, step {max_step:.4}, junction tolerance {:.1e}",
+        diagnostics().iteration("throttle", k, change);
+        diagnostics().event(
+            "throttle",
+            format_args!(
+                "update {k}: change {change:.3e}, step {max_step:.4}, junction tolerance {:.1e}",
                 loose.tolerance
-            );
-        }
+            ),
+        );
         match plan_with_history(mission, hist, &loose, Some(&plan)) {
             Ok(next) => {
                 plan = next;

@@ -140,6 +140,16 @@ pub enum EndoSolver {
     Fd,
 }
 
+impl EndoSolver {
+    /// The name in mission files, `--set endo.solver=...` and every output: `fd` or `fpi`.
+    pub fn name(self) -> &'static str {
+        match self {
+            EndoSolver::Fd => "fd",
+            EndoSolver::Fpi => "fpi",
+        }
+    }
+}
+
 /// FPI algorithm (Sec. 5.2.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]

@@ -3,6 +3,7 @@
 use crate::mission::{Target, TargetKind};
 use crate::model::elements;
 use crate::model::planet::Planet;
+use crate::solver::SolveReport;
 use nalgebra::Vector3;
 use serde::Serialize;
 
@@ -14,6 +15,18 @@ pub struct SolverStats {
     pub iterations: usize,
     pub residual_norm: f64,
     pub wall_ms: f64,
+}
+
+impl From<&SolveReport> for SolverStats {
+    fn from(r: &SolveReport) -> Self {
+        Self {
+            name: r.solver.to_string(),
+            converged: r.converged(),
+            iterations: r.iterations,
+            residual_norm: r.residual,
+            wall_ms: r.wall_ms,
+        }
+    }
 }
 
 /// Event times (s from lift-off); None where the flight has no such event.
@@ -125,4 +138,8 @@ pub struct Summary {
     /// Reference radius behind each vacuum arc's linear-gravity Schuler frequency (m).
     pub gravity_reference_radius_m: Vec<f64>,
     pub truth_check: Option<TruthCheck>,
+    /// Wall time of the whole plan (ms): every solve (the throttle and junction fixed
+    /// points, AMS, FD or FPI, the continuations) and the truth check; the `solvers[]`
+    /// entries count each solver's own share.
+    pub total_wall_ms: f64,
 }

@@ -10,18 +10,8 @@ use nalgebra::DVector;
 use serde::Serialize;
 use std::time::Instant;
 
-/// How a Newton solve ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Termination {
-    Converged,
-    MaxIterations,
-    /// No step 2^-j (j <= 40) decreased |S| inside the bounds.
-    LineSearchFailed,
-    SingularJacobian,
-    /// The coast propagation failed (e.g. the Kepler solver did not converge).
-    PropagationFailed,
-}
+pub use crate::solver::Termination;
+use crate::solver::{Reported, SolveReport};
 
 /// Statistics of a solve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -37,6 +27,20 @@ pub struct NewtonReport {
 impl NewtonReport {
     pub fn converged(&self) -> bool {
         self.termination == Termination::Converged
+    }
+}
+
+impl Reported for NewtonReport {
+    /// The Newton iteration in the common shape (the residual is |S|).
+    fn solve_report(&self) -> SolveReport {
+        SolveReport {
+            termination: self.termination,
+            iterations: self.iterations,
+            residual: self.residual_norm,
+            wall_ms: self.wall_ms,
+            history: self.history.clone(),
+            ..SolveReport::new("ams")
+        }
     }
 }
 

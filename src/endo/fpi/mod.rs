@@ -33,6 +33,7 @@ use crate::endo::bvp::{join, split, Boundary, Half, Rhs, Y};
 use crate::endo::grid::{self, Counted};
 use crate::endo::nodal::{costate_sweep, state_sweep, NodeFailure, NodeSettings, SweepCount};
 use crate::endo::relax::{direct_proportion_theta, Mat6, Relaxation};
+use crate::solver::{Reported, SolveReport, Termination};
 use std::time::Instant;
 
 /// Per-node iteration counts K of one sweep and their statistics (Tables 6.6-6.8).
@@ -85,6 +86,22 @@ pub struct FpiReport {
     pub rhs_evaluations: usize,
     pub jacobian_evaluations: usize,
     pub wall_ms: f64,
+}
+
+impl Reported for FpiReport {
+    /// The outer loop's work in the common shape (the residual is Eq. 5.13's sum).
+    fn solve_report(&self) -> SolveReport {
+        SolveReport {
+            solver: "fpi",
+            termination: Termination::Converged,
+            iterations: self.outer_iterations,
+            residual: self.outer_residual,
+            rhs_evaluations: self.rhs_evaluations,
+            jacobian_evaluations: self.jacobian_evaluations,
+            wall_ms: self.wall_ms,
+            history: Vec::new(),
+        }
+    }
 }
 
 /// What one FPI solve leaves for the next on the same grid, for a sequence of nearby
