@@ -50,6 +50,10 @@ pub const CHORD_STEP: f64 = 1e-3;
 
 /// An accepted step length below this (6 or more halvings) counts as a stalled iteration.
 pub const STALL_LAMBDA: f64 = 1.0 / 32.0;
+/// Sufficient decrease of the line search: phi(y + lambda dy) <= (1 - c lambda) phi(y) with
+/// c = 2e-4 (half of the 1e-4 of the Armijo rule on |E|^2, Dennis and Schnabel's value, in
+/// the form the module docs give).
+pub const ARMIJO_C: f64 = 2e-4;
 
 impl Default for FdOptions {
     fn default() -> Self {
@@ -256,7 +260,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             }
             if let Ok((phi_t, res_t)) = residual(&rhs, bc, &trial, &mut e, &mut memo_trial) {
                 let small = res <= opts.residual_tol && full <= opts.step_tol;
-                if small || phi_t <= (1.0 - 2e-4 * lambda) * phi {
+                if small || phi_t <= (1.0 - ARMIJO_C * lambda) * phi {
                     (phi, res) = (phi_t, res_t);
                     halvings += halving;
                     accepted = true;

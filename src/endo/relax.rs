@@ -11,6 +11,13 @@
 
 use nalgebra::{SMatrix, SVector};
 
+/// Convergence threshold of nalgebra's real Schur iteration for the eigenvalues of G
+/// (relative to the matrix norm; 1e-14 is a few ulps above rounding for a 6x6 G of order 1).
+const SCHUR_EPS: f64 = 1e-14;
+/// Iteration cap of that Schur decomposition (a 6x6 matrix needs a few dozen sweeps; no
+/// cap at all would hang on a pathological G).
+const SCHUR_MAX_ITERATIONS: usize = 500;
+
 /// A 6x6 Jacobian G of a nodal map (Eq. 5.15).
 pub type Mat6 = SMatrix<f64, 6, 6>;
 
@@ -97,7 +104,9 @@ pub fn spectral_radius_theta(g: &Mat6) -> Option<f64> {
     if !g.iter().all(|v| v.is_finite()) {
         return None;
     }
-    let eig = g.try_schur(1e-14, 500)?.complex_eigenvalues();
+    let eig = g
+        .try_schur(SCHUR_EPS, SCHUR_MAX_ITERATIONS)?
+        .complex_eigenvalues();
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
     for l in eig.iter() {
         // a_k = lambda_k - 1 = b_k + j c_k (Eq. 5.46).

@@ -25,7 +25,7 @@ impl EnergyCutoff {
             TargetKind::Four | TargetKind::Five => true,
             TargetKind::Elements => t.elements.contains(&OrbitElement::SemiMajorAxis),
         };
-        let r_star = mission.planet.radius_m + t.insertion_altitude_km * 1e3;
+        let r_star = t.insertion_radius_m(&mission.planet);
         fixes_a.then(|| Self {
             mu_m3_s2: mission.planet.mu_m3_s2,
             semi_major_axis_m: r_star / (1.0 - t.eccentricity),

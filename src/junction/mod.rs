@@ -101,9 +101,8 @@ impl JunctionOptions {
 /// iteration's profile), else [`FpiOptions::dissertation`] (Sec. 5.2.5); the algorithm
 /// and the relaxations as `[endo]` says.
 pub fn fpi_options(mission: &Mission) -> FpiOptions {
-    use crate::endo::fpi::Algorithm;
     use crate::endo::relax::Relaxation;
-    use crate::mission::{FpiAlgorithm, RelaxationChoice as R};
+    use crate::mission::RelaxationChoice as R;
     let d = if mission.endo.fpi_acceleration {
         FpiOptions {
             guess_start: true,
@@ -124,10 +123,7 @@ pub fn fpi_options(mission: &Mission) -> FpiOptions {
         _ => Relaxation::DirectProportion { c: 0.9 },
     };
     FpiOptions {
-        algorithm: match mission.endo.algorithm {
-            FpiAlgorithm::F1 => Algorithm::F1,
-            FpiAlgorithm::F2 => Algorithm::F2,
-        },
+        algorithm: mission.endo.algorithm,
         inner: map(mission.endo.inner_relaxation, dp),
         outer: map(mission.endo.outer_relaxation, dp),
         ..d

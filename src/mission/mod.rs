@@ -150,7 +150,8 @@ impl EndoSolver {
     }
 }
 
-/// FPI algorithm (Sec. 5.2.2).
+/// FPI algorithm (Sec. 5.2.2): which loop is outer (the solver's
+/// [`crate::endo::fpi::Algorithm`] is this type).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FpiAlgorithm {
@@ -160,7 +161,9 @@ pub enum FpiAlgorithm {
     F2,
 }
 
-/// A relaxation of Sec. 5.2.4 for one of the FPI loops.
+/// A relaxation of Sec. 5.2.4 for one of the FPI loops, as a mission file chooses it (the
+/// solver's [`crate::endo::relax::Relaxation`] carries the parameters, e.g. the c of
+/// Direct Proportion, that [`crate::junction::fpi_options`] fills in).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RelaxationChoice {

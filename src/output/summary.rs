@@ -87,7 +87,7 @@ impl Insertion {
 
     /// Errors against the target (Eqs. 4.15-4.16: insertion at perigee).
     pub fn errors(&self, target: &Target, planet: &Planet) -> InsertionErrors {
-        let r_star = planet.radius_m + target.insertion_altitude_km * 1e3;
+        let r_star = target.insertion_radius_m(planet);
         let e = target.eccentricity;
         let v_star = (planet.mu_m3_s2 * (1.0 + e) / r_star).sqrt();
         let wrap = |d: f64| (d + 180.0).rem_euclid(360.0) - 180.0;

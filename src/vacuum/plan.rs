@@ -128,7 +128,7 @@ pub fn setup(
         arc_segments.push(Some(k));
     }
     let target = &mission.target;
-    let r_star = scales.len_nd(mission.planet.radius_m + target.insertion_altitude_km * 1e3);
+    let r_star = scales.len_nd(target.insertion_radius_m(&mission.planet));
     let r0 = scales.pos_nd(&start.position_m);
     let r_bar = match mission.vacuum.gravity_reference {
         GravityReference::Mean | GravityReference::PerArc => 0.5 * (r0.norm() + r_star),

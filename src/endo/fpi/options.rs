@@ -24,14 +24,9 @@ use crate::endo::relax::Relaxation;
 /// O(h^2) discretisation error, and the outer loop tightens it as it converges.
 pub const INEXACT_CAP: f64 = 1e-6;
 
-/// Which loop is outer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Algorithm {
-    /// Outer loop on the state profile {x} (Algorithm F1).
-    F1,
-    /// Outer loop on the costate profile {p} (Algorithm F2).
-    F2,
-}
+/// Which loop is outer: F1 on the state profile {x}, F2 on the costate profile {p}
+/// (Sec. 5.2.2). One definition, the mission file's.
+pub use crate::mission::FpiAlgorithm as Algorithm;
 
 /// Settings of the FPI method (tolerances in the nondimensional units of Sec. 3.2).
 #[derive(Debug, Clone, Copy, PartialEq)]

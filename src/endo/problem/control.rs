@@ -78,6 +78,10 @@ pub const GRID_STEP_RAD: f64 = 0.1;
 pub const PHI_PARALLEL_RAD: f64 = 1e-9;
 /// pi - Phi below which p_V counts as antiparallel to V_r (rad).
 pub const PHI_ANTIPARALLEL_RAD: f64 = 1e-6;
+/// |Y_G x e| below which the up-normal u of the relative velocity is undefined (V_r along
+/// the guidance Y axis, a state never flown): the heads-up sign convention then falls back
+/// to any unit normal.
+pub const MIN_UP_NORMAL_NORM: f64 = 1e-12;
 /// Iteration cap of the safeguarded Newton refinement (it converges in < 10 in practice).
 const MAX_NEWTON_ITERATIONS: usize = 60;
 
@@ -191,7 +195,7 @@ pub(crate) fn optimal_axis<'a>(
     }
     let y_unit = y_g.normalize();
     let c = y_unit.cross(&e);
-    let u = (c.norm() > 1e-12).then(|| c.normalize());
+    let u = (c.norm() > MIN_UP_NORMAL_NORM).then(|| c.normalize());
     let w = if phi >= PHI_PARALLEL_RAD {
         perp / perp_n
     } else {

@@ -47,6 +47,11 @@ use nalgebra::{Matrix2, Vector2, Vector3};
 pub const MAX_STEP_RAD: f64 = 0.1;
 /// Newton stops after a step below this (rad) taken with a negative-definite Hessian.
 pub const STEP_TOL_RAD: f64 = 1e-12;
+
+/// Below this squared norm (of (e.1_b, e.1_n), or of 1 - s^2 for the sideslip) the
+/// relative velocity lies along the body y axis: alpha (or beta) is taken as 0 with zero
+/// derivatives, a state never flown (|V_r| >= 1e-15 in units of sqrt(R0 g0) is 8e-12 m/s).
+pub const DEGENERATE_NORM2: f64 = 1e-30;
 /// Iteration cap of the refinement (it takes < 10 from the scan's seeds in the tests).
 pub const MAX_ITERATIONS: usize = 60;
 /// |psi| is kept below this (rad): 1_b = +-Y_G is the coordinates' pole (never flown).
@@ -151,7 +156,11 @@ impl<'a> HeadsUpH<'a> {
         let s = cp * e[2] - sp * e[0];
         let r2 = a * a + c * c;
         // V_r along the body y axis (never flown): alpha := 0 (flat, see `terms`).
-        let alpha = if r2 <= 1e-30 { 0.0 } else { c.atan2(a) };
+        let alpha = if r2 <= DEGENERATE_NORM2 {
+            0.0
+        } else {
+            c.atan2(a)
+        };
         let beta = s.clamp(-1.0, 1.0).asin();
         let (ca, cn) = self.slice.eval(alpha);
         let k = self.kv2;
@@ -392,7 +401,7 @@ fn same_bits(a: &Vector2<f64>, b: &Vector2<f64>) -> bool {
 /// [[-c, 0], [0, 0]]), given r2 = a^2 + c^2 and the value `angle` = atan2(c, a)
 /// ([`HeadsUpH::point`]).
 fn alpha_jet(a: &Jet, c: f64, c1: f64, r2: f64, angle: f64) -> Jet {
-    if r2 <= 1e-30 {
+    if r2 <= DEGENERATE_NORM2 {
         // V_r along the body y axis (never flown): alpha := 0, flat.
         return (0.0, [0.0; 2], [[0.0; 2]; 2]);
     }
@@ -420,7 +429,7 @@ fn alpha_jet(a: &Jet, c: f64, c1: f64, r2: f64, angle: f64) -> Jet {
 /// +-1_y, never flown: flat there).
 fn asin_jet(s: &Jet, angle: f64) -> Jet {
     let q2 = 1.0 - s.0 * s.0;
-    if q2 <= 1e-30 {
+    if q2 <= DEGENERATE_NORM2 {
         return (angle, [0.0; 2], [[0.0; 2]; 2]);
     }
     let q = q2.sqrt();

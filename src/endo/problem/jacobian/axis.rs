@@ -4,11 +4,13 @@
 //! other case.
 
 use super::scalar::{cross_re, dot, dot_re, eps, lift, lin, norm, plus, scale, unit, Num, V3};
-use super::Local;
+use super::LocalJet;
 use crate::endo::bvp::Y;
 use crate::endo::problem::aero_terms::AlphaSlice;
-use crate::endo::problem::control::{Control, ControlCase, BRACKET_MARGIN_RAD, PHI_PARALLEL_RAD};
-use crate::endo::problem::heads_up::HeadsUpH;
+use crate::endo::problem::control::{
+    Control, ControlCase, BRACKET_MARGIN_RAD, MIN_UP_NORMAL_NORM, PHI_PARALLEL_RAD,
+};
+use crate::endo::problem::heads_up::{HeadsUpH, DEGENERATE_NORM2};
 use crate::endo::problem::{parts, EndoModel, Found};
 use crate::model::frames::{AeroFrame, PAD_SPEED_THRESHOLD};
 use nalgebra::{Matrix2, Vector2, Vector3};
@@ -84,7 +86,7 @@ impl EndoModel {
     }
 
     /// The optimal 1_b of `opt` as a function of y (module docs).
-    pub(super) fn axis_in<T: Num>(&self, opt: &Optimum, l: &Local<T>, pv: &V3<T>) -> V3<T> {
+    pub(super) fn axis_in<T: Num>(&self, opt: &Optimum, l: &LocalJet<T>, pv: &V3<T>) -> V3<T> {
         let control = &opt.control;
         let moving = l.speed.re() > PAD_SPEED_THRESHOLD;
         let heads_up = self.aero_frame == AeroFrame::HeadsUp;
@@ -105,7 +107,7 @@ impl EndoModel {
                 let perp_n = norm(&perp);
                 let phi_re = perp_n.re().atan2(along.re());
                 let c = cross_re(&self.y_g, &e);
-                let u = (norm(&c).re() > 1e-12).then(|| unit(&c));
+                let u = (norm(&c).re() > MIN_UP_NORMAL_NORM).then(|| unit(&c));
                 let (w, phi) = if phi_re >= PHI_PARALLEL_RAD {
                     (scale(&perp, perp_n.recip()), perp_n.atan2(along))
                 } else {
@@ -141,7 +143,7 @@ impl EndoModel {
     }
 
     /// (h'(beta)/P in T, h''(beta)/P real) at the real beta, as [`super::super::control::Plane::dh`].
-    fn dh_in<T: Num>(l: &Local<T>, phi: T, s: f64, beta: f64) -> (T, f64) {
+    fn dh_in<T: Num>(l: &LocalJet<T>, phi: T, s: f64, beta: f64) -> (T, f64) {
         let c = l.coefficients.eval(l.mach, T::from(s * beta));
         let kv2 = l.kv2;
         let (a, a1, n, n1) = (kv2 * c.ca, kv2 * c.ca_alpha, kv2 * c.cn, kv2 * c.cn_alpha);
@@ -157,7 +159,7 @@ impl EndoModel {
 
     /// Heads-up stationary 1_b*(y): x* + dx with dx = -H_xx^{-1} d(grad H)/dy dy (implicit
     /// function theorem on grad_(theta, psi) H = 0), grad H evaluated in T at the real x*.
-    fn heads_up_axis_in<T: Num>(o: &HeadsUpOptimum, l: &Local<T>, pv: &V3<T>) -> V3<T> {
+    fn heads_up_axis_in<T: Num>(o: &HeadsUpOptimum, l: &LocalJet<T>, pv: &V3<T>) -> V3<T> {
         let [x0, z0, y] = &o.basis;
         let comp = |v: &V3<T>| [dot_re(x0, v), dot_re(z0, v), dot_re(y, v)];
         let e = l.unit_vr();
@@ -174,7 +176,7 @@ impl EndoModel {
 /// dH/d(theta, psi) at the real `x` in the fixed basis of [`HeadsUpOptimum`], from the
 /// components `e` of 1_Vr and `p` of p_V in (X0, Z0, y): the first derivatives of
 /// [`HeadsUpH::eval`] (see the docs of module `heads_up`), in T.
-fn heads_up_gradient<T: Num>(x: &Vector2<f64>, l: &Local<T>, e: &V3<T>, p: &V3<T>) -> [T; 2] {
+fn heads_up_gradient<T: Num>(x: &Vector2<f64>, l: &LocalJet<T>, e: &V3<T>, p: &V3<T>) -> [T; 2] {
     let (st, ct) = x[0].sin_cos();
     let (sp, cp) = x[1].sin_cos();
     let rot = |v: &V3<T>| (v[0] * ct + v[1] * st, v[0] * st - v[1] * ct, v[2]);
@@ -192,7 +194,7 @@ fn heads_up_gradient<T: Num>(x: &Vector2<f64>, l: &Local<T>, e: &V3<T>, p: &V3<T
     let r2 = a * a + c * c;
     let alpha = c.atan2(a);
     let d_alpha = |i: usize| {
-        if r2.re() <= 1e-30 {
+        if r2.re() <= DEGENERATE_NORM2 {
             T::zero()
         } else {
             (a * dc[i] - c * da[i]) / r2
@@ -201,7 +203,7 @@ fn heads_up_gradient<T: Num>(x: &Vector2<f64>, l: &Local<T>, e: &V3<T>, p: &V3<T
     let q2 = -s * s + 1.0;
     let beta = s.asin();
     let d_beta = |i: usize| {
-        if q2.re() <= 1e-30 {
+        if q2.re() <= DEGENERATE_NORM2 {
             T::zero()
         } else {
             ds[i] / q2.sqrt()

@@ -69,7 +69,7 @@ use crate::model::frames::{
 pub const CURVATURE_STEP_M: f64 = 0.5;
 
 /// [`super::aero_terms::Local`] in the scalar T.
-struct Local<T> {
+struct LocalJet<T> {
     r: V3<T>,
     rn: T,
     vr: V3<T>,
@@ -93,7 +93,7 @@ struct Local<T> {
     coefficients: Coefficients,
 }
 
-impl<T: Num> Local<T> {
+impl<T: Num> LocalJet<T> {
     /// unit(V_r), computed once off the pad.
     fn unit_vr(&self) -> V3<T> {
         if self.speed.re() > PAD_SPEED_THRESHOLD {
@@ -222,7 +222,7 @@ impl EndoModel {
 
     /// [`EndoModel::local`] in T: the altitude profiles to first order about the real
     /// altitude, their slopes with the differenced curvatures.
-    fn local_in<T: Num>(&self, tau: f64, r: &V3<T>, v: &V3<T>) -> Local<T> {
+    fn local_in<T: Num>(&self, tau: f64, r: &V3<T>, v: &V3<T>) -> LocalJet<T> {
         let rn = norm(r);
         let r0 = self.scales.length_m;
         let alt = (rn - 1.0) * r0;
@@ -274,7 +274,7 @@ impl EndoModel {
             AeroFrame::HeadsUp => coefficients.normal_slope_at_zero_alpha(mach),
             AeroFrame::ZeroSideslip => (T::zero(), T::zero()),
         };
-        Local {
+        LocalJet {
             r: *r,
             rn,
             vr,
@@ -297,7 +297,7 @@ impl EndoModel {
 
     /// alpha, 1_n, 1_Vr, 1_y and beta of the unit body axis `ub` in the model's convention
     /// ([`crate::model::frames::aero_geometry_with`]).
-    fn geometry_in<T: Num>(&self, ub: &V3<T>, l: &Local<T>) -> Geometry<T> {
+    fn geometry_in<T: Num>(&self, ub: &V3<T>, l: &LocalJet<T>) -> Geometry<T> {
         match self.aero_frame {
             AeroFrame::HeadsUp => self.heads_up_geometry_in(ub, l),
             AeroFrame::ZeroSideslip => self.zero_sideslip_geometry_in(ub, l),
@@ -307,7 +307,7 @@ impl EndoModel {
     /// Heads-up: 1_n = unit(Y_G x 1_b) (held, from [`heads_up_normal`], within
     /// `CROSS_RANGE_AXIS_SIN` of 1_b = +-Y_G), 1_y = 1_b x 1_n,
     /// alpha = atan2(-1_Vr.1_n, 1_Vr.1_b), beta = asin(1_Vr.1_y); at the pad alpha = beta = 0.
-    fn heads_up_geometry_in<T: Num>(&self, ub: &V3<T>, l: &Local<T>) -> Geometry<T> {
+    fn heads_up_geometry_in<T: Num>(&self, ub: &V3<T>, l: &LocalJet<T>) -> Geometry<T> {
         let c = cross_re(&self.y_g, ub);
         let un = if norm(&c).re() > CROSS_RANGE_AXIS_SIN {
             unit(&c)
@@ -342,7 +342,7 @@ impl EndoModel {
 
     /// Zero sideslip ([`crate::model::frames::aero_geometry_with`], MODEL.md): 1_n in the plane of
     /// 1_b and V_r on the side of u = unit(Y_G x 1_Vr); beta = 0.
-    fn zero_sideslip_geometry_in<T: Num>(&self, ub: &V3<T>, l: &Local<T>) -> Geometry<T> {
+    fn zero_sideslip_geometry_in<T: Num>(&self, ub: &V3<T>, l: &LocalJet<T>) -> Geometry<T> {
         let up_normal = |uvr: &V3<T>| {
             let c = cross_re(&self.y_g, uvr);
             if norm(&c).re() > 1e-12 {
