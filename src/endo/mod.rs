@@ -12,16 +12,10 @@ pub mod block;
 pub mod fd;
 pub mod fpi;
 pub mod grid;
-#[cfg(test)]
-mod mission_k_tests;
 pub mod nodal;
-#[cfg(test)]
-mod nodal_reuse_tests;
 pub mod relax;
 #[cfg(test)]
-mod solver_tests;
-#[cfg(test)]
-mod test_models;
+mod tests;
 
 // The atmospheric optimal-control problem (Ch. 3): dynamics, costates, control, Jacobian.
 pub mod problem;

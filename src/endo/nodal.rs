@@ -453,7 +453,7 @@ pub(crate) fn costate_sweep<R: Rhs + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::endo::test_models::Burn;
+    use crate::endo::tests::models::Burn;
 
     /// G of zeta and eta against central differences of the maps (step 1e-6; the maps are
     /// smooth with second derivatives O(h), so truncation and round-off stay below 1e-9).

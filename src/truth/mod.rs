@@ -42,4 +42,4 @@ pub use state::{EventKind, Phase, Sample, Trajectory, TruthEvent, TruthState};
 pub use steering::{Command, Steering, SteeringTable};
 
 #[cfg(test)]
-mod frame_tests;
+mod tests;

@@ -23,10 +23,10 @@
 pub use error::{FpiError, Sweep};
 pub use options::{Algorithm, FpiOptions, INEXACT_CAP};
 
-#[cfg(test)]
-mod accel_tests;
 mod error;
 mod options;
+#[cfg(test)]
+mod tests;
 
 use crate::endo::anderson::Anderson;
 use crate::endo::bvp::{join, split, Boundary, Half, Rhs, Y};

@@ -46,9 +46,7 @@
 //! well); where h'' = 0 beta is held.
 
 mod axis;
-mod dual;
-#[cfg(test)]
-mod dual_tests;
+pub(crate) mod dual;
 mod scalar;
 
 pub(crate) use self::axis::Optimum;

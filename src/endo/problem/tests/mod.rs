@@ -2,6 +2,7 @@
 
 mod control;
 mod costate;
+mod dual;
 mod fits;
 mod flight;
 mod heads_up;

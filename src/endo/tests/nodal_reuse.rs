@@ -4,9 +4,9 @@
 //! nearly parallels V_r), so that the plain iteration diverges. Evaluation and Jacobian
 //! counts pinned.
 
-use super::bvp::Half;
-use super::nodal::{iterate, NodeSettings, SweepCount, ThetaUpdate, REUSE_RATIO};
-use super::relax::{Mat6, Relaxation};
+use crate::endo::bvp::Half;
+use crate::endo::nodal::{iterate, NodeSettings, SweepCount, ThetaUpdate, REUSE_RATIO};
+use crate::endo::relax::{Mat6, Relaxation};
 use std::cell::Cell;
 
 /// g(z) = b + A z + q (z .* z), G = A + 2 q diag(z); A has eigenvalues 3, 0.5, -0.4,

@@ -23,9 +23,9 @@
 //!   Asserted for every rule: K_avg grows as the nodes get fewer (Sec. 6.3.1, last
 //!   conclusion).
 
-use super::bvp::{split, Half};
-use super::nodal::{costate_sweep, NodeSettings, ThetaUpdate};
-use super::relax::{Mat6, Relaxation};
+use crate::endo::bvp::{split, Half};
+use crate::endo::nodal::{costate_sweep, NodeSettings, ThetaUpdate};
+use crate::endo::relax::{Mat6, Relaxation};
 use crate::junction::{plan_from_liftoff, JunctionOptions};
 use crate::mission::load_mission;
 use std::path::PathBuf;

@@ -6,7 +6,7 @@
 //!   A_T(tau) 1_pV), f2 = (w^2 p_V, -p_r), A_T = F/(m0 - q tau); the costate is analytic
 //!   and the state comes from a fine RK4.
 
-use super::bvp::{join, split, Boundary, Half, Jac, Rhs, Y};
+use crate::endo::bvp::{join, split, Boundary, Half, Jac, Rhs, Y};
 use nalgebra::{Matrix3, Vector3};
 
 /// Coefficients (a, b, c, d) of each of the six 2x2 systems.

@@ -1,13 +1,13 @@
-//! FD and FPI on the problems of [`super::test_models`]: closed-form answers, second-order
+//! FD and FPI on the problems of [`crate::endo::tests::models`]: closed-form answers, second-order
 //! convergence, FD = FPI on the same discrete equations, and pinned iteration counts.
 
-use super::bvp::{join, split, Boundary, Half, Y};
-use super::fd::{solve_fd, FdError, FdOptions};
-use super::fpi::{solve_fpi, Algorithm, FpiError, FpiOptions, Sweep};
-use super::grid::flat_guess;
-use super::nodal::ThetaUpdate;
-use super::relax::Relaxation;
-use super::test_models::{Burn, Linear};
+use crate::endo::bvp::{join, split, Boundary, Half, Y};
+use crate::endo::fd::{solve_fd, FdError, FdOptions};
+use crate::endo::fpi::{solve_fpi, Algorithm, FpiError, FpiOptions, Sweep};
+use crate::endo::grid::flat_guess;
+use crate::endo::nodal::ThetaUpdate;
+use crate::endo::relax::Relaxation;
+use crate::endo::tests::models::{Burn, Linear};
 
 fn max_diff(a: &[Y], b: &[Y]) -> f64 {
     a.iter()
@@ -138,7 +138,7 @@ fn fd_newton_count_from_perturbed_profile() {
 /// The burn without its analytic Jacobian: the trait's central-difference default.
 struct NoJacobian(Burn);
 
-impl super::bvp::Rhs for NoJacobian {
+impl crate::endo::bvp::Rhs for NoJacobian {
     type Memo = ();
     fn rhs(&self, tau: f64, y: &Y) -> Y {
         self.0.rhs(tau, y)
@@ -147,7 +147,7 @@ impl super::bvp::Rhs for NoJacobian {
 
 #[test]
 fn fd_with_difference_jacobian_matches_analytic() {
-    use super::bvp::Rhs;
+    use crate::endo::bvp::Rhs;
     let burn = Burn::standard();
     let bc = burn.boundary(0.2, 30);
     let (a, ra) = solve_fd(&burn, &bc, &flat_guess(&bc), &tight_fd()).unwrap();
@@ -168,13 +168,13 @@ fn fd_with_difference_jacobian_matches_analytic() {
 #[test]
 fn fd_reports_singular_blocks_and_non_finite_residuals() {
     struct Scaled(f64);
-    impl super::bvp::Rhs for Scaled {
+    impl crate::endo::bvp::Rhs for Scaled {
         type Memo = ();
         fn rhs(&self, _tau: f64, y: &Y) -> Y {
             y * self.0
         }
-        fn jacobian(&self, _tau: f64, _y: &Y) -> super::bvp::Jac {
-            super::bvp::Jac::identity() * self.0
+        fn jacobian(&self, _tau: f64, _y: &Y) -> crate::endo::bvp::Jac {
+            crate::endo::bvp::Jac::identity() * self.0
         }
     }
     let bc = linear_bc(10);
@@ -246,7 +246,7 @@ const RULES: [Relaxation; 4] = [
 type KRow = (usize, &'static str, Option<(usize, usize, f64, usize)>);
 
 fn k_table(
-    rhs: &dyn super::bvp::Rhs<Memo = ()>,
+    rhs: &dyn crate::endo::bvp::Rhs<Memo = ()>,
     bc_of: impl Fn(usize) -> Boundary,
     base: FpiOptions,
 ) -> Vec<KRow> {

@@ -1,14 +1,14 @@
 //! The FPI options beyond the dissertation ([`super::options`]) on a nonlinear,
 //! coupled test problem ([`Bent`]): each one leaves the solution of Eqs. 5.6-5.7 unchanged
 //! (compared with FD to 1e-9, the outer tolerance being 1e-10) and its counts are pinned.
-//! (The powered-flight problem [`crate::endo::test_models::Burn`] is no test for the outer loop:
+//! (The powered-flight problem [`crate::endo::tests::models::Burn`] is no test for the outer loop:
 //! its costate does not depend on the state, so F1 converges in two outer iterations.)
 
 use crate::endo::bvp::{central_difference_jacobian, Boundary, Half, Jac, Rhs, Y};
 use crate::endo::fd::{solve_fd, FdOptions};
 use crate::endo::fpi::{solve_fpi, solve_fpi_with, FpiOptions, FpiReport, FpiWorkspace};
 use crate::endo::grid::flat_guess;
-use crate::endo::test_models::Linear;
+use crate::endo::tests::models::Linear;
 
 /// [`Linear::mild`] plus eps sin(y_s(i)) in component i, s(i) = (i + 7) mod 12: state
 /// component j is pushed by the costate p_{j+1}, costate component j by the state x_{j+1},

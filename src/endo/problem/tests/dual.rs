@@ -2,8 +2,8 @@
 //! differences, operation by operation, and the Jacobian built on it against the one built
 //! on num-dual through the same generic model.
 
-use super::dual::{Dual9, Num, DIRECTIONS};
 use crate::endo::bvp::{join, Half, Jac, Y};
+use crate::endo::problem::jacobian::dual::{Dual9, Num, DIRECTIONS};
 use crate::endo::problem::tests::{axes, drag_model, mission, model_in, state, vrel, Rng, FRAMES};
 use crate::endo::problem::EndoModel;
 use crate::model::frames::AeroFrame;
