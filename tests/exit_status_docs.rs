@@ -72,8 +72,5 @@ fn the_statuses_are_zero_to_three_and_bad_input_is_two() {
     assert_eq!(codes, [0, 1, 2, 3]);
     let bad: ascent::error::Error = ascent::error::InputError::new("f", "k", "m").into();
     assert_eq!(bad.exit_code(), 2);
-    assert_eq!(
-        ascent::error::Error::NotConverged("x".into()).exit_code(),
-        1
-    );
+    assert_eq!(ascent::error::Error::Other("x".into()).exit_code(), 1);
 }

@@ -57,7 +57,8 @@ fn numbers(line: &str) -> Vec<(usize, usize)> {
             let start = k;
             k += 1;
             while k < b.len()
-                && (b[k].is_ascii_digit() || matches!(b[k], b'.' | b'e' | b'E' | b'-' | b'+' | b'_'))
+                && (b[k].is_ascii_digit()
+                    || matches!(b[k], b'.' | b'e' | b'E' | b'-' | b'+' | b'_'))
             {
                 k += 1;
             }
@@ -151,7 +152,19 @@ fn mutate(text: &str, rng: &mut Rng) -> String {
         // Garbage inserted.
         6 => {
             let i = rng.below(lines.len());
-            let junk = ["\u{0}", "]]", "[[", "=", "\"", "#", "\\", "é", "[x]", "a.b.c = 1", "\t"];
+            let junk = [
+                "\u{0}",
+                "]]",
+                "[[",
+                "=",
+                "\"",
+                "#",
+                "\\",
+                "é",
+                "[x]",
+                "a.b.c = 1",
+                "\t",
+            ];
             let g = junk[rng.below(junk.len())];
             let at = rng.below(lines[i].len() + 1);
             if lines[i].is_char_boundary(at) {
@@ -161,7 +174,9 @@ fn mutate(text: &str, rng: &mut Rng) -> String {
         // An array resized.
         _ => {
             let arrays: Vec<usize> = (0..lines.len())
-                .filter(|&i| lines[i].contains('[') && lines[i].contains(']') && lines[i].contains('='))
+                .filter(|&i| {
+                    lines[i].contains('[') && lines[i].contains(']') && lines[i].contains('=')
+                })
                 .collect();
             if let Some(&i) = arrays.get(rng.below(arrays.len())) {
                 let l = &mut lines[i];
@@ -229,9 +244,8 @@ fn non_finite(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
 
 /// The properties of a plan that reports success.
 fn check_plan(case: usize, m: &Mission, text: &str) {
-    let plan = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        ascent::run::plan::plan(m)
-    }));
+    let plan =
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| ascent::app::plan::plan(m)));
     let plan = match plan {
         Ok(p) => p,
         Err(_) => panic!("case {case}: plan panicked on\n{text}"),
@@ -244,7 +258,10 @@ fn check_plan(case: usize, m: &Mission, text: &str) {
     let mut bad = Vec::new();
     non_finite(&json, "summary", &mut bad);
     // The truth check's numbers are in the same summary.
-    assert!(bad.is_empty(), "case {case}: non-finite {bad:?} in a successful plan of\n{text}");
+    assert!(
+        bad.is_empty(),
+        "case {case}: non-finite {bad:?} in a successful plan of\n{text}"
+    );
     let start_mass = match &m.start {
         Start::State(st) => st.mass_kg,
         Start::Liftoff => m.vehicle.liftoff_mass_kg,
@@ -331,7 +348,11 @@ fn mutated_missions_and_vehicles_are_valid_or_bad_input_never_a_panic() {
                 "case {case}: check exited {code:?} ({stderr}) on\n{}",
                 shown()
             );
-            assert_eq!(code == Some(0), loaded.is_ok(), "case {case}: binary and library differ");
+            assert_eq!(
+                code == Some(0),
+                loaded.is_ok(),
+                "case {case}: binary and library differ"
+            );
             assert!(!stderr.contains("panicked"), "case {case}: {stderr}");
         }
         if let Ok(m) = &loaded {
@@ -347,7 +368,10 @@ fn mutated_missions_and_vehicles_are_valid_or_bad_input_never_a_panic() {
     );
     assert_eq!(valid + invalid, cases);
     if cases >= 1000 {
-        assert!(invalid > cases / 4, "the mutations must break most files: {invalid}");
+        assert!(
+            invalid > cases / 4,
+            "the mutations must break most files: {invalid}"
+        );
         assert!(valid > cases / 20, "and leave some valid: {valid}");
         assert!(planned >= 50, "only {planned} planned");
     }
@@ -364,7 +388,13 @@ fn the_mutations_do_what_they_say() {
         seen.insert(mutate(text, &mut rng));
     }
     assert!(seen.len() > 20, "{seen:?}");
-    assert!(seen.iter().any(|t| t.contains("b = [1, 2, 1.0]")), "arrays grow");
-    assert!(seen.iter().any(|t| t.matches("a = 1.0").count() == 2), "keys duplicate");
+    assert!(
+        seen.iter().any(|t| t.contains("b = [1, 2, 1.0]")),
+        "arrays grow"
+    );
+    assert!(
+        seen.iter().any(|t| t.matches("a = 1.0").count() == 2),
+        "keys duplicate"
+    );
     assert!(seen.iter().any(|t| t.contains("-1.0")), "signs flip");
 }

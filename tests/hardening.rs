@@ -51,9 +51,10 @@ fn scratch(tag: &str) -> PathBuf {
 fn edited_m1(dir: &Path, from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(mission("ch6-m1")).unwrap();
     assert!(text.contains(from), "{from}");
-    let text = text
-        .replace(from, to)
-        .replace("vehicles/generic.toml", &format!("{}/missions/vehicles/generic.toml", root().display()));
+    let text = text.replace(from, to).replace(
+        "vehicles/generic.toml",
+        &format!("{}/missions/vehicles/generic.toml", root().display()),
+    );
     let p = dir.join("m.toml");
     std::fs::write(&p, text).unwrap();
     p.display().to_string()
@@ -76,7 +77,10 @@ fn vectors_need_exactly_three_numbers() {
         "position_m = [1050585.542, -5525164.727, 3131540.353]",
         "position_m = [1050585.542, -5525164.727, 3131540.353, 3131540.353]",
     );
-    let words = ["start.position_m", "expected an array of 3 numbers, got 4 entries"];
+    let words = [
+        "start.position_m",
+        "expected an array of 3 numbers, got 4 entries",
+    ];
     bad_input(&ascent(&["check", &long]), &words);
     let dir = d.join("o").display().to_string();
     bad_input(&ascent(&["plan", &long, "-o", &dir]), &words);
@@ -85,7 +89,10 @@ fn vectors_need_exactly_three_numbers() {
         "velocity_mps = [1612.9474, 606.5787, 1310.2094]",
         "velocity_mps = [1612.9474, 606.5787, 1310.2094, \"x\"]",
     );
-    bad_input(&ascent(&["check", &text]), &["start.velocity_mps[3]", "expected a number"]);
+    bad_input(
+        &ascent(&["check", &text]),
+        &["start.velocity_mps[3]", "expected a number"],
+    );
     let short = edited_m1(
         &d,
         "velocity_mps = [1612.9474, 606.5787, 1310.2094]",
@@ -118,17 +125,44 @@ fn implausible_numbers_are_bad_input_in_check_and_plan() {
     let d = scratch("plausible");
     let dir = d.join("o").display().to_string();
     for (set, words) in [
-        ("target.insertion_altitude_km=1e308", &["[80, 40000] km", "got 1e308"][..]),
-        ("start.time_s=1e300", &["start.time_s", "[0, 86400] s", "got 1e300"]),
-        ("start.position_m=[1e12, 0, 0]", &["start.position_m", "40000 km above"]),
-        ("start.velocity_mps=[20000, 0, 0]", &["start.velocity_mps", "escape speed"]),
-        ("vacuum.gravity_reference={ radius_km = 100 }", &["radius_km", "[6378.137, 46378.137] km"]),
+        (
+            "target.insertion_altitude_km=1e308",
+            &["[80, 40000] km", "got 1e308"][..],
+        ),
+        (
+            "start.time_s=1e300",
+            &["start.time_s", "[0, 86400] s", "got 1e300"],
+        ),
+        (
+            "start.position_m=[1e12, 0, 0]",
+            &["start.position_m", "40000 km above"],
+        ),
+        (
+            "start.velocity_mps=[20000, 0, 0]",
+            &["start.velocity_mps", "escape speed"],
+        ),
+        (
+            "vacuum.gravity_reference={ radius_km = 100 }",
+            &["radius_km", "[6378.137, 46378.137] km"],
+        ),
         ("target.eccentricity=0.999", &["[0, 0.99]"]),
         ("planet.mu_m3_s2=1e30", &["planet.mu_m3_s2", "[1e11, 1e18]"]),
-        ("truth.thrust_scale=1e6", &["truth.thrust_scale", "[0.5, 2]"]),
-        ("guidance.cycle_s=1e9", &["guidance.cycle_s", "[0.01, 60] s"]),
-        ("vehicle.liftoff_mass_kg=1e30", &["liftoff_mass_kg", "(0, 1e7] kg"]),
-        ("vehicle.segments[1].vacuum_thrust_n=1e20", &["vacuum_thrust_n", "(0, 1e8] N"]),
+        (
+            "truth.thrust_scale=1e6",
+            &["truth.thrust_scale", "[0.5, 2]"],
+        ),
+        (
+            "guidance.cycle_s=1e9",
+            &["guidance.cycle_s", "[0.01, 60] s"],
+        ),
+        (
+            "vehicle.liftoff_mass_kg=1e30",
+            &["liftoff_mass_kg", "(0, 1e7] kg"],
+        ),
+        (
+            "vehicle.segments[1].vacuum_thrust_n=1e20",
+            &["vacuum_thrust_n", "(0, 1e8] N"],
+        ),
         ("vehicle.segments[1].mass_flow_kg_s=1e4", &["exhaust speed"]),
     ] {
         bad_input(&ascent(&["check", &m1, "--set", set]), words);
@@ -150,14 +184,27 @@ fn only_regular_files_under_the_cap_are_read() {
         &["vehicle", "not a regular file"],
     );
     let fifo = d.join("fifo");
-    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
-    bad_input(&ascent(&["check", &fifo.display().to_string()]), &["not a regular file"]);
-    bad_input(&ascent(&["check", &d.display().to_string()]), &["a directory"]);
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    bad_input(
+        &ascent(&["check", &fifo.display().to_string()]),
+        &["not a regular file"],
+    );
+    bad_input(
+        &ascent(&["check", &d.display().to_string()]),
+        &["a directory"],
+    );
     let big = d.join("big.toml");
     let mut text = std::fs::read_to_string(mission("ch6-m1")).unwrap();
     text.push_str(&format!("# {}\n", "x".repeat(1 << 20)));
     std::fs::write(&big, text).unwrap();
-    bad_input(&ascent(&["check", &big.display().to_string()]), &["at most 1048576"]);
+    bad_input(
+        &ascent(&["check", &big.display().to_string()]),
+        &["at most 1048576"],
+    );
     assert!(t.elapsed() < Duration::from_secs(20), "{:?}", t.elapsed());
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -191,7 +238,11 @@ fn a_sweep_with_failed_rows_exits_1_with_every_row() {
         &csv.display().to_string(),
     ]);
     assert_eq!(o.status.code(), Some(1), "{}", err(&o));
-    assert!(err(&o).contains("3 of 3 cases did not converge"), "{}", err(&o));
+    assert!(
+        err(&o).contains("3 of 3 cases did not converge"),
+        "{}",
+        err(&o)
+    );
     let rows = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(rows.lines().count(), 4, "{rows}");
     let ok = ascent(&[
@@ -204,7 +255,10 @@ fn a_sweep_with_failed_rows_exits_1_with_every_row() {
     let lines: Vec<String> = out(&ok).lines().map(String::from).collect();
     assert_eq!(lines.len(), 4);
     for (k, v) in ["150", "250", "350"].iter().enumerate() {
-        assert!(lines[k + 1].contains(&format!(",{v}")), "rows in order: {lines:?}");
+        assert!(
+            lines[k + 1].contains(&format!(",{v}")),
+            "rows in order: {lines:?}"
+        );
     }
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -228,7 +282,10 @@ fn a_sweep_into_a_closed_pipe_ends_quietly() {
     let mut second = String::new();
     reader.read_line(&mut second).unwrap();
     assert!(first.starts_with("key,value"), "{first}");
-    assert!(second.contains(",150"), "the first row streams first: {second}");
+    assert!(
+        second.contains(",150"),
+        "the first row streams first: {second}"
+    );
     drop(reader); // `| head -2`
     let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", err(&o));
@@ -327,7 +384,10 @@ fn a_plan_replaces_an_earlier_runs_files_and_leaves_others() {
         .collect();
     names.sort();
     assert_eq!(names, ["notes.txt", "profile.csv", "summary.json"]);
-    assert_eq!(std::fs::read_to_string(d.join("notes.txt")).unwrap(), "earlier");
+    assert_eq!(
+        std::fs::read_to_string(d.join("notes.txt")).unwrap(),
+        "earlier"
+    );
     let _ = std::fs::remove_dir_all(&d);
 }
 
@@ -345,7 +405,11 @@ fn a_destination_that_cannot_take_the_files_is_found_before_solving() {
         let t = Instant::now();
         let o = ascent_in(&d, &["plan", &mission("ch6-m3"), "-o", dir]);
         bad_input(&o, words);
-        assert!(t.elapsed() < Duration::from_secs(2), "{dir}: {:?}", t.elapsed());
+        assert!(
+            t.elapsed() < Duration::from_secs(2),
+            "{dir}: {:?}",
+            t.elapsed()
+        );
     }
     assert!(!d.join("run/profile.csv").exists(), "nothing written");
     let _ = std::fs::remove_dir_all(&d);
@@ -357,7 +421,11 @@ fn without_o_plan_writes_into_out_of_the_mission_name_and_says_so() {
     let o = ascent_in(&d, &["plan", &mission("ch6-m1")]);
     assert_eq!(o.status.code(), Some(0), "{}", err(&o));
     assert!(d.join("out/ch6-m1/summary.json").is_file());
-    assert!(out(&o).contains("wrote out/ch6-m1/summary.json"), "{}", out(&o));
+    assert!(
+        out(&o).contains("wrote out/ch6-m1/summary.json"),
+        "{}",
+        out(&o)
+    );
     let o = ascent_in(&d, &["plan", &mission("ch6-m2")]);
     assert_eq!(o.status.code(), Some(0), "{}", err(&o));
     assert!(d.join("out/ch6-m1/summary.json").is_file(), "not clobbered");
@@ -372,10 +440,19 @@ fn type_errors_and_duplicate_keys_are_in_user_words() {
     let d = scratch("words");
     let m1 = mission("ch6-m1");
     for (set, words) in [
-        ("target.eccentricity=\"x\"", &["target.eccentricity: expected a number, got the string \"x\""][..]),
-        ("vacuum.max_iterations=1.5", &["vacuum.max_iterations: expected a whole number >= 0"]),
+        (
+            "target.eccentricity=\"x\"",
+            &["target.eccentricity: expected a number, got the string \"x\""][..],
+        ),
+        (
+            "vacuum.max_iterations=1.5",
+            &["vacuum.max_iterations: expected a whole number >= 0"],
+        ),
         ("target=5", &["target: expected a table"]),
-        ("start.position_m=5", &["start.position_m: expected an array of 3 numbers"]),
+        (
+            "start.position_m=5",
+            &["start.position_m: expected an array of 3 numbers"],
+        ),
         ("name=5", &["name: expected a string"]),
     ] {
         let o = ascent(&["check", &m1, "--set", set]);
@@ -384,7 +461,11 @@ fn type_errors_and_duplicate_keys_are_in_user_words() {
             assert!(!err(&o).contains(word), "{set}: {}", err(&o));
         }
     }
-    let dup = edited_m1(&d, "eccentricity = 0.005", "eccentricity = 0.005\neccentricity = 0.1");
+    let dup = edited_m1(
+        &d,
+        "eccentricity = 0.005",
+        "eccentricity = 0.005\neccentricity = 0.1",
+    );
     bad_input(&ascent(&["check", &dup]), &["duplicate key `eccentricity`"]);
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -176,7 +176,13 @@ fn wrong_type_and_missing_field() {
         &["expected one of `four`, `five`, `elements`"],
     );
     let e = mission_err(&format!("{MISSION}\n[endo]\nnodes = 10.5\n"));
-    check(&e, "mission.toml", ":11:9", "endo.nodes", &["expected a whole number >= 0"]);
+    check(
+        &e,
+        "mission.toml",
+        ":11:9",
+        "endo.nodes",
+        &["expected a whole number >= 0"],
+    );
 }
 
 #[test]

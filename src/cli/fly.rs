@@ -1,9 +1,9 @@
 //! `ascent fly MISSION [-o DIR] [--set K=V ...] [--quiet]`.
 
+use crate::app::fly::{fly_with_progress, write, FLY_FILES};
 use crate::error::Error;
 use crate::mission::load_mission;
 use crate::output::dir::{check_destination, default_dir};
-use crate::run::fly::{fly_with_progress, write, FLY_FILES};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -33,7 +33,10 @@ pub struct FlyArgs {
 
 pub fn run(args: &FlyArgs) -> Result<(), Error> {
     let mission = load_mission(&args.mission, &args.set)?;
-    let dir = args.out.clone().unwrap_or_else(|| default_dir(&mission.name));
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_dir(&mission.name));
     check_destination(&dir, FLY_FILES)?;
     let out = fly_with_progress(&mission, args.quiet)?;
     write(&out, &dir)?;

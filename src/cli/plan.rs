@@ -1,9 +1,9 @@
 //! `ascent plan MISSION [-o DIR] [--set K=V ...]`.
 
+use crate::app::plan::{plan, write, PLAN_FILES};
 use crate::error::Error;
 use crate::mission::load_mission;
 use crate::output::dir::{check_destination, default_dir};
-use crate::run::plan::{plan, write, PLAN_FILES};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -53,7 +53,10 @@ pub fn solver_statistics(solvers: &[crate::output::summary::SolverStats]) -> Str
 
 pub fn run(args: &PlanArgs) -> Result<(), Error> {
     let mission = load_mission(&args.mission, &args.set)?;
-    let dir = args.out.clone().unwrap_or_else(|| default_dir(&mission.name));
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_dir(&mission.name));
     check_destination(&dir, PLAN_FILES)?;
     let out = plan(&mission)?;
     write(&out, &dir)?;

@@ -1,12 +1,12 @@
 //! `ascent sweep MISSION --over KEY=START:STOP:STEP [--format csv|jsonl] [-o FILE]
 //! [--plot FILE.svg] [--quiet]`.
 
+use crate::app::progress::progress;
+use crate::app::sweep::{parse_over, render, render_row, sweep_streaming};
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
+use crate::output::plot::render_sweep;
 use crate::output::write_atomic;
-use crate::plot::render_sweep;
-use crate::progress::progress;
-use crate::run::sweep::{parse_over, render, render_row, sweep_streaming};
 use clap::{Args, ValueEnum};
 use std::io::Write;
 use std::path::PathBuf;
@@ -109,7 +109,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Error> {
     }
     let failed = rows.iter().filter(|r| !r.converged).count();
     if failed > 0 {
-        return Err(Error::NotConverged(format!(
+        return Err(Error::Other(format!(
             "sweep: {failed} of {} cases did not converge (every row is written; the failed rows say why)",
             rows.len()
         )));

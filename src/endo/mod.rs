@@ -11,20 +11,20 @@ pub mod anderson;
 pub mod block;
 pub mod fd;
 pub mod fpi;
-#[cfg(test)]
-mod fpi_accel_tests;
-pub mod fpi_options;
 pub mod grid;
-#[cfg(test)]
-mod mission_k_tests;
 pub mod nodal;
-#[cfg(test)]
-mod nodal_reuse_tests;
 pub mod relax;
 #[cfg(test)]
-mod solver_tests;
-#[cfg(test)]
-mod test_models;
+mod tests;
 
-// The atmospheric optimal-control model (Ch. 3).
-pub mod model;
+// The atmospheric optimal-control problem (Ch. 3): dynamics, costates, control, Jacobian.
+pub mod problem;
+
+/// Why an atmospheric solve failed: the error of the solver that ran.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EndoError {
+    #[error("{0}")]
+    Fd(#[from] fd::FdError),
+    #[error("{0}")]
+    Fpi(#[from] fpi::FpiError),
+}

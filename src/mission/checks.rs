@@ -163,13 +163,7 @@ pub(crate) fn vector<const N: usize>(field: &str, v: &[f64]) -> Checked<[f64; N]
 }
 
 /// Every entry of a table column within [lo, hi].
-pub(crate) fn column_within(
-    field: &str,
-    col: &[f64],
-    lo: f64,
-    hi: f64,
-    unit: &str,
-) -> Checked<()> {
+pub(crate) fn column_within(field: &str, col: &[f64], lo: f64, hi: f64, unit: &str) -> Checked<()> {
     for (k, &v) in col.iter().enumerate() {
         closed(&format!("{field}[{k}]"), v, lo, hi, unit)?;
     }

@@ -9,9 +9,9 @@ use super::raw::{RawGuessFile, RawMission, RawVehicle};
 use super::robustness::validate_robustness;
 use super::validate::validate_mission;
 use super::vehicle_file::validate_vehicle;
+use super::InputError;
 use super::{Mission, RobustnessGuess};
-use crate::error::InputError;
-use crate::vehicle::Vehicle;
+use crate::model::vehicle::Vehicle;
 use serde::de::DeserializeOwned;
 use std::path::Path;
 use toml::de::{DeTable, DeValue};
@@ -90,7 +90,11 @@ fn read(path: &Path, referrer: Option<&Doc>) -> Result<String, InputError> {
             field: "vehicle".into(),
             message: format!("cannot read vehicle file {}: {e}", path.display()),
         }),
-        None => InputError::new(path.display().to_string(), "", format!("cannot read file: {e}")),
+        None => InputError::new(
+            path.display().to_string(),
+            "",
+            format!("cannot read file: {e}"),
+        ),
     })
 }
 
@@ -266,7 +270,10 @@ pub(crate) fn user_words(message: &str, path: &str) -> String {
     };
     let got = |g: &str| -> String {
         let g = g.trim();
-        let value = |p: &str| g.strip_prefix(p).map(|v| v.trim().trim_matches('`').to_string());
+        let value = |p: &str| {
+            g.strip_prefix(p)
+                .map(|v| v.trim().trim_matches('`').to_string())
+        };
         if let Some(v) = value("string") {
             format!("the string {v}")
         } else if let Some(v) = value("integer") {
@@ -291,7 +298,11 @@ pub(crate) fn user_words(message: &str, path: &str) -> String {
         }
     }
     if let Some(exp) = message.strip_prefix("wanted ") {
-        return format!("expected {}", exp.replace("table", "a table").replace("string", "a string"));
+        return format!(
+            "expected {}",
+            exp.replace("table", "a table")
+                .replace("string", "a string")
+        );
     }
     message.to_string()
 }
@@ -326,11 +337,17 @@ mod tests {
             "expected a whole number >= 0, got the whole number -1"
         );
         assert_eq!(
-            user_words("invalid type: integer `5`, expected struct RawTarget", "target"),
+            user_words(
+                "invalid type: integer `5`, expected struct RawTarget",
+                "target"
+            ),
             "expected a table, got the whole number 5"
         );
         assert_eq!(
-            user_words("invalid type: integer `5`, expected a sequence", "start.position_m"),
+            user_words(
+                "invalid type: integer `5`, expected a sequence",
+                "start.position_m"
+            ),
             "expected an array of 3 numbers, got the whole number 5"
         );
         for m in [

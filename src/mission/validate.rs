@@ -5,13 +5,13 @@
 use super::checks::{
     above_upto, closed, column_within, count, issue, join, num, table, tolerance, vector, Checked,
 };
+use super::guess::{reachable_inclination, validate_guess};
 use super::plausible::*;
-use super::derived::inclination_reachable;
 use super::raw::*;
 use super::vehicle_file::mass_budget;
 use super::*;
-use crate::frames::AeroFrame;
-use crate::planet::{LaunchSite, Planet};
+use crate::model::frames::AeroFrame;
+use crate::model::planet::{LaunchSite, Planet};
 use std::path::Path;
 
 /// Lowest insertion altitude accepted (km): below it the "vacuum" arc is not one.
@@ -123,7 +123,10 @@ fn validate_site(raw: &RawSite) -> Checked<LaunchSite> {
     if !(latitude_deg.is_finite() && latitude_deg.abs() < 90.0) {
         return Err(issue(
             "site.latitude_deg",
-            format!("expected a latitude in (-90, 90) deg, got {}", num(latitude_deg)),
+            format!(
+                "expected a latitude in (-90, 90) deg, got {}",
+                num(latitude_deg)
+            ),
         ));
     }
     let longitude_deg = closed(
@@ -142,7 +145,12 @@ fn validate_site(raw: &RawSite) -> Checked<LaunchSite> {
 fn validate_atmosphere(raw: &RawAtmosphere) -> Checked<Atmosphere> {
     let keys = [
         ("rho0_kg_m3", raw.rho0_kg_m3, "kg/m^3", RHO0_RANGE),
-        ("scale_height_m", raw.scale_height_m, "m", SCALE_HEIGHT_RANGE),
+        (
+            "scale_height_m",
+            raw.scale_height_m,
+            "m",
+            SCALE_HEIGHT_RANGE,
+        ),
         ("temperature_k", raw.temperature_k, "K", TEMPERATURE_RANGE),
     ];
     match raw.model {
@@ -176,24 +184,6 @@ fn validate_atmosphere(raw: &RawAtmosphere) -> Checked<Atmosphere> {
     }
 }
 
-/// Inclination in [0, 180] deg that some azimuth from the site reaches (Eq. 3.9).
-fn reachable_inclination(field: &str, i_deg: f64, site: &LaunchSite) -> Checked<f64> {
-    let i_deg = closed(field, i_deg, 0.0, 180.0, "deg")?;
-    if !inclination_reachable(site.latitude_deg, i_deg) {
-        let lo = site.latitude_deg.abs();
-        return Err(issue(
-            field,
-            format!(
-                "no launch azimuth from latitude {} deg reaches inclination {i_deg} deg \
-                 (Eq. 3.9 needs |cos i| <= cos(latitude): expected i in [{lo}, {}] deg)",
-                site.latitude_deg,
-                180.0 - lo
-            ),
-        ));
-    }
-    Ok(i_deg)
-}
-
 fn validate_target(raw: &RawTarget, site: &LaunchSite) -> Checked<Target> {
     let h = raw.insertion_altitude_km;
     if !(h.is_finite() && (MIN_INSERTION_ALTITUDE_KM..=MAX_ALTITUDE_KM).contains(&h)) {
@@ -209,7 +199,10 @@ fn validate_target(raw: &RawTarget, site: &LaunchSite) -> Checked<Target> {
     if !(e.is_finite() && (0.0..=MAX_ECCENTRICITY).contains(&e)) {
         return Err(issue(
             "target.eccentricity",
-            format!("expected an eccentricity in [0, {MAX_ECCENTRICITY}], got {}", num(e)),
+            format!(
+                "expected an eccentricity in [0, {MAX_ECCENTRICITY}], got {}",
+                num(e)
+            ),
         ));
     }
     let inclination_deg =
@@ -425,54 +418,6 @@ fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<Start
         mass_kg,
         segment,
         segment_propellant_used_kg: used,
-    })
-}
-
-/// A `[guess]`-like table at `prefix` (`guess`, `robustness.guesses[2]`).
-pub(super) fn validate_guess(
-    prefix: &str,
-    raw: &RawGuess,
-    site: &LaunchSite,
-    start: &Start,
-    v: &Vehicle,
-) -> Checked<JunctionGuess> {
-    if let Start::State(s) = start {
-        if !v.segments[s.segment].atmospheric {
-            return Err(issue(
-                prefix,
-                format!("[{prefix}] seeds the atmospheric solver, but [start] begins in a vacuum segment"),
-            ));
-        }
-    }
-    let r1_km = raw.r1_km;
-    if !(r1_km.is_finite() && r1_km > 0.0 && r1_km <= 1000.0) {
-        return Err(issue(
-            join(prefix, "r1_km"),
-            format!("expected a junction altitude in (0, 1000] km, got {}", num(r1_km)),
-        ));
-    }
-    let gamma1_deg = raw.gamma1_deg;
-    if !(gamma1_deg.is_finite() && gamma1_deg.abs() < 90.0) {
-        return Err(issue(
-            join(prefix, "gamma1_deg"),
-            format!("expected a flight-path angle in (-90, 90) deg, got {}", num(gamma1_deg)),
-        ));
-    }
-    Ok(JunctionGuess {
-        r1_km,
-        v1_mps: above_upto(
-            &join(prefix, "v1_mps"),
-            raw.v1_mps,
-            0.0,
-            MAX_GUESS_SPEED_MPS,
-            "m/s",
-        )?,
-        gamma1_deg,
-        inclination_deg: reachable_inclination(
-            &join(prefix, "inclination_deg"),
-            raw.inclination_deg,
-            site,
-        )?,
     })
 }
 

@@ -4,9 +4,9 @@
 use super::checks::{above_upto, closed, column_within, finite, issue, join, table, Checked};
 use super::plausible::*;
 use super::raw::{RawAero, RawAeroModel, RawBurn, RawFit, RawLimits, RawSegment, RawVehicle};
-use crate::aero::{AeroModel, RationalAero, RationalFit};
-use crate::units::G_STD_MPS2;
-use crate::vehicle::{BackPressure, BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
+use crate::model::aero::{AeroModel, RationalAero, RationalFit};
+use crate::model::units::G_STD_MPS2;
+use crate::model::vehicle::{BackPressure, BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
 
 /// Default prescribed throttle eta_0 (MODEL.md).
 pub const DEFAULT_NOMINAL_THROTTLE: f64 = 1.0;

@@ -83,12 +83,10 @@ pub fn check_destination(dir: &Path, names: &[&str]) -> Result<(), Error> {
             }
             probe(dir).map_err(|e| bad(format!("cannot write into {}: {e}", dir.display())))
         }
-        Ok(_) => Err(bad(
-            format!(
-                "{} exists and is not a directory; expected an output directory",
-                dir.display()
-            ),
-        )),
+        Ok(_) => Err(bad(format!(
+            "{} exists and is not a directory; expected an output directory",
+            dir.display()
+        ))),
         Err(_) => {
             // Missing: the nearest existing ancestor must be a writable directory.
             let mut up = dir.parent();
@@ -100,18 +98,15 @@ pub fn check_destination(dir: &Path, names: &[&str]) -> Result<(), Error> {
                 };
                 match std::fs::metadata(a) {
                     Ok(m) if m.is_dir() => {
-                        return probe(a).map_err(|e| {
-                            bad(format!("cannot create {}: {e}", dir.display()))
-                        })
+                        return probe(a)
+                            .map_err(|e| bad(format!("cannot create {}: {e}", dir.display())))
                     }
                     Ok(_) => {
-                        return Err(bad(
-                            format!(
-                                "cannot create {}: {} is not a directory",
-                                dir.display(),
-                                a.display()
-                            ),
-                        ))
+                        return Err(bad(format!(
+                            "cannot create {}: {} is not a directory",
+                            dir.display(),
+                            a.display()
+                        )))
                     }
                     Err(_) => up = a.parent(),
                 }
@@ -222,11 +217,17 @@ mod tests {
         }
         write_unit(
             &d,
-            &[("summary.json", b"new".to_vec()), ("profile.csv", b"p".to_vec())],
+            &[
+                ("summary.json", b"new".to_vec()),
+                ("profile.csv", b"p".to_vec()),
+            ],
         )
         .unwrap();
         assert_eq!(names(&d), ["notes.txt", "profile.csv", "summary.json"]);
-        assert_eq!(std::fs::read_to_string(d.join("summary.json")).unwrap(), "new");
+        assert_eq!(
+            std::fs::read_to_string(d.join("summary.json")).unwrap(),
+            "new"
+        );
         assert_eq!(std::fs::read_to_string(d.join("notes.txt")).unwrap(), "old");
         let _ = std::fs::remove_dir_all(&d);
     }
@@ -240,11 +241,17 @@ mod tests {
         std::fs::write(d.join("summary.json").join("x"), "x").unwrap();
         let e = write_unit(
             &d,
-            &[("profile.csv", b"p".to_vec()), ("summary.json", b"s".to_vec())],
+            &[
+                ("profile.csv", b"p".to_vec()),
+                ("summary.json", b"s".to_vec()),
+            ],
         );
         assert!(e.is_err());
         assert_eq!(names(&d), ["cycles.csv", "summary.json"]);
-        assert_eq!(std::fs::read_to_string(d.join("cycles.csv")).unwrap(), "old");
+        assert_eq!(
+            std::fs::read_to_string(d.join("cycles.csv")).unwrap(),
+            "old"
+        );
         assert!(check_destination(&d, &["summary.json"]).is_err());
         let _ = std::fs::remove_dir_all(&d);
     }

@@ -4,8 +4,10 @@
 
 pub mod dir;
 pub mod flight;
+pub mod plot;
 pub mod profile;
 pub mod summary;
+pub mod sweep;
 
 use crate::error::Error;
 use std::path::Path;
