@@ -2,7 +2,7 @@
 //! dynamics): the throttle flown along the planned atmospheric trajectory under the
 //! dynamic-pressure law (Eqs. 3.39-3.42) and the axial limit (Eq. 3.37), fed back as the
 //! prescribed throttle history of the next plan until it settles. The first stage then
-//! burns longer: tau_1 follows from the throttle (MODEL.md).
+//! burns longer: tau_1 follows from the throttle (docs/model.md, Sec. 6).
 //!
 //! The law is evaluated by the truth model's own throttle code with nominal settings
 //! (no off-nominal scales, no wind), so the plan and the flight use one implementation.

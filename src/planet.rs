@@ -1,5 +1,5 @@
 //! The planet (spherical, point-mass gravity, uniform rotation) and the launch site.
-//! Defaults are those of MODEL.md.
+//! Defaults are those of docs/model.md.
 
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -32,7 +32,7 @@ impl Planet {
     }
 }
 
-/// Launch site on the sphere of radius R0 (MODEL.md: KSC, 28.5 deg, -80.6 deg).
+/// Launch site on the sphere of radius R0 (default KSC: 28.5 deg, -80.6 deg; docs/model.md).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LaunchSite {
     /// Geocentric latitude (deg).

@@ -8,7 +8,7 @@
 use crate::planet::Planet;
 use nalgebra::Vector3;
 
-/// Standard gravity, used only for the "4 g" axial-acceleration limit (MODEL.md).
+/// Standard gravity, used only for the "4 g" axial-acceleration limit (Sec. 6.1).
 pub const G_STD_MPS2: f64 = 9.80665;
 
 /// The reference scales of Sec. 3.2 for one planet.
@@ -88,7 +88,7 @@ mod tests {
     #[test]
     fn model_md_units() {
         let s = Scales::new(&Planet::default());
-        // MODEL.md: g0 = 9.7982855, time unit 806.811 s, velocity unit 7905.366 m/s.
+        // docs/model.md: g0 = 9.7982855, time unit 806.811 s, velocity unit 7905.366 m/s.
         assert!((s.accel_mps2 - 9.7982855).abs() < 1e-6);
         assert!((s.time_s - 806.811).abs() < 1e-3);
         assert!((s.speed_mps - 7905.366).abs() < 1e-3);

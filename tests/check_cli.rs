@@ -73,15 +73,15 @@ fn check_prints_the_resolved_mission() {
     let o = ascent(&["check", mission("ch6-m1").to_str().unwrap()]);
     let text = stdout(&o);
     for expect in [
-        // Table 6.1 burn times and the stage masses of MODEL.md.
+        // Table 6.1 burn times and the stage masses of docs/model.md.
         "propellant 43008 kg, jettison 0 kg; burns to depletion, 156.393 s at full throttle; mass at start 122176.39 kg",
         "burns to depletion, 208.195 s at full throttle; mass at start 79168.39 kg",
         "free burn, at most 436.364 s at full throttle; mass at start 41000 kg",
         // Eq. 3.9: asin(cos 51.6 / cos 28.5).
         "launch azimuth 44.9751 deg from north, ascending (Eq. 3.9)",
-        // MODEL.md Sec. 6.2 start: 59.0767 km, 2164.76 m/s, 10.11 deg.
+        // The Sec. 6.2 start (docs/model.md): 59.0767 km, 2164.76 m/s, 10.11 deg.
         "altitude 59.0767 km, inertial speed 2164.7600 m/s, inertial flight-path angle 10.1097 deg",
-        // a = 185.2 km altitude to 10 m (MODEL.md), e = 0.005.
+        // a = 185.2 km altitude to 10 m (Table 6.2), e = 0.005.
         "perigee altitude 152.383325 km, apogee altitude 218.016695 km, a 6563.337010 km, e 0.005, i 51.6 deg, node free",
         "insertion at perigee: radius 6530.520325 km (Eq. 4.16), speed 7832.0964 m/s (Eq. 4.15)",
     ] {

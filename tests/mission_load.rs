@@ -1,5 +1,5 @@
 //! Valid mission and vehicle files: the shipped files resolve to the dissertation's
-//! numbers (Table 6.1, Appendix B, MODEL.md), defaults are applied, and `--set`
+//! numbers (Table 6.1, Appendix B, docs/model.md), defaults are applied, and `--set`
 //! overrides reach the value they name.
 
 use ascent::aero::AeroModel;
@@ -54,7 +54,7 @@ fn generic_vehicle_is_table_6_1() {
         .segments
         .iter()
         .all(|s| s.jettison_kg == 0.0 && s.back_pressure.is_none()));
-    // MODEL.md: 79 168.39 kg at the start of stage 2, 41 000 kg at the start of stage 3.
+    // Sec. 6.2: 79 168.39 kg at the start of stage 2, 41 000 kg at the start of stage 3.
     assert!((v.mass_at_segment_start_kg(1) - 79168.39).abs() < 1e-9);
     assert!((v.mass_at_segment_start_kg(2) - 41000.0).abs() < 1e-9);
     // Table 6.1 burn times: 156.39 s and 208.19 s (to the printed 2 decimals, rounding down).
@@ -119,7 +119,7 @@ fn vacuum_missions_start_from_the_sec_6_2_state() {
     assert_eq!(s.mass_kg, 79168.39);
     assert_eq!(m.vehicle.segments[s.segment].name, "stage2");
     assert_eq!(m.vehicle.segments[s.segment].propellant_kg, 38168.39);
-    // MODEL.md: altitude 59.0767 km and speed 2164.76 m/s (printed to those digits).
+    // Sec. 6.2: altitude 59.0767 km and speed 2164.76 m/s (printed to those digits).
     let h_km = (s.position_m.norm() - m.planet.radius_m) / 1000.0;
     assert!((h_km - 59.0767).abs() < 5e-4, "{h_km}");
     assert!((s.velocity_mps.norm() - 2164.76).abs() < 5e-3);

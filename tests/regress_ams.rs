@@ -1,5 +1,5 @@
 //! Regression of the vacuum solver (AMS) against the dissertation's Tables 6.2-6.5 and the
-//! independent optima of ../shared/REFERENCE-OPTIMA.md (direct method, true gravity, the
+//! independent optima of docs/reference-optima.md (direct collocation, true gravity, the
 //! same model). Tolerances are argued next to each assertion.
 
 mod common;
@@ -46,7 +46,7 @@ fn check_rows(name: &str, rows: &[(f64, f64, f64, f64, f64)]) -> Vec<(f64, f64, 
             s.stage3_burn_s
         );
         // Coast: the final mass is flat in the coast time near the optimum
-        // (REFERENCE-OPTIMA.md); a 10 s band is where the measured mass stays within the
+        // (docs/reference-optima.md); a 10 s band is where the measured mass stays within the
         // 0.02 % above. Measured offsets: +4.0 to +5.2 s.
         assert!(
             (s.coast_s - coast_ref).abs() < 10.0,

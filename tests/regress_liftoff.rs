@@ -8,13 +8,13 @@
 //!   Newton tolerances move it by < 0.05 kg), so a change in the physics shows.
 //! - Against the dissertation: m(tau_f) lies 0.2-1.5 % above its FD column (measured:
 //!   Mission 3 +0.31..+0.46 %, Mission 4 +1.30..+1.44 %, Mission 5 +0.18..+0.40 %). The
-//!   model is MODEL.md's, not the dissertation's (its aerodynamic-frame convention, its
-//!   launch-site state and any vertical rise are not given; ours has a 10 s rise and the
-//!   heads-up frame), and REFERENCE-OPTIMA.md has no lift-off rows to arbitrate, so the
-//!   gap is reported, not tuned away. Asserted: within 1.6 %, and the ordering and the
-//!   altitude trend of the tables hold: m(tau_f) falls with altitude by 415-460 kg per
-//!   100 km (measured 423-454 kg; tables: 439-467 kg, so our gap to the tables grows
-//!   slowly with altitude), Mission 5 (node fixed) below Mission 3, Mission 4
+//!   model is the project's (docs/model.md), not the dissertation's (its aerodynamic-frame
+//!   convention, its launch-site state and any vertical rise are not given; ours has a 10 s
+//!   rise and the heads-up frame), and docs/reference-optima.md has no lift-off rows to
+//!   arbitrate, so the gap is reported, not tuned away. Asserted: within 1.6 %, and the
+//!   ordering and the altitude trend of the tables hold: m(tau_f) falls with altitude by
+//!   415-460 kg per 100 km (measured 423-454 kg; tables: 439-467 kg, so our gap to the
+//!   tables grows slowly with altitude), Mission 5 (node fixed) below Mission 3, Mission 4
 //!   (i = 28.5 deg) above both, and the coast and stage-3 burn grow with altitude.
 
 mod common;

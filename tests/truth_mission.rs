@@ -5,7 +5,7 @@
 //! The steering: vertical rise for 3 s, pitch-over to 4 deg by 15 s, then a gravity turn
 //! at the trim angle of attack (C_N = 0: C_N0 < 0 in Appendix B, so a zero-alpha gravity
 //! turn is pushed down into the ground). The short rise and the brisk pitch-over make the
-//! body axis cross V_r quickly: MODEL.md's 1_n flips sign where 1_b crosses V_r off the
+//! body axis cross V_r quickly: the zero-sideslip 1_n flips sign where 1_b crosses V_r off the
 //! (1_Vr, u) plane, and with C_N0 != 0 a slow crossing becomes a sliding mode in which the
 //! integrator chatters (10 s of vertical rise exhausts 100 000 steps).
 

@@ -115,7 +115,7 @@ fn q_limited_ascent_stays_below_q_max() {
     // Regression pin (STYLE.md practice 9) of the integrator work at the default
     // tolerances: 3 phases x 2 start-up evaluations + 6 per attempted step + 1 at the
     // located burnout. The kinks of the throttle law cost the rejections. Heads-up frame
-    // (the default); MODEL.md's zero-sideslip frame gives (325, 52, 2269) here.
+    // (the default); the zero-sideslip frame gives (325, 52, 2269) here.
     let st = limited.stats;
     assert_eq!(
         (st.accepted, st.rejected, st.evaluations),

@@ -1,8 +1,8 @@
 //! Aerodynamic coefficient models (Eqs. 3.7-3.8, 6.1-6.2, Appendix B).
 //!
 //! Both models give body-axis coefficients: the axial force q S C_A opposes 1_b and the
-//! normal force q S C_N acts along 1_n (Eqs. 3.3-3.4; MODEL.md fixes the sign of alpha and
-//! the side of 1_n). The coefficients hold no vehicle data: the fits come from the
+//! normal force q S C_N acts along 1_n (Eqs. 3.3-3.4; docs/model.md gives the sign of alpha
+//! and the side of 1_n). The coefficients hold no vehicle data: the fits come from the
 //! vehicle file.
 
 mod rational;
@@ -201,7 +201,7 @@ impl AeroModel {
     /// Body-axis coefficients at Mach `mach` and angle of attack `alpha_rad`.
     ///
     /// `DragOnly { cd }`: the drag q S cd acts along -1_Vr. With
-    /// 1_Vr = cos(alpha) 1_b - sin(alpha) 1_n (MODEL.md), -D 1_Vr = -D cos(alpha) 1_b +
+    /// 1_Vr = cos(alpha) 1_b - sin(alpha) 1_n (docs/model.md), -D 1_Vr = -D cos(alpha) 1_b +
     /// D sin(alpha) 1_n, so C_A = cd cos(alpha) and C_N = cd sin(alpha); no Mach
     /// dependence.
     pub fn coefficients(&self, mach: f64, alpha_rad: f64) -> AeroCoefficients {

@@ -332,7 +332,7 @@ fn mach_is_clamped_to_zero_and_ten() {
 fn drag_only_acts_against_the_relative_velocity() {
     let cd = 0.3;
     let model = AeroModel::DragOnly { cd };
-    // Body frame in a plane: 1_b = x, 1_n = y; 1_Vr = cos(a) 1_b - sin(a) 1_n (MODEL.md).
+    // Body frame in a plane: 1_b = x, 1_n = y; 1_Vr = cos(a) 1_b - sin(a) 1_n (docs/model.md).
     for a in [-0.7, -0.1, 0.0, 0.2, 1.3] {
         let c = model.coefficients(0.8, a);
         // Force per q S: -C_A 1_b + C_N 1_n must equal -cd 1_Vr.

@@ -1,5 +1,5 @@
 //! Atmosphere models: the 1976 U.S. Standard Atmosphere with the exponential extension
-//! above 86 km (MODEL.md), and a plain exponential atmosphere.
+//! above 86 km (docs/model.md), and a plain exponential atmosphere.
 //!
 //! Every model returns an [`AtmosphereSample`]: density, pressure, temperature and speed
 //! of sound with their analytic derivatives with respect to geometric altitude
@@ -16,9 +16,9 @@ pub use smooth::{
 
 use serde::Serialize;
 
-/// Specific gas constant of air (J/(kg K)), MODEL.md.
+/// Specific gas constant of air (J/(kg K)), the 1976 standard's R*/M0.
 pub const R_AIR_J_KG_K: f64 = 287.0531;
-/// Ratio of specific heats of air, MODEL.md.
+/// Ratio of specific heats of air (the 1976 standard's speed of sound).
 pub const GAMMA_AIR: f64 = 1.4;
 
 /// Which atmosphere a mission flies through.

@@ -1,10 +1,10 @@
 //! U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562), 0 to 86 km geometric altitude,
-//! with the exponential extension of MODEL.md above 86 km.
+//! with the project's exponential extension above 86 km (docs/model.md).
 //!
 //! Below 86 km the standard defines seven layers in geopotential altitude
 //! H = r_E h / (r_E + h) (its Eq. 18), each with a linear molecular-scale temperature
-//! T_M = T_b + L_b (H - H_b) (Eq. 23) and hydrostatic pressure (Eqs. 33a, 33b). As MODEL.md
-//! fixes, T_M is used as the temperature (it differs from the kinetic temperature only
+//! T_M = T_b + L_b (H - H_b) (Eq. 23) and hydrostatic pressure (Eqs. 33a, 33b). T_M is
+//! used as the temperature (a project choice: it differs from the kinetic temperature only
 //! above 80 km, by at most 0.04 %), with R_air = 287.0531 J/(kg K). Density is
 //! p / (R_air T) (Eq. 42 with M = M0), sound speed sqrt(gamma R_air T).
 //!
@@ -27,7 +27,7 @@ const G0_M_S2: f64 = 9.80665;
 const P0_PA: f64 = 101_325.0;
 /// Top of the layered model, geometric (m).
 const TOP_M: f64 = 86_000.0;
-/// Density scale height above 86 km (m), MODEL.md.
+/// Density scale height above 86 km (m), the project's extension (docs/model.md).
 const UPPER_SCALE_HEIGHT_M: f64 = 5_630.0;
 /// Below this geometric altitude (m) the lowest layer is held constant.
 const BOTTOM_M: f64 = -5_000.0;
@@ -111,7 +111,7 @@ fn layered(h_geo: f64, base_pressure_pa: &[f64; 7]) -> AtmosphereSample {
     }
 }
 
-/// US76 with the MODEL.md extension at geometric altitude `altitude_m`.
+/// US76 with the exponential extension above 86 km at geometric altitude `altitude_m`.
 pub(super) fn sample(altitude_m: f64) -> AtmosphereSample {
     let tab = table();
     if altitude_m > TOP_M {

@@ -22,7 +22,7 @@ pub struct PlotArgs {
     pub out: Option<PathBuf>,
     /// The mission the runs fly: its vehicle's `max_dynamic_pressure_pa` is drawn as the
     /// q-limit line and its planet's rotation sets the ground-track longitudes (the
-    /// MODEL.md Earth without it).
+    /// default Earth of docs/model.md without it).
     #[arg(long = "mission", value_name = "MISSION")]
     pub mission: Option<PathBuf>,
 }

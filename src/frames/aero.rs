@@ -1,14 +1,15 @@
 //! Angle of attack and the body-normal direction 1_n (Eqs. 3.11-3.16), in two conventions
 //! ([`AeroFrame`]). Y_G is the fixed guidance axis of Eq. 3.17, expressed in the same frame
 //! as the other vectors; 1_Vr = V_r/|V_r|; u = unit(Y_G x 1_Vr) is the up-normal of the
-//! relative velocity (MODEL.md), reported by both conventions.
+//! relative velocity (docs/model.md, "Aerodynamics"), reported by both conventions.
 //!
 //! # Decision: the heads-up convention is the default
 //!
-//! MODEL.md says "the vehicle keeps one roll orientation (heads up in the launch plane)"
-//! and then defines alpha and 1_n by the zero-sideslip construction below. Out of the launch
-//! plane that construction is discontinuous (the vehicle would have to roll through 180
-//! deg in no time), and with C_N(0) != 0 and the even and odd terms of Eqs. 3.7-3.8 the
+//! The vehicle keeps one roll orientation, heads up in the launch plane (docs/model.md);
+//! the dissertation defines alpha and 1_n by the zero-sideslip construction below
+//! (Sec. 3.3.3), which keeps 1_n "upwards" (Eq. 3.15). Out of the launch plane that
+//! construction is discontinuous (the vehicle would have to roll through 180 deg in no
+//! time), and with C_N(0) != 0 and the even and odd terms of Eqs. 3.7-3.8 the
 //! aerodynamic force jumps: Newton on the atmospheric boundary-value problem stalls and
 //! the truth integrator chatters on the switching surface. The default is therefore the
 //! smooth reading of "one roll orientation":
@@ -30,7 +31,7 @@
 //!   optimal planar ascent of Mission 4: the in-plane optimum is a saddle, and the maximum
 //!   over the sphere is at 1_b = +-Y_G).
 //! - With 1_b and V_r both in the launch plane (normal to Y_G) beta = 0 and this is exactly
-//!   MODEL.md's alpha and 1_n. With only 1_b in it, 1_n agrees but alpha is the pitch-plane
+//!   the zero-sideslip alpha and 1_n. With only 1_b in it, 1_n agrees but alpha is the pitch-plane
 //!   angle (|alpha| <= acos(1_b.1_Vr)).
 //! - Degenerate cases (documented choices): |V_r| <= [`PAD_SPEED_THRESHOLD`]: alpha = 0,
 //!   1_Vr := 1_b. 1_b within 1e-12 rad of +-Y_G (a body axis pointing cross-range,
@@ -39,7 +40,7 @@
 //!   1_b too. V_r along the body y axis (1_Vr.1_b = 1_Vr.1_n = 0): alpha = atan2(0, 0) = 0,
 //!   beta = +-pi/2.
 //!
-//! ## [`AeroFrame::ZeroSideslip`]: MODEL.md's construction as written
+//! ## [`AeroFrame::ZeroSideslip`]: Eqs. 3.11-3.16 as written
 //!
 //! With w = 1_Vr x u (cross-range), write 1_b = b_v 1_Vr + b_u u + b_w w and
 //! s = sqrt(b_u^2 + b_w^2) = sin|alpha|.
@@ -51,8 +52,8 @@
 //! - 1_n is Eq. 3.13 for alpha > 0 and Eq. 3.15 for alpha < 0, i.e. the unit normal to 1_b
 //!   in the plane of 1_b and V_r: 1_n = sign(b_u) (b_v d - s 1_Vr), d = (b_u u + b_w w)/s
 //!   the direction of the part of 1_b normal to V_r. For |alpha| < 90 deg it lies on the side
-//!   of u (1_n . u >= 0), as MODEL.md asks; beyond 90 deg (never flown) Eqs. 3.13/3.15 are
-//!   followed as written.
+//!   of u (1_n . u >= 0), "upwards" as Eq. 3.15 asks; beyond 90 deg (never flown)
+//!   Eqs. 3.13/3.15 are followed as written.
 //! - In the launch plane (b_w = 0) this is 1_n = cos(alpha) u - sin(alpha) 1_Vr: smooth
 //!   through alpha = 0 where 1_n = u (Eq. 3.16). Out of that plane the definition itself is
 //!   not smooth: when 1_b passes through V_r off the (1_Vr, u) plane the limit of 1_n is
@@ -96,7 +97,7 @@ pub enum AeroFrame {
     /// sideslip; smooth everywhere except at the unreachable 1_b = +-Y_G. The default.
     #[default]
     HeadsUp,
-    /// MODEL.md's construction as written (Eqs. 3.13-3.16 with the sign of 1_b.u);
+    /// The dissertation's construction as written (Eqs. 3.13-3.16 with the sign of 1_b.u);
     /// discontinuous where 1_b crosses V_r out of the launch plane.
     ZeroSideslip,
 }
@@ -132,8 +133,8 @@ pub fn aero_geometry(ub: &Vector3<f64>, vrel: &Vector3<f64>, y_g: &Vector3<f64>)
 }
 
 /// Angle of attack, 1_n, 1_Vr and u for body axis `ub`, relative velocity `vrel` and
-/// guidance axis `y_g`, all in one frame, in convention `frame` (Eqs. 3.13-3.16, MODEL.md,
-/// module docs). `ub` and `y_g` are normalised here and must be non-zero.
+/// guidance axis `y_g`, all in one frame, in convention `frame` (Eqs. 3.13-3.16,
+/// docs/model.md, module docs). `ub` and `y_g` are normalised here and must be non-zero.
 pub fn aero_geometry_with(
     frame: AeroFrame,
     ub: &Vector3<f64>,

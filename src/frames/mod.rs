@@ -3,7 +3,7 @@
 //! aerodynamic geometry (Eqs. 3.11-3.16; heads-up by default, zero sideslip on request) in
 //! [`aero`].
 //!
-//! Frames (Sec. 3.3.1-3.3.2, MODEL.md "Frames and launch site"):
+//! Frames (Sec. 3.3.1-3.3.2; docs/model.md, "Frames, launch site and angles"):
 //! - ECI: X_I through the Greenwich meridian at lift-off, Z_I to the north pole.
 //! - Guidance frame: X_G the local vertical at the launch site, Z_G downrange along the
 //!   launch azimuth, Y_G completing the right-handed triad. For an orbit launched along the
@@ -80,7 +80,7 @@ pub fn launch_azimuth_rad(
 /// Z_G downrange along the azimuth. `longitude_rad` is the site's ECI longitude at lift-off
 /// (east positive; equal to the geographic longitude since X_I passes through Greenwich at
 /// t = 0). The dissertation calls the latitude "geodetic" below Eq. 3.17 but "geocentric"
-/// in Eq. 3.9; on MODEL.md's spherical Earth the local vertical is radial, so
+/// in Eq. 3.9; on the project's spherical Earth the local vertical is radial, so
 /// `latitude_rad` is the geocentric latitude.
 pub fn t_eg(longitude_rad: f64, latitude_rad: f64, azimuth_rad: f64) -> Matrix3<f64> {
     let (st, ct) = longitude_rad.sin_cos();

@@ -88,7 +88,7 @@ mod tests {
             arg_perigee_deg: None,
             elements: vec![],
         };
-        // MODEL.md: 152.383325 km perigee with e = 0.005 is a at 185.2 km altitude (to 10 m).
+        // Table 6.2: 152.383325 km perigee with e = 0.005 is a at 185.2 km altitude (to 10 m).
         assert!((t.semi_major_axis_m(&planet) - (planet.radius_m + 185_200.0)).abs() < 20.0);
         let rp = t.insertion_radius_m(&planet);
         let a = t.semi_major_axis_m(&planet);

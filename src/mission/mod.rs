@@ -188,7 +188,7 @@ pub struct EndoOptions {
     /// forces from 0 to 1 ([`crate::junction_homotopy`]).
     pub aero_continuation: bool,
     /// Vertical rise (s) after lift-off: the body axis is the pad's vertical, fixed in
-    /// ECI, before guidance steers (MODEL.md open point). Default 10 s; 0 gives the
+    /// ECI, before guidance steers (a project choice, docs/model.md). Default 10 s; 0 gives the
     /// unconstrained optimum, which pitches over on the pad and skims the ground.
     pub vertical_rise_s: f64,
 }

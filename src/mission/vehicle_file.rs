@@ -7,9 +7,9 @@ use crate::aero::{AeroModel, RationalAero, RationalFit};
 use crate::units::G_STD_MPS2;
 use crate::vehicle::{BackPressure, BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
 
-/// Default prescribed throttle eta_0 (MODEL.md).
+/// Default prescribed throttle eta_0 (Eq. 3.42; docs/model.md).
 pub const DEFAULT_NOMINAL_THROTTLE: f64 = 1.0;
-/// Default minimum throttle eta_min (MODEL.md, Sec. 6.1).
+/// Default minimum throttle eta_min (Eq. 3.42; docs/model.md).
 pub const DEFAULT_MIN_THROTTLE: f64 = 0.4;
 /// Default Mach clamp of the rational fits (Appendix B: "if Ma > 10, then set Ma = 10").
 pub const DEFAULT_MACH_CLAMP: f64 = 10.0;

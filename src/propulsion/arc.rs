@@ -180,7 +180,7 @@ mod tests {
     use super::*;
     use crate::propulsion::tests::stage2;
 
-    /// Generic-vehicle stage 2 start mass (MODEL.md).
+    /// Generic-vehicle stage 2 start mass (Sec. 6.2: 41 000 kg + 38 168.39 kg).
     const M0: f64 = 79_168.39;
 
     fn limits(a_max: Option<f64>, eta_min: f64) -> ThrottleLimits {

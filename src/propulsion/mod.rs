@@ -15,7 +15,7 @@ pub use throttle::{axial_limited_throttle, q_limited_throttle, q_rate_coefficien
 
 use crate::vehicle::ThrustSegment;
 
-/// Mass flow (kg/s) at throttle `throttle`: eta times the full-throttle flow (MODEL.md;
+/// Mass flow (kg/s) at throttle `throttle`: eta times the full-throttle flow (docs/model.md;
 /// Eq. 3.1 with the segment's full flow standing for T_vac / (g0 Isp)).
 pub fn mass_flow_kg_s(seg: &ThrustSegment, throttle: f64) -> f64 {
     throttle * seg.mass_flow_kg_s

@@ -66,7 +66,7 @@ fn gravity_turn_table(model: &TruthModel, m: &Mission) -> SteeringTable {
 
 /// The gravity turn's body-axis table flown open loop: V_r stays close to 1_b with up to
 /// 13 deg of cross-range (measured |1_Vr.Y_G| up to 0.23; asserted > 0.05), so 1_b keeps
-/// crossing V_r off the plane of V_r and u = unit(Y_G x 1_Vr), MODEL.md's old switching
+/// crossing V_r off the plane of V_r and u = unit(Y_G x 1_Vr), the zero-sideslip switching
 /// surface. Heads-up (smooth) needs 970 steps (546 accepted, 424 rejected at the kinks of
 /// the linearly interpolated 1 s table); bound 2000. Zero sideslip (the force jumps there
 /// and the flow slides along the surface) exhausts the integrator's 100 000 steps (at

@@ -4,7 +4,7 @@
 //!
 //! with the vehicle's thrust segments burned in order, depletion located exactly,
 //! jettison, coasts, the throttle laws of Sec. 3.5 (q limit Eqs. 3.39-3.42, axial limit
-//! Eq. 3.37) and the off-nominal scales and winds of `mission.truth` (MODEL.md).
+//! Eq. 3.37) and the off-nominal scales and winds of `mission.truth` (docs/model.md).
 //!
 //! - [`TruthModel`]: the forces at one state ([`TruthModel::flow`]); built from a mission
 //!   ([`TruthModel::from_mission`]) or from parts.
@@ -12,7 +12,7 @@
 //!   [`SteeringTable`] and closures implement it.
 //! - [`Phase`] schedules and [`TruthModel::fly`] -> [`Trajectory`] (samples and events).
 //!
-//! Model choices (MODEL.md and the brief): V_r = V - omega_E x r - V_w (Eq. 3.6) with the
+//! Model choices (docs/model.md): V_r = V - omega_E x r - V_w (Eq. 3.6) with the
 //! wind profile's east/north components along the local east/north; q = 0.5 rho V_r^2;
 //! Ma = V_r / a; aerodynamic forces only while an atmospheric segment burns; the
 //! commanded throttle is lowered by the q law (atmospheric segments) and then by the

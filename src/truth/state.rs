@@ -99,7 +99,7 @@ pub struct Sample {
     pub vrel_mps: f64,
     /// Inertial flight-path angle (deg).
     pub fpa_deg: f64,
-    /// Angle of attack (deg), in the model's `aero_frame` convention (MODEL.md sign).
+    /// Angle of attack (deg), in the model's `aero_frame` convention (docs/model.md sign).
     pub alpha_deg: f64,
     /// Dynamic pressure 0.5 rho V_r^2 (Pa), with the truth density.
     pub q_pa: f64,

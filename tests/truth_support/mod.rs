@@ -1,5 +1,5 @@
 //! Shared fixtures of the truth-simulator tests: the generic vehicle of Table 6.1
-//! (MODEL.md) with a drag-only aerodynamic model, and model builders.
+//! (docs/model.md) with a drag-only aerodynamic model, and model builders.
 #![allow(dead_code)]
 
 use ascent::aero::AeroModel;

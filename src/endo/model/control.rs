@@ -15,9 +15,9 @@
 //!   (module `heads_up`), since 1_n is tied to Y_G and the maximiser leaves the plane of
 //!   p_V and V_r when that plane is tilted against the launch plane. In launch-plane flight
 //!   both conventions coincide.
-//! - Zero sideslip (MODEL.md as written): the rest of these docs.
+//! - Zero sideslip (Eqs. 3.11-3.16 as written): the rest of these docs.
 //!
-//! Sign of alpha (MODEL.md): alpha has the sign of 1_b.u, u = unit(Y_G x 1_Vr), and
+//! Sign of alpha (docs/model.md): alpha has the sign of 1_b.u, u = unit(Y_G x 1_Vr), and
 //! 1_b.u = sin(beta) (w.u), so alpha = s beta with s = sign(w.u) (+1 when w.u = 0). The
 //! normal is then 1_n = s (-sin(beta) 1_Vr + cos(beta) w), so with P = |p_V|
 //! p_V.1_b = P cos(Phi - beta) and p_V.1_n = s P sin(Phi - beta) (Eq. 3.30 for s = +1), and
@@ -42,7 +42,7 @@
 //! O(grid step^2 h'') only.
 //!
 //! Caveat: the reduction to the plane assumes H depends on 1_b only through its place
-//! relative to p_V and V_r. With MODEL.md's fixed roll and C_N not odd in alpha, H jumps
+//! relative to p_V and V_r. With zero sideslip's 1_n and C_N not odd in alpha, H jumps
 //! where 1_b.u changes sign; when the plane of p_V and V_r is far from the launch plane
 //! (|w.u| small: p_V off V_r mostly cross-range) a body axis tilted out of the plane just
 //! across 1_b.u = 0 can give a larger H. The search stays in the plane (the dissertation's

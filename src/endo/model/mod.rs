@@ -12,14 +12,14 @@
 //!   thrust points along p_V in vacuum. H is homogeneous of degree 1 in p (but for -m'),
 //!   so the optimal 1_b does not depend on the scale of p.
 //! - V_r = V - omega_E x r (Eq. 3.6) with omega_E nondimensional. No wind in the planner:
-//!   a mission's wind profile belongs to the truth model only (MODEL.md "Winds").
+//!   a mission's wind profile belongs to the truth model only (docs/model.md, "Winds").
 //! - alpha and 1_n follow the mission's `aero_frame` through
 //!   [`crate::frames::aero_geometry_with`]: heads-up (default) 1_n = unit(Y_G x 1_b),
 //!   alpha = atan2(-1_Vr.1_n, 1_Vr.1_b), sideslip beta = asin(1_Vr.1_y) with the side
-//!   force Y = K v^2 C_Y along 1_y = 1_b x 1_n, C_Y = -C_N,alpha(Ma, 0) beta; or MODEL.md's
-//!   zero-sideslip construction (u = unit(Y_G x 1_Vr), alpha has the sign of 1_b.u,
-//!   |alpha| = acos(1_b.1_Vr), 1_n normal to 1_b in the plane of (1_b, V_r) on the side of
-//!   u; no side force). A acts along -1_b, N along +1_n.
+//!   force Y = K v^2 C_Y along 1_y = 1_b x 1_n, C_Y = -C_N,alpha(Ma, 0) beta; or the
+//!   zero-sideslip construction of Eqs. 3.11-3.16 (u = unit(Y_G x 1_Vr), alpha has the sign
+//!   of 1_b.u, |alpha| = acos(1_b.1_Vr), 1_n normal to 1_b in the plane of (1_b, V_r) on
+//!   the side of u; no side force). A acts along -1_b, N along +1_n.
 //! - The aerodynamic force acts over all of [0, tau_1] (every segment here is atmospheric).
 //!
 //! Costate equations (Eq. 3.25 at fixed 1_b). At the optimal 1_b the partial of H in the
@@ -179,7 +179,7 @@ pub struct EndoModel {
     /// parameter of the aerodynamic continuation ([`EndoModel::with_aero_scale`]).
     aero_scale: f64,
     /// (tau at the end of the vertical rise, the pad's unit vertical in ECI): before it
-    /// the body axis is that vertical (`endo.vertical_rise_s`, MODEL.md open point).
+    /// the body axis is that vertical (`endo.vertical_rise_s`, a project choice, docs/model.md).
     vertical_rise: (f64, Vector3<f64>),
     /// Identity of this model's data for [`LOCAL_CACHE`] (a clone keeps it: same data).
     id: u64,
@@ -275,7 +275,7 @@ impl EndoModel {
     }
 
     /// The pad state x(0) (Eq. 5.3), nondimensional: the launch site on the sphere of radius
-    /// R0 at rest on the rotating Earth, V = omega_E x r (MODEL.md). The atmospheric problem
+    /// R0 at rest on the rotating Earth, V = omega_E x r (docs/model.md). The atmospheric problem
     /// always starts at lift-off, whatever `mission.start` says.
     pub fn x0_from_mission(mission: &Mission) -> Half {
         let s = Scales::new(&mission.planet);
@@ -409,7 +409,7 @@ impl EndoModel {
         self.control_at(tau, &self.local(tau, &r, &v), &pr, &pv)
     }
 
-    /// The optimal unit body axis 1_b (ECI) and its angle of attack (rad, MODEL.md sign).
+    /// The optimal unit body axis 1_b (ECI) and its angle of attack (rad, docs/model.md sign).
     pub fn body_axis(&self, tau: f64, y: &Y) -> (Vector3<f64>, f64) {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);

@@ -6,7 +6,7 @@
 //! eta(tau) is piecewise linear through samples and held constant outside them. The
 //! atmospheric segments (the vehicle's leading `atmospheric = true` segments) burn in order:
 //! segment k burns its whole propellant load at the throttle eta(tau) with mass flow
-//! eta * mdot_k (MODEL.md), then drops its jettison mass and the next segment starts at once.
+//! eta * mdot_k (Eq. 3.1), then drops its jettison mass and the next segment starts at once.
 //! tau_1 is the moment the last atmospheric segment's propellant is gone. The mass integral
 //! of a piecewise-linear throttle is piecewise quadratic, so masses and segment ends are
 //! exact (no quadrature error).

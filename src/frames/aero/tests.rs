@@ -1,4 +1,4 @@
-//! The heads-up convention against its definition and against MODEL.md's construction.
+//! The heads-up convention against its definition and against the zero-sideslip construction.
 //! (The zero-sideslip convention is tested in `frames/tests.rs`.)
 
 use super::*;
@@ -83,7 +83,7 @@ fn heads_up_normal_is_minus_body_z_at_zero_roll() {
     }
 }
 
-/// With 1_b and V_r in the launch plane both conventions agree (MODEL.md's alpha and
+/// With 1_b and V_r in the launch plane both conventions agree (the zero-sideslip alpha and
 /// 1_n, no sideslip), over the whole circle of alpha: 1e-14 in alpha (rad), 1_n and 1_y.
 #[test]
 fn heads_up_equals_zero_sideslip_in_the_launch_plane() {
@@ -112,7 +112,7 @@ fn heads_up_equals_zero_sideslip_in_the_launch_plane() {
 
 /// Across the old switching surface (1_b.u = 0 with 1_b off the plane of 1_Vr and u, and
 /// 1_b through V_r off that plane) the heads-up alpha, sideslip and 1_n are Lipschitz with
-/// constant <= 2 (per rad of 1_b), while MODEL.md's construction jumps: 1_b moves by 2e-6
+/// constant <= 2 (per rad of 1_b), while the zero-sideslip construction jumps: 1_b moves by 2e-6
 /// rad per step, so a change above 1e-5 is a jump.
 #[test]
 fn heads_up_is_continuous_where_zero_sideslip_jumps() {

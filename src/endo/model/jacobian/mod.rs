@@ -340,7 +340,7 @@ impl EndoModel {
         }
     }
 
-    /// Zero sideslip ([`crate::frames::aero_geometry_with`], MODEL.md): 1_n in the plane of
+    /// Zero sideslip ([`crate::frames::aero_geometry_with`], Eqs. 3.13-3.16): 1_n in the plane of
     /// 1_b and V_r on the side of u = unit(Y_G x 1_Vr); beta = 0.
     fn zero_sideslip_geometry_in<T: Num>(&self, ub: &V3<T>, l: &Local<T>) -> Geometry<T> {
         let up_normal = |uvr: &V3<T>| {

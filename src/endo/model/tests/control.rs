@@ -67,7 +67,7 @@ fn random_state(model: &EndoModel, rng: &mut Rng) -> (f64, Y) {
 /// optimum is found to ~1e-15 rad and H is flat there.
 ///
 /// Zero sideslip: tilts that would carry 1_b across 1_b.u = 0 (|tilt| >= |1_b.u| / 2) are
-/// skipped: there MODEL.md's alpha changes sign and, C_N not being odd, H jumps (see
+/// skipped: there the zero-sideslip alpha changes sign and, C_N not being odd, H jumps (see
 /// `control` docs). Heads-up: every tilt is tried, and also tilts within the plane.
 #[test]
 fn optimal_axis_maximises_the_hamiltonian() {

@@ -106,7 +106,7 @@ const CASES: [Case; 18] = [
 /// 1e-8 relative), and |H| <= ~30 gives eps 30 / (2h) ~ 3e-7 absolute in V, 3e-6 at the
 /// 1e-10 steps. Observed: <= 5e-8 relative. Tolerance: 1e-6 (1 + |dH/dx|) per component,
 /// with |dH/dx| the norm of the half (r or V) being compared. Both conventions; the fixed
-/// 1_b has MODEL.md's alpha (zero sideslip; heads-up in the launch plane, otherwise the
+/// 1_b has the docs/model.md alpha (zero sideslip; heads-up in the launch plane, otherwise the
 /// pitch-plane angle of 1_Vr, computed here from its definition).
 #[test]
 fn costate_rates_match_central_differences_of_h() {

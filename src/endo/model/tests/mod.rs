@@ -101,7 +101,7 @@ pub(super) fn vrel(model: &EndoModel, y: &Y) -> Vector3<f64> {
     Vector3::new(y[3], y[4], y[5]) - model.omega().cross(&r)
 }
 
-/// The body axis at angle of attack `alpha` (MODEL.md sign) from V_r, rolled by `roll`
+/// The body axis at angle of attack `alpha` (docs/model.md sign) from V_r, rolled by `roll`
 /// about V_r out of the plane of V_r and u = unit(Y_G x 1_Vr).
 pub(super) fn axis_at(model: &EndoModel, y: &Y, alpha: f64, roll: f64) -> Vector3<f64> {
     let e = vrel(model, y).normalize();

@@ -14,7 +14,7 @@ fn full_throttle_burns_stage_1_in_its_full_throttle_time() {
     let s = Scales::new(&m.planet);
     let (h, tau1) = ThrustHistory::full_throttle(&m).unwrap();
     assert_eq!(tau1, h.tau1());
-    // 156.392727... s (Table 6.1, MODEL.md); 1e-9 s is rounding of the s <-> tau scaling.
+    // 156.392727... s (Table 6.1); 1e-9 s is rounding of the s <-> tau scaling.
     assert!(
         (s.time_s(tau1) - PROP1_KG / MDOT1_KG_S).abs() < 1e-9,
         "{}",
