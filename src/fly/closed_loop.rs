@@ -4,7 +4,7 @@
 //! the atmospheric stage the rest of the ascent is re-planned from the simulated state
 //! (atmospheric solver on [t, tau_1] + AMS joined by Sec. 5.1, the throttle history
 //! re-based on the flight and, with the q-limit, the laws' throttle from the current
-//! state: [`crate::junction_throttle::replan_in_flight`]), warm-started from the newest
+//! state: [`crate::junction::throttle::replan_in_flight`]), warm-started from the newest
 //! plan. Re-planning in the first stage stops at the last cycle at least [`HANDOVER_S`]
 //! before the planned tau_1 (the grid there would be a few seconds long); the vacuum
 //! re-planner takes over at the first cycle after tau_1.
@@ -12,9 +12,9 @@
 use super::open_loop::guidance_plan;
 use super::plan::GuidancePlan;
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
+use crate::junction::throttle::{plan_with_path_constraints, replan_in_flight};
 use crate::junction::{AscentPlan, JunctionOptions};
-use crate::junction_throttle::{plan_with_path_constraints, replan_in_flight};
-use crate::mission::{EndoSolver, Mission};
+use crate::mission::Mission;
 
 /// No first-stage re-plan within this time (s) of the planned tau_1.
 pub const HANDOVER_S: f64 = 3.0;
@@ -29,10 +29,7 @@ pub struct ClosedLoopFirstStage {
 
 impl ClosedLoopFirstStage {
     pub fn new(mission: &Mission) -> Self {
-        let solver = match mission.endo.solver {
-            EndoSolver::Fd => "fd",
-            EndoSolver::Fpi => "fpi",
-        };
+        let solver = mission.endo.solver.name();
         Self {
             mission: mission.clone(),
             name: format!("{solver}+ams"),
@@ -93,7 +90,7 @@ impl Replanner for ClosedLoopFirstStage {
         let plan = guidance_plan(&ap, m, now.state.t_s, now.state.segment).map_err(fail)?;
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
-            residual: ap.junction_work.residual_norm,
+            residual: ap.junction_work.residual,
         };
         self.current = Some(ap);
         Ok(Replan { plan, stats })
