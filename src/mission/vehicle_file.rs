@@ -8,9 +8,9 @@ use crate::model::aero::{AeroModel, RationalAero, RationalFit};
 use crate::model::units::G_STD_MPS2;
 use crate::model::vehicle::{BackPressure, BurnLength, ThrottleLimits, ThrustSegment, Vehicle};
 
-/// Default prescribed throttle eta_0 (MODEL.md).
+/// Default prescribed throttle eta_0 (Eq. 3.42; docs/model.md).
 pub const DEFAULT_NOMINAL_THROTTLE: f64 = 1.0;
-/// Default minimum throttle eta_min (MODEL.md, Sec. 6.1).
+/// Default minimum throttle eta_min (Eq. 3.42; docs/model.md).
 pub const DEFAULT_MIN_THROTTLE: f64 = 0.4;
 /// Default Mach clamp of the rational fits (Appendix B: "if Ma > 10, then set Ma = 10").
 pub const DEFAULT_MACH_CLAMP: f64 = 10.0;
