@@ -27,8 +27,8 @@ pub struct PlanArgs {
 
 /// Each solver's iterations and final residual under its own name: AMS's |S| of
 /// Eq. 5.86, the atmospheric solver's (FD or FPI) residual, the junction's last jump
-/// |x(tau_1)| of Eq. 5.1; then the total time.
-pub fn solver_statistics(solvers: &[crate::output::summary::SolverStats]) -> String {
+/// |x(tau_1)| of Eq. 5.1; then the plan's total wall time.
+pub fn solver_statistics(solvers: &[crate::output::summary::SolverStats], total_ms: f64) -> String {
     let mut parts: Vec<String> = solvers
         .iter()
         .map(|w| {
@@ -43,11 +43,7 @@ pub fn solver_statistics(solvers: &[crate::output::summary::SolverStats]) -> Str
             )
         })
         .collect();
-    let ms: f64 = match solvers.iter().find(|w| w.name == "junction") {
-        Some(j) => j.wall_ms,
-        None => solvers.iter().map(|w| w.wall_ms).sum(),
-    };
-    parts.push(format!("{ms:.2} ms"));
+    parts.push(format!("{total_ms:.2} ms"));
     parts.join("; ")
 }
 
@@ -64,7 +60,7 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
     println!(
         "{}: converged ({}); coast {:.2} s, stage-3 burn {:.2} s, tau_f {:.2} s, m(tau_f) {:.3} kg",
         s.mission,
-        solver_statistics(&s.solvers),
+        solver_statistics(&s.solvers, s.total_wall_ms),
         s.coast_s,
         s.stage3_burn_s,
         s.events.final_s,
