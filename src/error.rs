@@ -17,19 +17,19 @@ pub enum Error {
     #[error("{mission}: {source}")]
     Vacuum {
         mission: String,
-        source: crate::vacuum::plan::PlanError,
+        source: Box<crate::vacuum::plan::PlanError>,
     },
     /// The lift-off plan: the junction iteration (Sec. 5.1) and the solvers inside it.
     #[error("{mission}: {source}")]
     Junction {
         mission: String,
-        source: crate::junction::JunctionError,
+        source: Box<crate::junction::JunctionError>,
     },
     /// The closed loop (Sec. 6.3).
     #[error("{mission}: {source}")]
     Fly {
         mission: String,
-        source: crate::fly::FlyError,
+        source: Box<crate::fly::FlyError>,
     },
     /// The open-loop truth flight of a plan.
     #[error("truth check: {0}")]

@@ -82,7 +82,7 @@ pub fn fly_with(
 ) -> Result<FlyOutput, Error> {
     let flight = crate::fly::fly(mission, replanners).map_err(|source| Error::Fly {
         mission: mission.name.clone(),
-        source,
+        source: Box::new(source),
     })?;
     let ctx = RowContext::new(mission);
     let rows = flight

@@ -52,7 +52,7 @@ fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
     let start = vacuum_start(mission)?;
     let vac = solve_cold(mission, &start).map_err(|source| Error::Vacuum {
         mission: mission.name.clone(),
-        source,
+        source: Box::new(source),
     })?;
     let (rows, steering) = sample(&vac, mission, PROFILE_STEP_S);
     let mut summary = summarize(mission, &vac, &rows);
@@ -72,7 +72,7 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
     let (ap, updates) = crate::junction::throttle::plan_with_path_constraints(mission, &opts)
         .map_err(|source| Error::Junction {
             mission: mission.name.clone(),
-            source,
+            source: Box::new(source),
         })?;
     let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, mission, PROFILE_STEP_S);
     let (vrows, vsteer) = sample(&ap.vacuum, mission, PROFILE_STEP_S);

@@ -168,9 +168,9 @@ pub enum JunctionError {
     Continuation {
         solver: &'static str,
         iteration: usize,
-        direct: EndoError,
-        mesh: ContinuationError,
-        air: ContinuationError,
+        direct: Box<EndoError>,
+        mesh: Box<ContinuationError>,
+        air: Box<ContinuationError>,
     },
     #[error("atmospheric model: {0}")]
     Model(String),
@@ -416,9 +416,9 @@ fn solve_endo(
             result.map_err(|air| JunctionError::Continuation {
                 solver: name,
                 iteration,
-                direct,
-                mesh: mesh_error,
-                air,
+                direct: Box::new(direct),
+                mesh: Box::new(mesh_error),
+                air: Box::new(air),
             })
         }
         Err(source) => Err(JunctionError::Endo {
