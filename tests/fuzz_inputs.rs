@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const DEFAULT_CASES: usize = 4000;
-const SEED: u64 = 0x5EED_A5CE_17;
+const SEED: u64 = 0x005E_EDA5_CE17;
 /// Mutants that pass validation and are planned in this process (vacuum starts: ms each).
 const PLANNED: usize = 150;
 /// Cases also run through the binary's `check`.
@@ -223,10 +223,8 @@ fn non_finite(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
                 out.push(path.to_string());
             }
         }
-        serde_json::Value::Number(n) => {
-            if !n.as_f64().is_some_and(f64::is_finite) {
-                out.push(path.to_string());
-            }
+        serde_json::Value::Number(n) if !n.as_f64().is_some_and(f64::is_finite) => {
+            out.push(path.to_string());
         }
         serde_json::Value::Array(a) => {
             for (k, x) in a.iter().enumerate() {
