@@ -12,7 +12,7 @@ pub mod sweep;
 use clap::{Parser, Subcommand};
 
 /// Every exit status of `ascent` and its meaning: the one table that README.md,
-/// docs/guide.md and `ascent --help` show (`tests/exit_status_docs.rs` checks that they
+/// docs/guide.md and `ascent --help` show (`tests/cli_exit_status.rs` checks that they
 /// agree with it).
 pub const EXIT_STATUSES: &[(i32, &str)] = &[
     (

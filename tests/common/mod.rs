@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod cli;
+
 use ascent::app::plan::{plan, PlanOutput};
 use ascent::mission::{load_mission, Mission};
 use std::path::PathBuf;

@@ -1,26 +1,15 @@
 //! The `ascent` binary: `--help`, `ascent check` on every shipped mission, `--set`, and
 //! the exit status and stderr message of bad input.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+use common::cli::{run as ascent, shipped as mission};
+use std::path::Path;
+use std::process::Output;
 
 const MISSIONS: [&str; 11] = [
     "ch6-m1", "ch6-m2", "ch6-m3", "ch6-m4", "ch6-m5", "ch6-m6", "ch6-m7", "ch6-m8", "ch7-m1",
     "ch7-m2", "ch7-m3",
 ];
-
-fn mission(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(format!("{name}.toml"))
-}
-
-fn ascent(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-        .args(args)
-        .output()
-        .expect("run ascent")
-}
 
 fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()

@@ -1,25 +1,10 @@
 //! `ascent plot` and `ascent sweep --plot` end to end through the binary: the SVG parses,
 //! carries the panel titles, the legend and the notes; bad input exits 2 naming the file.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-plot-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+mod common;
+use common::cli::{ascent, shipped as mission, tmpdir_created as tmpdir};
+use std::path::Path;
+use std::process::Output;
 
 fn ok(out: Output) -> Output {
     assert!(

@@ -1,24 +1,9 @@
 //! `ascent fly` end to end through the binary: the three output files and their
 //! contract (docs/output-format.md), `--quiet`, and the exit status without a plan.
 
+mod common;
+use common::cli::{ascent, shipped as mission, tmpdir};
 use std::path::PathBuf;
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-fly-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
 
 fn fly(tag: &str, name: &str, extra: &[&str]) -> (PathBuf, std::process::Output) {
     let out = tmpdir(tag);
