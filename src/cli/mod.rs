@@ -3,6 +3,8 @@
 //! parses, dispatches and maps errors to exit codes (0 ok, 1 failure, 2 bad input).
 
 pub mod check;
+pub mod completions;
+pub mod export;
 pub mod fly;
 pub mod plan;
 pub mod plot;
@@ -47,4 +49,13 @@ pub enum Command {
     /// Plan from lift-off from each initial guess (Tables 7.2-7.4) with each solver, in
     /// parallel with a time cap per case; print the work/fail matrix.
     Robustness(robustness::RobustnessArgs),
+    /// Write a plan or fly output directory as a CCSDS OEM (or OPM) in GCRF, EME2000 or
+    /// the Earth-fixed frame.
+    Export(export::ExportArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
+    Completions(completions::CompletionsArgs),
+    /// Print the manual page (roff), or write one page per subcommand with -o DIR.
+    Man(completions::ManArgs),
+    /// Print the JSON Schema of summary.json of plan or fly.
+    Schema(completions::SchemaArgs),
 }

@@ -21,7 +21,7 @@ pub struct CycleRecord {
 }
 
 /// Why the last burn ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CutoffReason {
     /// The energy condition ([`super::cutoff::EnergyCutoff`]), located exactly.
@@ -33,7 +33,7 @@ pub enum CutoffReason {
 }
 
 /// Kinds of flight events.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case", tag = "kind")]
 pub enum FlightEventKind {
     /// The segment's propellant is gone (located exactly).
@@ -62,7 +62,7 @@ pub enum FlightEventKind {
 }
 
 /// A flight event.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct FlightEvent {
     pub t_s: f64,
     #[serde(flatten)]
@@ -70,7 +70,7 @@ pub struct FlightEvent {
 }
 
 /// Statistics over the re-planning cycles.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CycleStats {
     /// Re-plans attempted.
     pub count: usize,

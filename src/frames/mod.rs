@@ -12,6 +12,10 @@
 //! The launch azimuth is measured at the site from local north towards east.
 
 mod aero;
+pub mod earth_orientation;
+pub mod epoch;
+mod nutation80;
+pub mod standard;
 
 pub use aero::{
     aero_geometry, aero_geometry_with, any_unit_normal, heads_up_normal, side_force_coefficient,

@@ -261,7 +261,7 @@ pub struct TruthOptions {
 }
 
 /// How the final burn of a closed-loop flight is cut off (`[guidance] cutoff`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CutoffRule {
     /// When the orbital energy V^2/2 - mu/r reaches the target's -mu/(2 a*), located
@@ -272,7 +272,7 @@ pub enum CutoffRule {
 }
 
 /// How the atmospheric (first) stage is guided in a closed-loop flight.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum FirstStageGuidance {
     /// Planned once at lift-off (atmospheric solver + AMS + junction) and flown open loop
@@ -285,7 +285,7 @@ pub enum FirstStageGuidance {
 }
 
 /// Closed-loop guidance settings (`[guidance]`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct GuidanceOptions {
     /// Re-planning cycle (s).
     pub cycle_s: f64,
@@ -326,4 +326,8 @@ pub struct Mission {
     /// [`Atmosphere::smoothed`] of `atmosphere` by default ("smooth"), or `atmosphere`
     /// itself ("exact"). The truth model always flies `atmosphere`.
     pub planner_atmosphere: Atmosphere,
+    /// The lift-off epoch (`epoch_utc`, `ut1_minus_utc_s`): the UTC instant of t = 0, which
+    /// places the trajectory in calendar time and in the inertial frames of other tools
+    /// (`ascent export`); None when the mission gives none.
+    pub epoch: Option<crate::frames::epoch::LiftoffEpoch>,
 }

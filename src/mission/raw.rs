@@ -108,6 +108,10 @@ pub struct RawMission {
     pub name: String,
     /// Path of the vehicle file, relative to the mission file.
     pub vehicle: String,
+    /// Lift-off epoch (t = 0), ISO 8601 UTC, e.g. `2026-06-01T12:00:00Z`.
+    pub epoch_utc: Option<String>,
+    /// UT1 - UTC at the epoch (s).
+    pub ut1_minus_utc_s: Option<f64>,
     #[serde(default)]
     pub planet: RawPlanet,
     #[serde(default)]

@@ -9,6 +9,7 @@ use super::derived::inclination_reachable;
 use super::raw::*;
 use super::vehicle_file::mass_budget;
 use super::*;
+use crate::frames::epoch::{LiftoffEpoch, MAX_UT1_MINUS_UTC_S};
 use crate::frames::AeroFrame;
 use crate::planet::{LaunchSite, Planet};
 use std::path::Path;
@@ -62,6 +63,7 @@ pub(crate) fn validate_mission(
     };
     let robustness =
         super::robustness::validate_robustness(&raw.robustness, &site, &start, &vehicle)?;
+    let epoch = validate_epoch(raw)?;
     Ok(Mission {
         name: raw.name.clone(),
         file: file.to_path_buf(),
@@ -85,7 +87,33 @@ pub(crate) fn validate_mission(
             None | Some(RawPlannerAtmosphere::Smooth) => atmosphere.smoothed(),
             Some(RawPlannerAtmosphere::Exact) => atmosphere,
         },
+        epoch,
     })
+}
+
+/// `epoch_utc` (ISO 8601 UTC) and `ut1_minus_utc_s` (only with an epoch).
+fn validate_epoch(raw: &RawMission) -> Checked<Option<LiftoffEpoch>> {
+    match (&raw.epoch_utc, raw.ut1_minus_utc_s) {
+        (None, None) => Ok(None),
+        (None, Some(_)) => Err(issue(
+            "ut1_minus_utc_s",
+            "UT1 - UTC is only used with a lift-off epoch: give epoch_utc too",
+        )),
+        (Some(text), dut1) => {
+            let dut1 = dut1.unwrap_or(0.0);
+            if !(dut1.is_finite() && dut1.abs() <= MAX_UT1_MINUS_UTC_S) {
+                return Err(issue(
+                    "ut1_minus_utc_s",
+                    format!(
+                        "expected UT1 - UTC in [-{MAX_UT1_MINUS_UTC_S}, {MAX_UT1_MINUS_UTC_S}] s, got {dut1}"
+                    ),
+                ));
+            }
+            LiftoffEpoch::parse(text, dut1)
+                .map(Some)
+                .map_err(|m| issue("epoch_utc", m))
+        }
+    }
 }
 
 fn validate_planet(raw: &RawPlanet) -> Checked<Planet> {

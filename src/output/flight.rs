@@ -1,12 +1,12 @@
 //! summary.json of a closed-loop flight (`ascent fly`; contract: docs/output-format.md).
 
-use super::summary::{Events, Insertion, InsertionErrors, Peaks};
+use super::summary::{Events, FrameInfo, Insertion, InsertionErrors, Peaks};
 use crate::fly::{CutoffReason, CycleStats, Flight, FlightEvent, FlightEventKind};
 use crate::mission::{CutoffRule, GuidanceOptions, Mission, Start};
 use serde::Serialize;
 
 /// Insertion minus target as Table 6.12 lists them.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct InsertionPrecision {
     /// |r| - r* (m).
     pub delta_r_m: f64,
@@ -35,7 +35,7 @@ impl From<&InsertionErrors> for InsertionPrecision {
 }
 
 /// How the last burn ended.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CutoffSummary {
     pub t_s: f64,
     pub reason: CutoffReason,
@@ -44,7 +44,7 @@ pub struct CutoffSummary {
 }
 
 /// Contents of summary.json for `ascent fly`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct FlightSummary {
     pub mission: String,
     pub guidance: GuidanceOptions,
@@ -60,6 +60,8 @@ pub struct FlightSummary {
     pub cycles: CycleStats,
     pub peaks: Peaks,
     pub flight_events: Vec<FlightEvent>,
+    /// The frame and epoch of the profile's states.
+    pub frame: FrameInfo,
 }
 
 impl FlightSummary {
@@ -129,6 +131,7 @@ impl FlightSummary {
                     .fold(0.0, f64::max),
             },
             flight_events: flight.events.clone(),
+            frame: FrameInfo::new(&mission.planet, mission.epoch.as_ref()),
         }
     }
 }

@@ -3,7 +3,9 @@
 //! half-written file.
 
 pub mod flight;
+pub mod oem;
 pub mod profile;
+pub mod schema;
 pub mod summary;
 
 use crate::error::Error;

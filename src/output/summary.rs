@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 /// One solver's statistics.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct SolverStats {
     pub name: String,
     pub converged: bool,
@@ -17,7 +17,7 @@ pub struct SolverStats {
 }
 
 /// Event times (s from lift-off); None where the flight has no such event.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Events {
     pub tau1_s: Option<f64>,
     pub meco_s: Option<f64>,
@@ -26,7 +26,7 @@ pub struct Events {
 }
 
 /// An insertion state as orbital elements.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Insertion {
     pub radius_m: f64,
     pub altitude_km: f64,
@@ -42,7 +42,7 @@ pub struct Insertion {
 }
 
 /// Insertion minus target, as Table 6.12 gives them.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct InsertionErrors {
     pub dr_m: f64,
     pub dv_mps: f64,
@@ -95,7 +95,7 @@ impl Insertion {
 }
 
 /// The truth simulator flying the planned steering open loop (true inverse-square gravity).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct TruthCheck {
     pub final_mass_kg: f64,
     pub final_s: f64,
@@ -103,14 +103,43 @@ pub struct TruthCheck {
     pub errors: InsertionErrors,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Peaks {
     pub q_pa: f64,
     pub axial_accel_g: f64,
 }
 
+/// How the states of profile.csv relate to frames and clocks other tools know
+/// (`ascent export` reads it).
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
+pub struct FrameInfo {
+    /// The frame of the states: always `ECI: X through Greenwich at lift-off, Z to the north pole`.
+    pub eci: String,
+    /// The model Earth's rotation rate omega_E (rad/s): ECEF = R3(omega_E t) ECI.
+    pub earth_rotation_rad_s: f64,
+    /// The UTC instant of t = 0 (mission key `epoch_utc`), ISO 8601; null when the mission
+    /// gives none.
+    pub epoch_utc: Option<String>,
+    /// UT1 - UTC (s) with the epoch; null without one.
+    pub ut1_minus_utc_s: Option<f64>,
+}
+
+/// The fixed description of the crate's ECI frame in [`FrameInfo::eci`].
+pub const ECI_DESCRIPTION: &str = "ECI: X through Greenwich at lift-off, Z to the north pole";
+
+impl FrameInfo {
+    pub fn new(planet: &Planet, epoch: Option<&crate::frames::epoch::LiftoffEpoch>) -> Self {
+        Self {
+            eci: ECI_DESCRIPTION.to_string(),
+            earth_rotation_rad_s: planet.rotation_rad_s,
+            epoch_utc: epoch.map(|e| e.iso_utc()),
+            ut1_minus_utc_s: epoch.map(|e| e.ut1_minus_utc_s),
+        }
+    }
+}
+
 /// Contents of summary.json.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Summary {
     pub mission: String,
     pub converged: bool,
@@ -125,4 +154,6 @@ pub struct Summary {
     /// Reference radius behind each vacuum arc's linear-gravity Schuler frequency (m).
     pub gravity_reference_radius_m: Vec<f64>,
     pub truth_check: Option<TruthCheck>,
+    /// The frame and epoch of the profile's states.
+    pub frame: FrameInfo,
 }

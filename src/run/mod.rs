@@ -2,6 +2,7 @@
 //! errors to exit codes).
 
 pub mod endo_profile;
+pub mod export;
 pub mod fly;
 pub mod isolate;
 pub mod plan;

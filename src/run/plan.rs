@@ -2,7 +2,7 @@
 
 use crate::error::Error;
 use crate::mission::{Mission, Start};
-use crate::output::summary::{Events, Insertion, Peaks, SolverStats, Summary};
+use crate::output::summary::{Events, FrameInfo, Insertion, Peaks, SolverStats, Summary};
 use crate::output::{profile, write_atomic};
 use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
 use crate::vacuum::profile::{sample, SteeringPoint};
@@ -150,6 +150,7 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
         },
         gravity_reference_radius_m: vac.setup.reference_radius_m.clone(),
         truth_check: None,
+        frame: FrameInfo::new(&mission.planet, mission.epoch.as_ref()),
     }
 }
 
