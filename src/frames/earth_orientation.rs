@@ -19,11 +19,12 @@
 //! - B, the frame bias GCRF -> J2000 (IERS Conventions 2003, Ch. 5:
 //!   xi_0 = -16.617 mas, eta_0 = -6.8192 mas, d alpha_0 = -14.6 mas): [`frame_bias`].
 //!
-//! Accuracy (measured by `tests/val_frames.py` against ERFA, `tests/data/frames_erfa.csv`):
-//! the chain reproduces ERFA's IAU 1976/1980 chain within 3 mas (0.1 m at 7000 km); the
-//! IAU 1976/1980 model itself departs from the IAU 2006/2000A GCRF by its celestial pole
-//! offsets, about 20-60 mas in 2000-2030 (0.7-2 m at 7000 km), and the celestial pole
-//! offsets are not applied. The largest error of an exported state is usually UT1: the
+//! Accuracy (`tests/frames_erfa.rs` against ERFA's values in `tests/data/frames_erfa.csv`,
+//! written by `tests/val_frames.py`, 11 epochs 1995-2049): the chain reproduces ERFA's
+//! IAU 1976/1980 chain within 0.7 mas (2 cm at 7000 km; the series truncation bounds it
+//! by 2 mas); the IAU 1976/1980 model itself departs from the IAU 2006/2000A GCRS by its
+//! celestial pole offsets, which are not applied: 12-61 mas at the test epochs (0.4-2 m at
+//! 7000 km; ~1 m in 2026). The largest error of an exported state is usually UT1: the
 //! export uses UT1 = UTC + `ut1_minus_utc_s` of the mission (0 by default; |UT1 - UTC| <
 //! 0.9 s, which is up to 400 m along the equator when it is left at 0).
 //!

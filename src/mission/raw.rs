@@ -23,6 +23,24 @@ pub struct RawVehicle {
     pub aero: RawAero,
 }
 
+/// `epoch_utc`: a string, or a TOML date-time written without quotes.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum RawEpoch {
+    Text(String),
+    Toml(toml::value::Datetime),
+}
+
+impl RawEpoch {
+    /// The text to parse (a TOML date-time as TOML writes it).
+    pub fn text(&self) -> String {
+        match self {
+            Self::Text(s) => s.clone(),
+            Self::Toml(d) => d.to_string(),
+        }
+    }
+}
+
 /// `[limits]`: throttle settings and path-constraint limits.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -108,8 +126,9 @@ pub struct RawMission {
     pub name: String,
     /// Path of the vehicle file, relative to the mission file.
     pub vehicle: String,
-    /// Lift-off epoch (t = 0), ISO 8601 UTC, e.g. `2026-06-01T12:00:00Z`.
-    pub epoch_utc: Option<String>,
+    /// Lift-off epoch (t = 0), ISO 8601 UTC, e.g. `2026-06-01T12:00:00Z`, quoted or as a
+    /// TOML date-time.
+    pub epoch_utc: Option<RawEpoch>,
     /// UT1 - UTC at the epoch (s).
     pub ut1_minus_utc_s: Option<f64>,
     #[serde(default)]

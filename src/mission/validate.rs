@@ -109,7 +109,7 @@ fn validate_epoch(raw: &RawMission) -> Checked<Option<LiftoffEpoch>> {
                     ),
                 ));
             }
-            LiftoffEpoch::parse(text, dut1)
+            LiftoffEpoch::parse(&text.text(), dut1)
                 .map(Some)
                 .map_err(|m| issue("epoch_utc", m))
         }

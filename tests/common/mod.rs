@@ -43,3 +43,24 @@ pub fn assert_table_6_12_precision(e: &ascent::output::flight::InsertionPrecisio
         "{tag}: {e:?}"
     );
 }
+
+/// The shipped JSON Schema (docs/schemas/) of a summary.json: `"plan"` or `"fly"`.
+pub fn summary_schema(kind: &str) -> serde_json::Value {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("docs/schemas")
+        .join(format!("{kind}-summary.schema.json"));
+    serde_json::from_slice(&std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())))
+        .unwrap()
+}
+
+/// Assert that the summary.json at `path` validates against the shipped schema of `kind`.
+pub fn assert_summary_valid(path: &std::path::Path, kind: &str) {
+    let instance: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap();
+    let validator = jsonschema::validator_for(&summary_schema(kind)).unwrap();
+    let errors: Vec<String> = validator
+        .iter_errors(&instance)
+        .map(|e| format!("{} at {}", e, e.instance_path()))
+        .collect();
+    assert!(errors.is_empty(), "{}: not valid against the {kind} schema: {errors:#?}", path.display());
+}

@@ -1,0 +1,59 @@
+//! The JSON Schemas of summary.json (docs/schemas/) are those the Rust types generate
+//! (`UPDATE_SCHEMAS=1 cargo test --release --test schemas` rewrites them), and the
+//! summaries `plan` and `fly` write validate against them.
+
+mod common;
+
+use ascent::output::schema::{summary_schema_text, SummaryKind};
+use std::path::PathBuf;
+use std::process::Command;
+
+#[test]
+fn shipped_schemas_are_generated_from_the_types() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/schemas");
+    for kind in SummaryKind::ALL {
+        let path = dir.join(kind.file_name());
+        let fresh = summary_schema_text(kind);
+        if std::env::var_os("UPDATE_SCHEMAS").is_some() {
+            std::fs::create_dir_all(&dir).unwrap();
+            std::fs::write(&path, &fresh).unwrap();
+        }
+        let shipped = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            shipped == fresh,
+            "{} is stale: regenerate with `UPDATE_SCHEMAS=1 cargo test --release --test schemas`",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn the_schema_rejects_what_the_types_cannot_write() {
+    // Not a test of jsonschema but of the schema: required keys and types are enforced.
+    let schema = common::summary_schema("plan");
+    let v = jsonschema::validator_for(&schema).unwrap();
+    assert!(!v.is_valid(&serde_json::json!({"mission": "x"})));
+    let fly = common::summary_schema("fly");
+    let v = jsonschema::validator_for(&fly).unwrap();
+    assert!(!v.is_valid(&serde_json::json!({"mission": 3})));
+}
+
+fn run(args: &[&str]) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ascent")).args(args).output().unwrap();
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+}
+
+#[test]
+fn plan_and_fly_summaries_validate() {
+    let base = std::env::temp_dir().join(format!("ascent-test-schemas-{}", std::process::id()));
+    let m1 = common::mission_path("ch6-m1");
+    let m1 = m1.to_str().unwrap();
+    let (plan, fly, plan_e) = (base.join("plan"), base.join("fly"), base.join("plan-epoch"));
+    run(&["plan", m1, "-o", plan.to_str().unwrap()]);
+    run(&["fly", m1, "-q", "-o", fly.to_str().unwrap()]);
+    run(&["plan", m1, "--set", "epoch_utc=\"2026-06-01T12:00:00Z\"", "-o", plan_e.to_str().unwrap()]);
+    common::assert_summary_valid(&plan.join("summary.json"), "plan");
+    common::assert_summary_valid(&plan_e.join("summary.json"), "plan");
+    common::assert_summary_valid(&fly.join("summary.json"), "fly");
+    let _ = std::fs::remove_dir_all(&base);
+}
