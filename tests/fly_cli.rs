@@ -1,6 +1,8 @@
 //! `ascent fly` end to end through the binary: the three output files and their
 //! contract (docs/output-format.md), `--quiet`, and the exit status without a plan.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -48,6 +50,7 @@ fn fly_writes_summary_cycles_and_profile() {
     assert!(st.stderr.is_empty(), "nothing on stderr on success");
     let stdout = String::from_utf8_lossy(&st.stdout);
     assert!(stdout.contains("ch6-m1: cut-off at"), "{stdout}");
+    common::assert_summary_valid(&out.join("summary.json"), "fly");
     let s = json(&out.join("summary.json"));
     let errors = &s["errors"];
     for key in [
@@ -126,6 +129,7 @@ fn a_node_target_reports_omega_and_quiet_prints_nothing() {
         String::from_utf8_lossy(&st.stderr)
     );
     assert!(st.stdout.is_empty() && st.stderr.is_empty());
+    common::assert_summary_valid(&out.join("summary.json"), "fly");
     let s = json(&out.join("summary.json"));
     assert!(s["errors"]["delta_omega_deg"].as_f64().unwrap().abs() < 1e-3);
     assert_eq!(s["guidance"]["cycle_s"], 4.0);

@@ -1,5 +1,7 @@
 //! `ascent plan` and `ascent sweep` end to end through the binary.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -34,6 +36,7 @@ fn plan_writes_summary_and_profile() {
         "{}",
         String::from_utf8_lossy(&st.stderr)
     );
+    common::assert_summary_valid(&out.join("summary.json"), "plan");
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["converged"], true);
@@ -98,6 +101,7 @@ fn mission_3_plans_from_liftoff_with_fd() {
         "{}",
         String::from_utf8_lossy(&st.stderr)
     );
+    common::assert_summary_valid(&out.join("summary.json"), "plan");
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let tc = &s["truth_check"]["errors"];

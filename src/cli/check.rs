@@ -52,6 +52,18 @@ pub fn describe(m: &Mission) -> String {
 
 fn write_all(s: &mut String, m: &Mission) -> std::fmt::Result {
     writeln!(s, "mission \"{}\" ({})", m.name, m.file.display())?;
+    match &m.epoch {
+        Some(e) => writeln!(
+            s,
+            "lift-off epoch {} (UT1 - UTC {} s)",
+            e.iso_utc(),
+            e.ut1_minus_utc_s
+        )?,
+        None => writeln!(
+            s,
+            "no lift-off epoch (epoch_utc): `ascent export` needs --epoch"
+        )?,
+    }
     write_vehicle(s, &m.vehicle)?;
     let p = &m.planet;
     writeln!(
