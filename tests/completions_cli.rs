@@ -3,12 +3,19 @@
 use std::process::Command;
 
 fn ascent(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_ascent")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_ascent"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 #[test]
 fn completions_for_bash_zsh_and_fish_name_every_subcommand() {
-    for (shell, marker) in [("bash", "complete -F"), ("zsh", "#compdef ascent"), ("fish", "complete -c ascent")] {
+    for (shell, marker) in [
+        ("bash", "complete -F"),
+        ("zsh", "#compdef ascent"),
+        ("fish", "complete -c ascent"),
+    ] {
         let out = ascent(&["completions", shell]);
         assert!(out.status.success(), "{shell}");
         let text = String::from_utf8(out.stdout).unwrap();
@@ -23,7 +30,10 @@ fn completions_for_bash_zsh_and_fish_name_every_subcommand() {
 #[test]
 fn man_pages_for_the_tool_and_each_subcommand() {
     let page = String::from_utf8(ascent(&["man"]).stdout).unwrap();
-    assert!(page.starts_with(".ie \\n(.g .ds Aq") || page.contains(".TH ascent"), "{page:.300}");
+    assert!(
+        page.starts_with(".ie \\n(.g .ds Aq") || page.contains(".TH ascent"),
+        "{page:.300}"
+    );
     assert!(page.contains("export"));
     let dir = std::env::temp_dir().join(format!("ascent-test-man-{}", std::process::id()));
     let out = ascent(&["man", "-o", dir.to_str().unwrap()]);

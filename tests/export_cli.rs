@@ -12,12 +12,19 @@ use std::process::Command;
 const EPOCH: &str = "epoch_utc=\"2026-06-01T12:00:00Z\"";
 
 fn ascent(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_ascent")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_ascent"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn ok(args: &[&str]) {
     let out = ascent(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 fn tmp(tag: &str) -> PathBuf {
@@ -46,7 +53,14 @@ fn export_and_check(dir: &Path, frames: &[&str]) {
     let check = python_reader_available();
     for frame in frames {
         let file = dir.join(format!("{frame}.oem"));
-        ok(&["export", dir.to_str().unwrap(), "--frame", frame, "-o", file.to_str().unwrap()]);
+        ok(&[
+            "export",
+            dir.to_str().unwrap(),
+            "--frame",
+            frame,
+            "-o",
+            file.to_str().unwrap(),
+        ]);
         let text = std::fs::read_to_string(&file).unwrap();
         assert!(text.starts_with("CCSDS_OEM_VERS = 2.0\n"), "{text:.200}");
         if check {
@@ -70,16 +84,30 @@ fn oem_of_a_plan_is_read_back_in_every_frame() {
     // Delta III is not among the shipped missions on this branch: Mission 3's plan.
     let dir = tmp("plan");
     let m = common::mission_path("ch6-m3");
-    ok(&["plan", m.to_str().unwrap(), "--set", EPOCH, "--set", "endo.solver=fd", "-o", dir.to_str().unwrap()]);
+    ok(&[
+        "plan",
+        m.to_str().unwrap(),
+        "--set",
+        EPOCH,
+        "--set",
+        "endo.solver=fd",
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
     common::assert_summary_valid(&dir.join("summary.json"), "plan");
     export_and_check(&dir, &["GCRF", "EME2000", "ECEF"]);
     // The OPM is the last state of the OEM.
-    let opm = String::from_utf8(ascent(&["export", dir.to_str().unwrap(), "--format", "opm"]).stdout).unwrap();
+    let opm =
+        String::from_utf8(ascent(&["export", dir.to_str().unwrap(), "--format", "opm"]).stdout)
+            .unwrap();
     let oem = std::fs::read_to_string(dir.join("GCRF.oem")).unwrap();
     let last: Vec<&str> = oem.lines().last().unwrap().split(' ').collect();
     assert!(opm.contains(&format!("EPOCH = {}\n", last[0])), "{opm}");
     assert!(opm.contains(&format!("X = {} [km]\n", last[1])), "{opm}");
-    assert!(opm.contains(&format!("Z_DOT = {} [km/s]\n", last[6])), "{opm}");
+    assert!(
+        opm.contains(&format!("Z_DOT = {} [km/s]\n", last[6])),
+        "{opm}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -87,7 +115,17 @@ fn oem_of_a_plan_is_read_back_in_every_frame() {
 fn oem_of_the_ch6_m7_flight_is_read_back() {
     let dir = tmp("fly");
     let m = common::mission_path("ch6-m7");
-    ok(&["fly", m.to_str().unwrap(), "--set", EPOCH, "--set", "endo.solver=fd", "-q", "-o", dir.to_str().unwrap()]);
+    ok(&[
+        "fly",
+        m.to_str().unwrap(),
+        "--set",
+        EPOCH,
+        "--set",
+        "endo.solver=fd",
+        "-q",
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
     common::assert_summary_valid(&dir.join("summary.json"), "fly");
     export_and_check(&dir, &["GCRF", "ECEF"]);
     let _ = std::fs::remove_dir_all(&dir);
@@ -99,30 +137,70 @@ fn without_an_epoch_no_frame_is_written() {
     let m = common::mission_path("ch6-m1");
     ok(&["plan", m.to_str().unwrap(), "-o", dir.to_str().unwrap()]);
     for frame in ["GCRF", "EME2000", "ECEF"] {
-        let out = ascent(&["export", dir.to_str().unwrap(), "--frame", frame, "-o", dir.join("x.oem").to_str().unwrap()]);
+        let out = ascent(&[
+            "export",
+            dir.to_str().unwrap(),
+            "--frame",
+            frame,
+            "-o",
+            dir.join("x.oem").to_str().unwrap(),
+        ]);
         assert_eq!(out.status.code(), Some(2), "{frame}");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains("summary.json: frame.epoch_utc: no lift-off epoch"), "{err}");
+        assert!(
+            err.contains("summary.json: frame.epoch_utc: no lift-off epoch"),
+            "{err}"
+        );
         assert!(!dir.join("x.oem").exists());
     }
     // --epoch supplies it.
-    ok(&["export", dir.to_str().unwrap(), "--epoch", "2026-06-01T12:00:00Z", "--ut1-minus-utc", "-0.2", "-o", dir.join("x.oem").to_str().unwrap()]);
-    let bad = ascent(&["export", dir.to_str().unwrap(), "--epoch", "2026-06-01 12:00"]);
+    ok(&[
+        "export",
+        dir.to_str().unwrap(),
+        "--epoch",
+        "2026-06-01T12:00:00Z",
+        "--ut1-minus-utc",
+        "-0.2",
+        "-o",
+        dir.join("x.oem").to_str().unwrap(),
+    ]);
+    let bad = ascent(&[
+        "export",
+        dir.to_str().unwrap(),
+        "--epoch",
+        "2026-06-01 12:00",
+    ]);
     assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("expected a UTC date and time in ISO 8601"));
+    assert!(
+        String::from_utf8_lossy(&bad.stderr).contains("expected a UTC date and time in ISO 8601")
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn a_bad_mission_epoch_is_bad_input() {
     let m = common::mission_path("ch6-m1");
-    let out = ascent(&["check", m.to_str().unwrap(), "--set", "epoch_utc=\"2026-06-01T12:00:00\""]);
+    let out = ascent(&[
+        "check",
+        m.to_str().unwrap(),
+        "--set",
+        "epoch_utc=\"2026-06-01T12:00:00\"",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("epoch_utc: expected a UTC date and time in ISO 8601"), "{err}");
+    assert!(
+        err.contains("epoch_utc: expected a UTC date and time in ISO 8601"),
+        "{err}"
+    );
     let out = ascent(&["check", m.to_str().unwrap(), "--set", "ut1_minus_utc_s=0.1"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("ut1_minus_utc_s: UT1 - UTC is only used with a lift-off epoch"));
+    assert!(String::from_utf8_lossy(&out.stderr)
+        .contains("ut1_minus_utc_s: UT1 - UTC is only used with a lift-off epoch"));
     // A TOML date-time without quotes is accepted.
-    ok(&["check", m.to_str().unwrap(), "--set", "epoch_utc=2026-06-01T12:00:00Z"]);
+    ok(&[
+        "check",
+        m.to_str().unwrap(),
+        "--set",
+        "epoch_utc=2026-06-01T12:00:00Z",
+    ]);
 }

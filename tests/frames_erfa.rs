@@ -3,7 +3,9 @@
 //! from 1995 to 2049 with ERFA's IAU 1976/1980 EME2000 (all 106 nutation terms) and its
 //! IAU 2006/2000A GCRS.
 
-use ascent::frames::earth_orientation::{earth_fixed_to_inertial, frame_bias, pef_to_j2000, ARCSEC_RAD};
+use ascent::frames::earth_orientation::{
+    earth_fixed_to_inertial, frame_bias, pef_to_j2000, ARCSEC_RAD,
+};
 use ascent::frames::epoch::LiftoffEpoch;
 use nalgebra::Vector3;
 
@@ -18,7 +20,11 @@ fn rows() -> Vec<Vec<String>> {
 }
 
 fn v3(row: &[String], k: usize) -> Vector3<f64> {
-    Vector3::new(row[k].parse().unwrap(), row[k + 1].parse().unwrap(), row[k + 2].parse().unwrap())
+    Vector3::new(
+        row[k].parse().unwrap(),
+        row[k + 1].parse().unwrap(),
+        row[k + 2].parse().unwrap(),
+    )
 }
 
 /// Largest angle (mas) between our states and ERFA's, for positions and velocities.

@@ -39,8 +39,15 @@ fn the_schema_rejects_what_the_types_cannot_write() {
 }
 
 fn run(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_ascent")).args(args).output().unwrap();
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(env!("CARGO_BIN_EXE_ascent"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]
@@ -51,7 +58,14 @@ fn plan_and_fly_summaries_validate() {
     let (plan, fly, plan_e) = (base.join("plan"), base.join("fly"), base.join("plan-epoch"));
     run(&["plan", m1, "-o", plan.to_str().unwrap()]);
     run(&["fly", m1, "-q", "-o", fly.to_str().unwrap()]);
-    run(&["plan", m1, "--set", "epoch_utc=\"2026-06-01T12:00:00Z\"", "-o", plan_e.to_str().unwrap()]);
+    run(&[
+        "plan",
+        m1,
+        "--set",
+        "epoch_utc=\"2026-06-01T12:00:00Z\"",
+        "-o",
+        plan_e.to_str().unwrap(),
+    ]);
     common::assert_summary_valid(&plan.join("summary.json"), "plan");
     common::assert_summary_valid(&plan_e.join("summary.json"), "plan");
     common::assert_summary_valid(&fly.join("summary.json"), "fly");

@@ -156,8 +156,8 @@ pub fn pef_to_j2000(args: TimeArgs) -> Matrix3<f64> {
     let t = args.tt_centuries;
     let eps_bar = mean_obliquity_iau80_rad(t);
     let (dpsi, deps) = nutation_iau80_rad(t);
-    let gast = gmst_iau82_rad(args.ut1_days)
-        + equation_of_equinoxes_iau94_rad(t, dpsi, eps_bar + deps);
+    let gast =
+        gmst_iau82_rad(args.ut1_days) + equation_of_equinoxes_iau94_rad(t, dpsi, eps_bar + deps);
     let p = precession_iau76(t);
     let n = nutation_matrix(eps_bar, dpsi, deps);
     p.transpose() * n.transpose() * rot3(-gast)
@@ -182,16 +182,35 @@ mod tests {
     use super::*;
 
     fn assert_close(a: &Vector3<f64>, b: &Vector3<f64>, tol: f64, what: &str) {
-        assert!((a - b).norm() < tol, "{what}: {a:?} vs {b:?} (|d| = {:e})", (a - b).norm());
+        assert!(
+            (a - b).norm() < tol,
+            "{what}: {a:?} vs {b:?} (|d| = {:e})",
+            (a - b).norm()
+        );
     }
 
     #[test]
     fn rotations_are_coordinate_rotations() {
         // Turning the axes by +90 deg about Z puts the old X axis at -Y.
         let x = Vector3::x();
-        assert_close(&(rot3(std::f64::consts::FRAC_PI_2) * x), &-Vector3::y(), 1e-15, "rot3");
-        assert_close(&(rot1(std::f64::consts::FRAC_PI_2) * Vector3::y()), &-Vector3::z(), 1e-15, "rot1");
-        assert_close(&(rot2(std::f64::consts::FRAC_PI_2) * Vector3::z()), &-Vector3::x(), 1e-15, "rot2");
+        assert_close(
+            &(rot3(std::f64::consts::FRAC_PI_2) * x),
+            &-Vector3::y(),
+            1e-15,
+            "rot3",
+        );
+        assert_close(
+            &(rot1(std::f64::consts::FRAC_PI_2) * Vector3::y()),
+            &-Vector3::z(),
+            1e-15,
+            "rot1",
+        );
+        assert_close(
+            &(rot2(std::f64::consts::FRAC_PI_2) * Vector3::z()),
+            &-Vector3::x(),
+            1e-15,
+            "rot2",
+        );
     }
 
     #[test]
@@ -210,11 +229,22 @@ mod tests {
         let jd = 2446895.5;
         let t = (jd - 2451545.0) / DAYS_PER_JULIAN_CENTURY;
         let (dpsi, deps) = nutation_iau80_rad(t);
-        assert!((dpsi / ARCSEC_RAD - -3.788).abs() < 0.002, "{}", dpsi / ARCSEC_RAD);
-        assert!((deps / ARCSEC_RAD - 9.443).abs() < 0.002, "{}", deps / ARCSEC_RAD);
+        assert!(
+            (dpsi / ARCSEC_RAD - -3.788).abs() < 0.002,
+            "{}",
+            dpsi / ARCSEC_RAD
+        );
+        assert!(
+            (deps / ARCSEC_RAD - 9.443).abs() < 0.002,
+            "{}",
+            deps / ARCSEC_RAD
+        );
         // Meeus Ex. 22.a: mean obliquity 23 deg 26' 27.407".
         let eps0 = mean_obliquity_iau80_rad(t) / ARCSEC_RAD;
-        assert!((eps0 - (23.0 * 3600.0 + 26.0 * 60.0 + 27.407)).abs() < 0.001, "{eps0}");
+        assert!(
+            (eps0 - (23.0 * 3600.0 + 26.0 * 60.0 + 27.407)).abs() < 0.001,
+            "{eps0}"
+        );
     }
 
     #[test]

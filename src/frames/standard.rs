@@ -100,7 +100,10 @@ mod tests {
 
     #[test]
     fn inertial_frames_need_the_epoch_and_preserve_lengths() {
-        let (r, v) = (Vector3::new(6.5e6, 1.0e5, 2.0e6), Vector3::new(-100.0, 7400.0, 900.0));
+        let (r, v) = (
+            Vector3::new(6.5e6, 1.0e5, 2.0e6),
+            Vector3::new(-100.0, 7400.0, 900.0),
+        );
         assert!(eci_to_frame(StandardFrame::Gcrf, 10.0, 7.2921159e-5, None, &r, &v).is_none());
         assert!(eci_to_frame(StandardFrame::Ecef, 10.0, 7.2921159e-5, None, &r, &v).is_some());
         let e = LiftoffEpoch::parse("2026-06-01T12:00:00Z", 0.0).unwrap();
@@ -108,7 +111,12 @@ mod tests {
             let (ri, vi) = eci_to_frame(f, 10.0, 7.2921159e-5, Some(&e), &r, &v).unwrap();
             assert!((ri.norm() - r.norm()).abs() < 1e-6);
             // Inertial speed is preserved: the chain rotates the model's inertial velocity.
-            assert!((vi.norm() - v.norm()).abs() < 1e-9, "{} {}", vi.norm(), v.norm());
+            assert!(
+                (vi.norm() - v.norm()).abs() < 1e-9,
+                "{} {}",
+                vi.norm(),
+                v.norm()
+            );
         }
     }
 }

@@ -50,7 +50,11 @@ pub const INTERPOLATION_DEGREE: usize = 3;
 /// dropped (a duplicated event row); at the same time in a new phase the arcs meet there.
 pub fn split_arcs(rows: &[(String, State)], events: &[f64]) -> Vec<Arc> {
     let mut arcs: Vec<Arc> = Vec::new();
-    let at_event = |t: f64| events.iter().any(|e| (e - t).abs() <= 1e-9 * t.abs().max(1.0));
+    let at_event = |t: f64| {
+        events
+            .iter()
+            .any(|e| (e - t).abs() <= 1e-9 * t.abs().max(1.0))
+    };
     for (phase, s) in rows {
         let Some(cur) = arcs.last_mut() else {
             arcs.push(Arc {
@@ -217,7 +221,9 @@ mod tests {
             object_id: "test-1".into(),
             frame: StandardFrame::Gcrf,
             epoch: LiftoffEpoch::parse("2026-06-01T12:00:00Z", 0.0).unwrap(),
-            creation: LiftoffEpoch::parse("2026-01-01T00:00:00Z", 0.0).unwrap().utc,
+            creation: LiftoffEpoch::parse("2026-01-01T00:00:00Z", 0.0)
+                .unwrap()
+                .utc,
             comments: vec!["hello".into()],
         };
         let arcs = vec![Arc {

@@ -50,8 +50,8 @@ fn bad(file: &str, field: &str, msg: impl Into<String>) -> Error {
 /// Read `mission`, `frame.*` and `events.*` of a summary.json.
 pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| bad(&file, "", format!("cannot read: {e}")))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| bad(&file, "", format!("cannot read: {e}")))?;
     let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
         Error::Input(
             InputError::new(&file, "", format!("not valid JSON: {e}")).at(e.line(), e.column()),
@@ -74,14 +74,24 @@ pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
         .get("earth_rotation_rad_s")
         .and_then(|w| w.as_f64())
         .filter(|w| w.is_finite())
-        .ok_or_else(|| bad(&file, "frame.earth_rotation_rad_s", "expected a number (rad/s)"))?;
+        .ok_or_else(|| {
+            bad(
+                &file,
+                "frame.earth_rotation_rad_s",
+                "expected a number (rad/s)",
+            )
+        })?;
     let epoch = match frame.get("epoch_utc") {
         None | Some(serde_json::Value::Null) => None,
         Some(serde_json::Value::String(s)) => {
             let dut1 = match frame.get("ut1_minus_utc_s") {
                 None | Some(serde_json::Value::Null) => 0.0,
                 Some(x) => x.as_f64().ok_or_else(|| {
-                    bad(&file, "frame.ut1_minus_utc_s", "expected a number (s) or null")
+                    bad(
+                        &file,
+                        "frame.ut1_minus_utc_s",
+                        "expected a number (s) or null",
+                    )
                 })?,
             };
             Some(LiftoffEpoch::parse(s, dut1).map_err(|m| bad(&file, "frame.epoch_utc", m))?)
@@ -96,7 +106,11 @@ pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
     };
     let events = ["tau1_s", "meco_s", "oms_s", "final_s"]
         .iter()
-        .filter_map(|k| v.get("events").and_then(|e| e.get(*k)).and_then(|t| t.as_f64()))
+        .filter_map(|k| {
+            v.get("events")
+                .and_then(|e| e.get(*k))
+                .and_then(|t| t.as_f64())
+        })
         .collect();
     Ok(RunFrame {
         mission,
@@ -111,8 +125,13 @@ fn read_states(path: &Path) -> Result<Vec<(String, State)>, Error> {
     let file = path.display().to_string();
     let p = read_profile(path)?;
     let col = |name: &str| {
-        p.column(name)
-            .ok_or_else(|| bad(&file, name, format!("no {name} column (numbers) in the header")))
+        p.column(name).ok_or_else(|| {
+            bad(
+                &file,
+                name,
+                format!("no {name} column (numbers) in the header"),
+            )
+        })
     };
     let (x, y, z) = (col("x_m")?, col("y_m")?, col("z_m")?);
     let (vx, vy, vz) = (col("vx_mps")?, col("vy_mps")?, col("vz_mps")?);
@@ -128,7 +147,11 @@ fn read_states(path: &Path) -> Result<Vec<(String, State)>, Error> {
             return Err(bad(
                 &file,
                 "",
-                format!("data row {} (t_s = {}): a position or velocity is empty", k + 1, p.t_s[k]),
+                format!(
+                    "data row {} (t_s = {}): a position or velocity is empty",
+                    k + 1,
+                    p.t_s[k]
+                ),
             ));
         }
         rows.push((
@@ -208,10 +231,13 @@ pub fn export(dir: &Path, opts: &ExportOptions) -> Result<String, Error> {
     Ok(match opts.kind {
         MessageKind::Oem => oem_kvn(&info, &split_arcs(&converted, &run.events)),
         MessageKind::Opm => {
-            let last = converted
-                .last()
-                .map(|(_, s)| *s)
-                .ok_or_else(|| bad(&dir.join("profile.csv").display().to_string(), "", "no rows"))?;
+            let last = converted.last().map(|(_, s)| *s).ok_or_else(|| {
+                bad(
+                    &dir.join("profile.csv").display().to_string(),
+                    "",
+                    "no rows",
+                )
+            })?;
             opm_kvn(&info, &last)
         }
     })

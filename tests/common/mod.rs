@@ -49,8 +49,10 @@ pub fn summary_schema(kind: &str) -> serde_json::Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("docs/schemas")
         .join(format!("{kind}-summary.schema.json"));
-    serde_json::from_slice(&std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())))
-        .unwrap()
+    serde_json::from_slice(
+        &std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())),
+    )
+    .unwrap()
 }
 
 /// Assert that the summary.json at `path` validates against the shipped schema of `kind`.
@@ -62,5 +64,9 @@ pub fn assert_summary_valid(path: &std::path::Path, kind: &str) {
         .iter_errors(&instance)
         .map(|e| format!("{} at {}", e, e.instance_path()))
         .collect();
-    assert!(errors.is_empty(), "{}: not valid against the {kind} schema: {errors:#?}", path.display());
+    assert!(
+        errors.is_empty(),
+        "{}: not valid against the {kind} schema: {errors:#?}",
+        path.display()
+    );
 }
