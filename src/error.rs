@@ -5,58 +5,43 @@
 
 use thiserror::Error;
 
-/// A problem with user input: which file, where, which field, what was expected.
-#[derive(Debug, Clone, Error, PartialEq)]
-#[error("{file}{location}: {}{message}", field_prefix(field))]
-pub struct InputError {
-    pub file: String,
-    /// ":line:column" when known, else empty.
-    pub location: String,
-    /// Dotted key path, e.g. `target.eccentricity`.
-    pub field: String,
-    pub message: String,
-}
+pub use crate::mission::InputError;
 
-/// `field: ` or nothing when the error concerns no particular key (a TOML syntax error).
-fn field_prefix(field: &str) -> String {
-    if field.is_empty() {
-        String::new()
-    } else {
-        format!("{field}: ")
-    }
-}
-
-impl InputError {
-    pub fn new(
-        file: impl Into<String>,
-        field: impl Into<String>,
-        message: impl Into<String>,
-    ) -> Self {
-        Self {
-            file: file.into(),
-            location: String::new(),
-            field: field.into(),
-            message: message.into(),
-        }
-    }
-    pub fn at(mut self, line: usize, column: usize) -> Self {
-        self.location = format!(":{line}:{column}");
-        self
-    }
-}
-
-/// Everything the binary can fail with.
+/// Everything the binary can fail with, one variant per layer (the text a user sees is
+/// the layer's own message, prefixed by the mission where there is one).
 #[derive(Debug, Error)]
 pub enum Error {
     #[error("bad input: {0}")]
     Input(#[from] InputError),
-    #[error("{0}")]
-    NotConverged(String),
+    /// The vacuum solver (AMS, Sec. 5.3) of a vacuum-only plan.
+    #[error("{mission}: {source}")]
+    Vacuum {
+        mission: String,
+        source: crate::vacuum::plan::PlanError,
+    },
+    /// The lift-off plan: the junction iteration (Sec. 5.1) and the solvers inside it.
+    #[error("{mission}: {source}")]
+    Junction {
+        mission: String,
+        source: crate::junction::JunctionError,
+    },
+    /// The closed loop (Sec. 6.3).
+    #[error("{mission}: {source}")]
+    Fly {
+        mission: String,
+        source: crate::fly::FlyError,
+    },
+    /// The open-loop truth flight of a plan.
+    #[error("truth check: {0}")]
+    Truth(#[from] crate::truth::TruthError),
     #[error("i/o error on {path}: {source}")]
     Io {
         path: String,
         source: std::io::Error,
     },
+    /// Rendering an output (JSON, CSV, SVG) failed.
+    #[error("{0}")]
+    Output(String),
     #[error("{0}")]
     Other(String),
 }

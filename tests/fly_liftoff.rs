@@ -7,10 +7,10 @@
 
 mod common;
 
+use ascent::app::fly::fly;
 use ascent::fly::CutoffReason;
-use ascent::run::fly::fly;
 
-fn check(name: &str) -> ascent::run::fly::FlyOutput {
+fn check(name: &str) -> ascent::app::fly::FlyOutput {
     let m = common::mission(
         name,
         &[

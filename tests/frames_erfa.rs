@@ -1,12 +1,12 @@
-//! The Earth-orientation chain (`ascent::frames`) against ERFA: tests/data/frames_erfa.csv,
+//! The Earth-orientation chain (`ascent::model::frames`) against ERFA: tests/data/frames_erfa.csv,
 //! written by tests/val_frames.py (pyerfa), holds Earth-fixed states at eleven epochs
 //! from 1995 to 2049 with ERFA's IAU 1976/1980 EME2000 (all 106 nutation terms) and its
 //! IAU 2006/2000A GCRS.
 
-use ascent::frames::earth_orientation::{
+use ascent::model::frames::earth_orientation::{
     earth_fixed_to_inertial, frame_bias, pef_to_j2000, ARCSEC_RAD,
 };
-use ascent::frames::epoch::LiftoffEpoch;
+use ascent::model::frames::epoch::LiftoffEpoch;
 use nalgebra::Vector3;
 
 const OMEGA: f64 = 7.2921159e-5;

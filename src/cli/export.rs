@@ -1,10 +1,10 @@
 //! `ascent export DIR [--format oem|opm] [--frame gcrf|eme2000|ecef] [--epoch UTC] [-o FILE]`.
 
+use crate::app::export::{export, ExportOptions, MessageKind};
 use crate::error::{Error, InputError};
-use crate::frames::epoch::LiftoffEpoch;
-use crate::frames::standard::StandardFrame;
+use crate::model::frames::epoch::LiftoffEpoch;
+use crate::model::frames::standard::StandardFrame;
 use crate::output::write_atomic;
-use crate::run::export::{export, ExportOptions, MessageKind};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 

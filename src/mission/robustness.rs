@@ -3,11 +3,11 @@
 //! (`robustness.guesses[2].v1_mps`), with unique ids.
 
 use super::checks::{issue, join, Checked};
+use super::guess::validate_guess;
 use super::raw::{RawEndoSolver, RawGuess, RawRobustness};
-use super::validate::validate_guess;
 use super::{EndoSolver, RobustnessGuess, Start};
-use crate::planet::LaunchSite;
-use crate::vehicle::Vehicle;
+use crate::model::planet::LaunchSite;
+use crate::model::vehicle::Vehicle;
 
 /// Check every entry of `[robustness]` (see docs/mission-format.md).
 pub(crate) fn validate_robustness(

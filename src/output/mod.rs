@@ -4,9 +4,11 @@
 
 pub mod flight;
 pub mod oem;
+pub mod plot;
 pub mod profile;
 pub mod schema;
 pub mod summary;
+pub mod sweep;
 
 use crate::error::Error;
 use std::path::Path;

@@ -3,8 +3,8 @@
 //! Message (OPM) of one state. States in km and km/s as the standard requires; time tags
 //! in UTC (`YYYY-MM-DDThh:mm:ss.fffffffff`). Contract: docs/output-format.md ("export").
 
-use crate::frames::epoch::{ccsds_utc, LiftoffEpoch};
-use crate::frames::standard::StandardFrame;
+use crate::model::frames::epoch::{ccsds_utc, LiftoffEpoch};
+use crate::model::frames::standard::StandardFrame;
 use hifitime::Epoch;
 use nalgebra::Vector3;
 use std::fmt::Write;
