@@ -1,6 +1,7 @@
 //! The jobs behind the subcommands, as library functions (the CLI only parses and maps
 //! errors to exit codes).
 
+pub mod export;
 pub mod fly;
 pub mod isolate;
 pub mod plan;

@@ -4,7 +4,7 @@ use crate::error::Error;
 use crate::mission::{Mission, Start};
 use crate::output::dir::write_unit;
 use crate::output::profile;
-use crate::output::summary::{Events, Insertion, Peaks, SolverStats, Summary};
+use crate::output::summary::{Events, FrameInfo, Insertion, Peaks, SolverStats, Summary};
 use crate::solver::Reported;
 use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
 use crate::vacuum::profile::{sample, SteeringPoint};
@@ -160,6 +160,7 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
         gravity_reference_radius_m: vac.setup.reference_radius_m.clone(),
         total_wall_ms: 0.0,
         truth_check: None,
+        frame: FrameInfo::new(&mission.planet, mission.epoch.as_ref()),
     }
 }
 

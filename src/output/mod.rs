@@ -4,8 +4,10 @@
 
 pub mod dir;
 pub mod flight;
+pub mod oem;
 pub mod plot;
 pub mod profile;
+pub mod schema;
 pub mod summary;
 pub mod sweep;
 
