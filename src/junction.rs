@@ -193,6 +193,9 @@ pub struct AscentPlan {
     /// The costate jump |p_endo(tau_1) - p_vac(tau_1)| (zero up to the atmospheric
     /// boundary condition) and state jump at the last iteration.
     pub state_jump: f64,
+    /// The junction iteration's last Anderson secant pairs (its final iterate included):
+    /// the next in-flight re-plan starts its junction iteration from them.
+    pub junction_secants: Vec<crate::junction_accel::SecantPair>,
 }
 
 impl AscentPlan {
@@ -552,7 +555,16 @@ fn plan_leg(
         wall_ms: 0.0,
     };
     let mut first_profile_costate_pending = warm.is_none();
-    let mut accel = crate::junction_accel::Anderson::new(opts.anderson_depth, opts.relaxation);
+    // In flight, the cycle before solved nearly the same junction map: its secant pairs
+    // make the first step a quasi-Newton step (dropped if a step makes the jump grow).
+    let mut accel = match (warm, start) {
+        (Some(w), Some(_)) => crate::junction_accel::Anderson::seeded(
+            opts.anderson_depth,
+            opts.relaxation,
+            &w.junction_secants,
+        ),
+        _ => crate::junction_accel::Anderson::new(opts.anderson_depth, opts.relaxation),
+    };
     let (mut tight, mut last_jump) = (false, None);
     // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
     let mut work = FpiWorkspace::default();
@@ -639,6 +651,9 @@ fn plan_leg(
         endo_work.wall_ms += ms;
         let (x1_new, _) = split(nodes.last().expect("nodes"));
         let jump = (x1_new - x1).norm();
+        if last_jump.is_some_and(|j| jump > j) {
+            accel.drop_prior();
+        }
         if std::env::var("ASCENT_DEBUG").is_ok() {
             eprintln!(
                 "junction {k}: jump {jump:.3e} endo its {its} res {res:.2e} ams its {}",
@@ -670,6 +685,7 @@ fn plan_leg(
                 vacuum_work: vac_work,
                 junction_work,
                 state_jump: jump,
+                junction_secants: accel.secant_pairs(&x1, &x1_new),
             });
         }
         // Eq. 5.1, Anderson-accelerated (depth 0: the plain relaxation).

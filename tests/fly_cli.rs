@@ -80,13 +80,16 @@ fn fly_writes_summary_cycles_and_profile() {
     let mut lines = cycles.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "cycle,time_s,phase,solver,iterations,residual,solve_ms,converged,t_go_s"
+        "cycle,time_s,phase,solver,iterations,residual,solve_ms,converged,endo_iterations,ams_iterations,t_go_s"
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len() as u64, s["cycles"]["count"].as_u64().unwrap());
     for (k, r) in rows.iter().enumerate() {
-        assert_eq!(r.len(), 9);
+        assert_eq!(r.len(), 11);
         assert_eq!(r[0].parse::<usize>().unwrap(), k);
+        // A vacuum cycle: no atmospheric iterations, its AMS iterations are its own.
+        assert_eq!(r[8], "0");
+        assert_eq!(r[9], r[4]);
         let t: f64 = r[1].parse().unwrap();
         assert!((t - 156.39 - k as f64).abs() < 1e-9, "row {k}: t {t}");
         assert_eq!(r[7], "true");

@@ -34,10 +34,7 @@ impl Replanner for Flaky {
         self.calls += 1;
         if (self.fail)(k) {
             return Err(ReplanFailure {
-                stats: SolveStats {
-                    iterations: 7,
-                    residual: 1.0,
-                },
+                stats: SolveStats::vacuum(7, 1.0),
                 message: format!("injected failure at call {k}"),
             });
         }

@@ -94,6 +94,8 @@ impl Replanner for ClosedLoopFirstStage {
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
             residual: ap.junction_work.residual_norm,
+            endo_iterations: ap.endo_work.iterations,
+            ams_iterations: ap.vacuum_work.iterations,
         };
         self.current = Some(ap);
         Ok(Replan { plan, stats })

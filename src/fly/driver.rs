@@ -122,6 +122,8 @@ pub fn fly(mission: &Mission, replanners: &mut [Box<dyn Replanner>]) -> Result<F
                     residual: stats.residual,
                     solve_ms,
                     converged,
+                    endo_iterations: stats.endo_iterations,
+                    ams_iterations: stats.ams_iterations,
                     t_go_s: plan.as_ref().map_or(f64::NAN, |p| p.final_t_s() - t),
                 });
             }

@@ -67,6 +67,8 @@ impl Replanner for OpenLoopFirstStage {
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
             residual: ap.junction_work.residual_norm,
+            endo_iterations: ap.endo_work.iterations,
+            ams_iterations: ap.vacuum_work.iterations,
         };
         Ok(Replan { plan, stats })
     }

@@ -16,6 +16,11 @@ pub struct CycleRecord {
     pub residual: f64,
     pub solve_ms: f64,
     pub converged: bool,
+    /// Atmospheric solver iterations of a first-stage re-plan (FD Newton, FPI outer,
+    /// summed over its junction iterations); 0 for a vacuum re-plan.
+    pub endo_iterations: usize,
+    /// AMS Newton iterations (a first-stage re-plan: summed over its junction iterations).
+    pub ams_iterations: usize,
     /// Planned time to go tau_f - t of the plan flown after this cycle (s).
     pub t_go_s: f64,
 }
@@ -135,6 +140,8 @@ mod tests {
             residual: 1e-12,
             solve_ms: ms,
             converged,
+            endo_iterations: 0,
+            ams_iterations: 3,
             t_go_s: 100.0,
         }
     }
@@ -156,7 +163,8 @@ mod tests {
         let text = String::from_utf8(cycles_csv(&[rec(0, 1.0, true)]).unwrap()).unwrap();
         assert_eq!(
             text.lines().next().unwrap(),
-            "cycle,time_s,phase,solver,iterations,residual,solve_ms,converged,t_go_s"
+            "cycle,time_s,phase,solver,iterations,residual,solve_ms,converged,endo_iterations,\
+             ams_iterations,t_go_s"
         );
     }
 }

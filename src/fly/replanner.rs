@@ -16,9 +16,29 @@ pub struct FlightState {
 /// Solver statistics of one re-plan (wall time is measured by the driver).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolveStats {
+    /// The re-planner's own iterations: Eq. 5.1 junction iterations of a first-stage
+    /// re-plan, AMS Newton iterations of a vacuum one.
     pub iterations: usize,
     /// Final residual norm of the solver (its own units).
     pub residual: f64,
+    /// Atmospheric solver iterations (FD Newton, FPI outer), summed over the junction
+    /// iterations; 0 for a vacuum re-plan.
+    pub endo_iterations: usize,
+    /// AMS Newton iterations (summed over the junction iterations and the per-arc
+    /// reference-radius re-solves).
+    pub ams_iterations: usize,
+}
+
+impl SolveStats {
+    /// Statistics of a vacuum (AMS only) solve.
+    pub fn vacuum(iterations: usize, residual: f64) -> Self {
+        Self {
+            iterations,
+            residual,
+            endo_iterations: 0,
+            ams_iterations: iterations,
+        }
+    }
 }
 
 /// A successful re-plan.
@@ -39,10 +59,7 @@ impl ReplanFailure {
     /// A failure before or outside any solver iteration (no iterations, no residual).
     pub fn unsolved(message: String) -> Self {
         Self {
-            stats: SolveStats {
-                iterations: 0,
-                residual: f64::NAN,
-            },
+            stats: SolveStats::vacuum(0, f64::NAN),
             message,
         }
     }

@@ -118,10 +118,7 @@ impl VacuumReplanner {
     ) -> Result<VacuumPlan, ReplanFailure> {
         let m = &self.mission;
         let fail = |iterations, residual, message: String| ReplanFailure {
-            stats: SolveStats {
-                iterations,
-                residual,
-            },
+            stats: SolveStats::vacuum(iterations, residual),
             message,
         };
         let mut s = setup_from(m, now).map_err(|e| fail(0, f64::NAN, e.to_string()))?;
@@ -179,10 +176,7 @@ impl Replanner for VacuumReplanner {
         last: Option<&GuidancePlan>,
     ) -> Result<Replan, ReplanFailure> {
         let plan = self.solve(now, last.and_then(|p| p.vacuum.as_ref()))?;
-        let stats = SolveStats {
-            iterations: plan.report.iterations,
-            residual: plan.report.residual_norm,
-        };
+        let stats = SolveStats::vacuum(plan.report.iterations, plan.report.residual_norm);
         Ok(Replan {
             plan: GuidancePlan::from_vacuum(plan, &self.mission),
             stats,
