@@ -24,12 +24,15 @@ pub fn sample(
     let count = (t1_s / step_s).ceil() as usize;
     let mut rows = Vec::with_capacity(count + 1 - first);
     let mut steer = Vec::with_capacity(count + 1 - first);
+    // Each sample's optimal-axis search starts from the last sample's body axis.
+    let mut seed: Option<Vector3<f64>> = None;
     for k in first..=count {
         let t_s = (k as f64 * step_s).clamp(t0_s, t1_s);
         let tau = sc.time_nd(t_s);
         let y = plan.node_at(tau);
         let (x, _) = split(&y);
-        let a = plan.model.aero_state(tau, &y);
+        let a = plan.model.aero_state_near(tau, &y, seed.as_ref());
+        seed = Some(a.body_axis);
         let r = sc.pos_m(&Vector3::new(x[0], x[1], x[2]));
         let v = sc.vel_mps(&Vector3::new(x[3], x[4], x[5]));
         let thrust_n = a.thrust_g0 * a.mass_kg * sc.accel_mps2;

@@ -152,6 +152,17 @@ impl Plane<'_> {
 /// vanish). `plane` maps (phi, s) to the in-plane search data (heads-up uses its T, K v^2
 /// and coefficients); `full_h` is the Hamiltonian at a body axis, on which the
 /// zero-sideslip candidates are compared.
+///
+/// `seed` (heads-up only; ignored otherwise): a body axis near the optimum, e.g. the
+/// optimum at a neighbouring point of the same trajectory. The refinement then starts
+/// from it instead of the scan, and its answer is taken if it converged to a local
+/// maximum inside the bracket at which H is at least its value at both bracket ends (the
+/// scan's other candidates); otherwise the full search runs. Its answer differs from the
+/// scan's only where the scan would have found a different, higher interior maximum
+/// (H along beta is one thrust cosine of width pi plus aerodynamic terms quadratic in
+/// alpha: one interior maximum on the missions here), and by the refinement's
+/// convergence tolerance.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn optimal_axis<'a>(
     frame: AeroFrame,
     vr: &Vector3<f64>,
@@ -160,6 +171,7 @@ pub(crate) fn optimal_axis<'a>(
     rhat: &Vector3<f64>,
     plane: impl Fn(f64, f64) -> Plane<'a>,
     full_h: impl Fn(&Vector3<f64>) -> f64,
+    seed: Option<&Vector3<f64>>,
 ) -> Control {
     let speed = vr.norm();
     let p = pv.norm();
@@ -207,6 +219,9 @@ pub(crate) fn optimal_axis<'a>(
     let n = (((hi - lo) / GRID_STEP_RAD).ceil() as usize).max(2);
     if frame == AeroFrame::HeadsUp {
         let hu = HeadsUpH::new(pl.thrust, pl.kv2, pl.slice, &e, pv, &y_unit);
+        if let Some(b) = seed.and_then(|b0| seeded_refinement(&hu, &axis, &e, &w, lo, hi, b0)) {
+            return fixed(b, phi, b.dot(&w).atan2(b.dot(&e)), ControlCase::Stationary);
+        }
         let (b, case) = heads_up_search(&hu, &axis, lo, hi, n);
         return fixed(b, phi, b.dot(&w).atan2(b.dot(&e)), case);
     }
@@ -234,6 +249,31 @@ pub(crate) fn optimal_axis<'a>(
         prev = (b, g);
     }
     fixed(axis(best.0), phi, best.0, best.2)
+}
+
+/// The refinement from `seed` ([`optimal_axis`]'s docs): its body axis if it converged,
+/// lies inside the bracket [lo, hi] (its in-plane angle) and has H at least that of both
+/// bracket ends; none otherwise.
+fn seeded_refinement(
+    hu: &HeadsUpH,
+    axis: &impl Fn(f64) -> Vector3<f64>,
+    e: &Vector3<f64>,
+    w: &Vector3<f64>,
+    lo: f64,
+    hi: f64,
+    seed: &Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    if !seed.iter().all(|v| v.is_finite()) || seed.norm() == 0.0 {
+        return None;
+    }
+    let (b, converged) = hu.refine(&seed.normalize());
+    let beta = b.dot(w).atan2(b.dot(e));
+    let h = hu.value(&b);
+    (converged
+        && (lo..=hi).contains(&beta)
+        && h >= hu.value(&axis(lo))
+        && h >= hu.value(&axis(hi)))
+    .then_some(b)
 }
 
 /// Heads-up search: H sampled at n + 1 points of [lo, hi] along `axis(beta)`; every

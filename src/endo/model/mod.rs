@@ -376,6 +376,19 @@ impl EndoModel {
     }
 
     fn control_at(&self, tau: f64, local: &Local, pr: &Vector3<f64>, pv: &Vector3<f64>) -> Control {
+        self.control_near(tau, local, pr, pv, None)
+    }
+
+    /// [`EndoModel::control_at`] with the heads-up refinement started from `seed` (see
+    /// [`optimal_axis`]).
+    fn control_near(
+        &self,
+        tau: f64,
+        local: &Local,
+        pr: &Vector3<f64>,
+        pv: &Vector3<f64>,
+        seed: Option<&Vector3<f64>>,
+    ) -> Control {
         if tau < self.vertical_rise.0 {
             return Control {
                 body_axis: self.vertical_rise.1,
@@ -399,6 +412,7 @@ impl EndoModel {
                 s,
             },
             |ub| self.forces(local, ub).hamiltonian(local, pr, pv),
+            seed,
         )
     }
 
@@ -421,6 +435,17 @@ impl EndoModel {
     /// q, Mach, alpha, A, N, T ... at the optimal body axis.
     pub fn aero_state(&self, tau: f64, y: &Y) -> AeroState {
         let (ub, _) = self.body_axis(tau, y);
+        self.aero_state_at(tau, y, &ub)
+    }
+
+    /// [`EndoModel::aero_state`] with the optimal-axis search started from `seed` (the
+    /// optimal body axis at a nearby point of the same trajectory; heads-up only, see
+    /// [`optimal_axis`]): a sampler along a trajectory refines from the last sample's axis
+    /// instead of scanning the bracket at every sample.
+    pub fn aero_state_near(&self, tau: f64, y: &Y, seed: Option<&Vector3<f64>>) -> AeroState {
+        let [r, v, pr, pv] = parts(y);
+        let local = self.local(tau, &r, &v);
+        let ub = self.control_near(tau, &local, &pr, &pv, seed).body_axis;
         self.aero_state_at(tau, y, &ub)
     }
 
