@@ -555,15 +555,16 @@ fn plan_leg(
         wall_ms: 0.0,
     };
     let mut first_profile_costate_pending = warm.is_none();
-    // In flight, the cycle before solved nearly the same junction map: its secant pairs
-    // make the first step a quasi-Newton step (dropped if a step makes the jump grow).
-    let mut accel = match (warm, start) {
-        (Some(w), Some(_)) => crate::junction_accel::Anderson::seeded(
+    // A warm start solved nearly the same junction map (the cycle before in flight, the
+    // last throttle update from lift-off): its secant pairs make the first step a
+    // quasi-Newton step (dropped if a step makes the jump grow).
+    let mut accel = match warm {
+        Some(w) => crate::junction_accel::Anderson::seeded(
             opts.anderson_depth,
             opts.relaxation,
             &w.junction_secants,
         ),
-        _ => crate::junction_accel::Anderson::new(opts.anderson_depth, opts.relaxation),
+        None => crate::junction_accel::Anderson::new(opts.anderson_depth, opts.relaxation),
     };
     let (mut tight, mut last_jump) = (false, None);
     // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).

@@ -46,7 +46,7 @@ pub const MIN_THROTTLE_STEP: f64 = 0.1 / 64.0;
 /// the same to that tolerance. Measured on Missions 3-5 at 185.2 and 485.2 km (FD Newton
 /// iterations of the six plans): 1e-3: 455, 1e-2: 384, 1e-1: 363, 1: 355 with more
 /// throttle flights; final masses within 1e-5 kg of each other.
-pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 1e-1;
+pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 3e-2;
 /// The atmospheric solves of an intermediate re-plan stop at this fraction of its junction
 /// tolerance ([`JunctionOptions::endo_floor`]); the plan returned is re-solved at the
 /// mission's tolerances. Mission 3 at 185.2 km: FD 373M -> 365M instructions, FPI
