@@ -83,7 +83,8 @@ use crate::propulsion::Engine;
 use crate::truth::{guidance_y_axis, TruthError};
 use crate::units::Scales;
 use nalgebra::Vector3;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
+use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 use thiserror::Error;
 
@@ -199,6 +200,13 @@ thread_local! {
     /// data (atmosphere, Mach fits, thrust). A hit returns what a fresh evaluation would
     /// give, bit for bit.
     static LOCAL_CACHE: Cell<Option<(u64, [u64; 7], Local)>> = const { Cell::new(None) };
+    /// The last stationary heads-up body axis the right-hand side found at each tau (bits)
+    /// of the model with this id, on this thread: the solvers evaluate f at the same times
+    /// iteration after iteration (FD: the nodes and midpoints; FPI: the nodes of every
+    /// sweep) with states that move little, so the optimal-axis search there starts its
+    /// refinement from the last axis ([`optimal_axis`]'s `seed`) instead of the scan.
+    static AXIS_SEEDS: RefCell<(u64, HashMap<u64, Vector3<f64>>)> =
+        RefCell::new((u64::MAX, HashMap::new()));
 }
 
 /// (r, V, p_r, p_V) of y.
@@ -416,6 +424,40 @@ impl EndoModel {
         )
     }
 
+    /// [`EndoModel::control_at`] for the right-hand side: heads-up, the refinement starts
+    /// from the last stationary axis found at this tau ([`AXIS_SEEDS`]), which the answer
+    /// then replaces.
+    fn control_for_rhs(
+        &self,
+        tau: f64,
+        local: &Local,
+        pr: &Vector3<f64>,
+        pv: &Vector3<f64>,
+    ) -> Control {
+        if self.aero_frame != AeroFrame::HeadsUp || tau < self.vertical_rise.0 {
+            return self.control_at(tau, local, pr, pv);
+        }
+        let key = tau.to_bits();
+        let seed = AXIS_SEEDS.with(|s| {
+            let s = s.borrow();
+            (s.0 == self.id).then(|| s.1.get(&key).copied()).flatten()
+        });
+        let control = self.control_near(tau, local, pr, pv, seed.as_ref());
+        AXIS_SEEDS.with(|s| {
+            let mut s = s.borrow_mut();
+            if s.0 != self.id {
+                s.0 = self.id;
+                s.1.clear();
+            }
+            if control.case == ControlCase::Stationary {
+                s.1.insert(key, control.body_axis);
+            } else {
+                s.1.remove(&key);
+            }
+        });
+        control
+    }
+
     /// The optimal body axis at (tau, y) with where it lies in the plane of p_V and V_r
     /// (Eqs. 3.28-3.33; see [`control`]).
     pub fn control(&self, tau: f64, y: &Y) -> Control {
@@ -535,7 +577,7 @@ impl Rhs for EndoModel {
     fn rhs(&self, tau: f64, y: &Y) -> Y {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);
-        let control = self.control_at(tau, &local, &pr, &pv);
+        let control = self.control_for_rhs(tau, &local, &pr, &pv);
         self.rhs_at(y, &local, &control)
     }
 
@@ -544,7 +586,7 @@ impl Rhs for EndoModel {
     fn rhs_memo(&self, tau: f64, y: &Y) -> (Y, Memo) {
         let [r, v, pr, pv] = parts(y);
         let local = self.local(tau, &r, &v);
-        let control = self.control_at(tau, &local, &pr, &pv);
+        let control = self.control_for_rhs(tau, &local, &pr, &pv);
         let f = self.rhs_at(y, &local, &control);
         (
             f,
