@@ -43,6 +43,9 @@ pub const FPI_REDUCTION: f64 = 0.1;
 /// tight unless it already was. The first solve (no jump known) is tight. Newton's
 /// quadratic convergence makes the saving about one iteration in four.
 pub const FD_REDUCTION: f64 = 1e-2;
+/// A warm-started junction iteration (in flight, a throttle update) solves tight once its
+/// jump is below this many tolerances (see `plan_leg`).
+pub const TIGHT_AHEAD: f64 = 10.0;
 
 /// How finely one junction iteration solves the FPI (or FD) problem ([`FPI_REDUCTION`],
 /// [`FD_REDUCTION`]).
@@ -668,7 +671,15 @@ fn plan_leg(
                 EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(opts.endo_floor),
                 EndoSolver::Fpi => res <= fpi_options(mission).outer_tol.max(opts.endo_floor),
             };
-        tight |= jump <= opts.tolerance;
+        // Warm-started, the secant-accelerated junction gains more than a factor
+        // TIGHT_AHEAD per iteration near the end: a jump within that factor of the
+        // tolerance makes the next solve the tight one (else an inexact solve that meets
+        // the tolerance would be repeated tight).
+        let tight_below = match warm {
+            Some(_) => TIGHT_AHEAD * opts.tolerance,
+            None => opts.tolerance,
+        };
+        tight |= jump <= tight_below;
         last_jump = Some(jump);
         if jump <= opts.tolerance && precise {
             let junction_work = SolverWork {

@@ -21,14 +21,14 @@ use Pass::{Ascending as A, Descending as D};
 /// Mission 1 (free node), as shipped (q-limit on). Every guess converges with either
 /// solver; Table 7.2 has FD working from 5 and 8 only, FPI from all but 6.
 const M1_FD: [Pin; 8] = [
-    (1, A, 7, 26, 5),
-    (2, A, 7, 38, 5),
-    (3, A, 8, 35, 5),
-    (4, A, 8, 33, 5),
-    (5, A, 8, 37, 5),
-    (6, A, 8, 34, 5),
-    (7, A, 8, 30, 5),
-    (8, A, 8, 37, 5),
+    (1, A, 7, 26, 4),
+    (2, A, 7, 38, 4),
+    (3, A, 8, 35, 4),
+    (4, A, 8, 33, 4),
+    (5, A, 8, 37, 4),
+    (6, A, 8, 34, 4),
+    (7, A, 8, 30, 4),
+    (8, A, 8, 37, 4),
 ];
 const M1_FPI: [Pin; 8] = [
     (1, A, 9, 39, 4),
@@ -46,18 +46,18 @@ const M1_FPI: [Pin; 8] = [
 /// nearer the target's, `vacuum::liftoff::guess_plane`). Table 7.3: FD works from all but
 /// 5 and 6, FPI from all but 6.
 const M2_FD: [Pin; 8] = [
-    (1, A, 7, 30, 5),
-    (2, A, 8, 46, 5),
-    (3, A, 8, 31, 5),
-    (4, A, 8, 51, 5),
-    (5, A, 8, 36, 5),
-    (6, A, 8, 33, 5),
-    (7, A, 8, 31, 5),
-    (8, A, 8, 32, 5),
+    (1, A, 7, 30, 4),
+    (2, A, 8, 46, 4),
+    (3, A, 8, 31, 4),
+    (4, A, 8, 54, 4),
+    (5, A, 8, 36, 4),
+    (6, A, 8, 33, 4),
+    (7, A, 8, 31, 4),
+    (8, A, 8, 32, 4),
 ];
 const M2_FPI: [Pin; 8] = [
     (1, A, 9, 39, 4),
-    (2, A, 11, 42, 4),
+    (2, A, 11, 42, 5),
     (3, A, 11, 46, 4),
     (4, A, 9, 39, 4),
     (5, A, 10, 48, 4),
@@ -69,14 +69,14 @@ const M2_FPI: [Pin; 8] = [
 /// Mission 3 (free node, guesses 9-16): every guess converges with either solver;
 /// Table 7.4 has FD working from 9 and 12 only, FPI from all eight.
 const M3_FD: [Pin; 8] = [
-    (9, A, 8, 41, 5),
-    (10, A, 8, 50, 5),
-    (11, A, 7, 31, 5),
-    (12, A, 8, 35, 5),
-    (13, A, 8, 39, 5),
-    (14, A, 9, 37, 5),
-    (15, A, 8, 37, 5),
-    (16, A, 8, 29, 5),
+    (9, A, 8, 41, 4),
+    (10, A, 8, 50, 4),
+    (11, A, 7, 31, 4),
+    (12, A, 8, 35, 4),
+    (13, A, 8, 39, 4),
+    (14, A, 9, 37, 4),
+    (15, A, 8, 37, 4),
+    (16, A, 8, 29, 4),
 ];
 const M3_FPI: [Pin; 8] = [
     (9, A, 9, 38, 4),
