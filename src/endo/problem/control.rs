@@ -273,11 +273,8 @@ fn seeded_refinement(
     let (b, converged) = hu.refine(&seed.normalize());
     let beta = b.dot(w).atan2(b.dot(e));
     let h = hu.value(&b);
-    (converged
-        && (lo..=hi).contains(&beta)
-        && h >= hu.value(&axis(lo))
-        && h >= hu.value(&axis(hi)))
-    .then_some(b)
+    (converged && (lo..=hi).contains(&beta) && h >= hu.value(&axis(lo)) && h >= hu.value(&axis(hi)))
+        .then_some(b)
 }
 
 /// Heads-up search: H sampled at n + 1 points of [lo, hi] along `axis(beta)`; every
