@@ -1,7 +1,7 @@
 //! Top-level error type and the exit codes of the `ascent` binary.
 //!
-//! Exit codes: 0 success; 1 a solver did not converge (or another run-time failure);
-//! 2 bad input (mission or vehicle file, command-line value).
+//! Exit codes: the table `EXIT_STATUSES` of the command line (0 success; 1 a solver did not converge or
+//! another run-time failure; 2 bad input; 3 the orbit was not reached).
 
 use thiserror::Error;
 
@@ -17,19 +17,19 @@ pub enum Error {
     #[error("{mission}: {source}")]
     Vacuum {
         mission: String,
-        source: crate::vacuum::plan::PlanError,
+        source: Box<crate::vacuum::plan::PlanError>,
     },
     /// The lift-off plan: the junction iteration (Sec. 5.1) and the solvers inside it.
     #[error("{mission}: {source}")]
     Junction {
         mission: String,
-        source: crate::junction::JunctionError,
+        source: Box<crate::junction::JunctionError>,
     },
     /// The closed loop (Sec. 6.3).
     #[error("{mission}: {source}")]
     Fly {
         mission: String,
-        source: crate::fly::FlyError,
+        source: Box<crate::fly::FlyError>,
     },
     /// The open-loop truth flight of a plan.
     #[error("truth check: {0}")]
@@ -47,6 +47,12 @@ pub enum Error {
 }
 
 impl Error {
+    /// Whether this is a write to a closed pipe (`ascent ... | head`): the reader has
+    /// gone, and the command ends quietly with status 0.
+    pub fn is_broken_pipe(&self) -> bool {
+        matches!(self, Error::Io { source, .. } if source.kind() == std::io::ErrorKind::BrokenPipe)
+    }
+
     /// Process exit code for this error (see module docs).
     pub fn exit_code(&self) -> i32 {
         match self {

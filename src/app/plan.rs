@@ -2,8 +2,9 @@
 
 use crate::error::Error;
 use crate::mission::{Mission, Start};
+use crate::output::dir::write_unit;
+use crate::output::profile;
 use crate::output::summary::{Events, Insertion, Peaks, SolverStats, Summary};
-use crate::output::{profile, write_atomic};
 use crate::solver::Reported;
 use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
 use crate::vacuum::profile::{sample, SteeringPoint};
@@ -52,7 +53,7 @@ fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
     let start = vacuum_start(mission)?;
     let vac = solve_cold(mission, &start).map_err(|source| Error::Vacuum {
         mission: mission.name.clone(),
-        source,
+        source: Box::new(source),
     })?;
     let (rows, steering) = sample(&vac, mission, PROFILE_STEP_S);
     let mut summary = summarize(mission, &vac, &rows);
@@ -72,7 +73,7 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
     let (ap, updates) = crate::junction::throttle::plan_with_path_constraints(mission, &opts)
         .map_err(|source| Error::Junction {
             mission: mission.name.clone(),
-            source,
+            source: Box::new(source),
         })?;
     let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, mission, PROFILE_STEP_S);
     let (vrows, vsteer) = sample(&ap.vacuum, mission, PROFILE_STEP_S);
@@ -162,10 +163,13 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
     }
 }
 
-/// Write `DIR/summary.json` and `DIR/profile.csv` (atomically).
+/// The files `plan` writes into its output directory.
+pub const PLAN_FILES: &[&str] = &["summary.json", "profile.csv"];
+
+/// Write `DIR/summary.json` and `DIR/profile.csv` as one unit
+/// ([`crate::output::dir::write_unit`]: an earlier run's files of ours go).
 pub fn write(out: &PlanOutput, dir: &Path) -> Result<(), Error> {
     let json = serde_json::to_vec_pretty(&out.summary).map_err(|e| Error::Output(e.to_string()))?;
     let csv = profile::to_csv(&out.rows).map_err(|e| Error::Output(e.to_string()))?;
-    write_atomic(&dir.join("profile.csv"), &csv)?;
-    write_atomic(&dir.join("summary.json"), &json)
+    write_unit(dir, &[("summary.json", json), ("profile.csv", csv)])
 }

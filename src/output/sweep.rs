@@ -19,6 +19,21 @@ pub struct SweepRow {
     pub error: Option<String>,
 }
 
+/// One row rendered as CSV (with the header line first when `header`) or a JSON line:
+/// the rows of [`render`] one at a time, for streaming.
+pub fn render_row(row: &SweepRow, jsonl: bool, header: bool) -> Result<Vec<u8>, Error> {
+    if jsonl {
+        let mut out = serde_json::to_vec(row).map_err(|e| Error::Output(e.to_string()))?;
+        out.push(b'\n');
+        return Ok(out);
+    }
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(header)
+        .from_writer(Vec::new());
+    w.serialize(row).map_err(|e| Error::Output(e.to_string()))?;
+    w.into_inner().map_err(|e| Error::Output(e.to_string()))
+}
+
 /// Render rows as CSV or JSON lines.
 pub fn render(rows: &[SweepRow], jsonl: bool) -> Result<Vec<u8>, Error> {
     if jsonl {
