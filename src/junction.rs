@@ -568,7 +568,7 @@ fn plan_leg(
                     }
                 })?;
                 for (a, b) in s.problem.arcs.iter_mut().zip(&prev.setup.problem.arcs) {
-                    a.set_omega(b.omega());
+                    a.set_gravity(b.gravity().clone());
                 }
                 let (p, ok) = vplan::solve_from(s, prev.z.clone(), mission);
                 if ok {

@@ -128,7 +128,7 @@ fn burn_burn_coast_burn_equals_burn_coast_burn_with_the_first_burn_split() {
     let Arc::Burn {
         thrust,
         duration: Duration::Fixed(t),
-        omega,
+        gravity,
     } = base.arcs[0].clone()
     else {
         panic!()
@@ -140,14 +140,14 @@ fn burn_burn_coast_burn_equals_burn_coast_burn_with_the_first_burn_split() {
     split.arcs[0] = Arc::Burn {
         thrust,
         duration: Duration::Fixed(0.4 * t),
-        omega,
+        gravity: gravity.clone(),
     };
     split.arcs.insert(
         1,
         Arc::Burn {
             thrust: second,
             duration: Duration::Fixed(0.6 * t),
-            omega,
+            gravity,
         },
     );
     assert_eq!(split.n_unknowns(), 44);

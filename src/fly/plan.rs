@@ -5,6 +5,7 @@ use crate::mission::Mission;
 use crate::truth::{Command, SteeringTable, TruthState};
 use crate::units::Scales;
 use crate::vacuum::costate::{self, Costate};
+use crate::vacuum::gravity::ArcGravity;
 use crate::vacuum::plan::VacuumPlan;
 use crate::vacuum::shooting::{Arc, Duration};
 use crate::vacuum::thrust::BurnThrust;
@@ -130,11 +131,11 @@ fn vacuum_phases(v: &VacuumPlan) -> Vec<PlannedPhase> {
 }
 
 /// One burn arc of a vacuum solution, as steering.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 struct BurnArc {
     segment: usize,
     start_t_s: f64,
-    omega: f64,
+    gravity: ArcGravity,
     /// Costate at the arc's start.
     p0: Costate,
     thrust: BurnThrust,
@@ -160,11 +161,17 @@ impl VacuumSteering {
         let mut t_s = setup.start.time_s;
         let mut arcs = Vec::new();
         for (k, (arc, seg)) in pb.arcs.iter().zip(&setup.arc_segments).enumerate() {
-            if let (Arc::Burn { thrust, omega, .. }, Some(segment)) = (arc, seg) {
+            if let (
+                Arc::Burn {
+                    thrust, gravity, ..
+                },
+                Some(segment),
+            ) = (arc, seg)
+            {
                 arcs.push(BurnArc {
                     segment: *segment,
                     start_t_s: t_s,
-                    omega: *omega,
+                    gravity: gravity.clone(),
                     p0: pb.arc_start(&plan.z, k).1,
                     thrust: *thrust,
                 });
@@ -202,7 +209,7 @@ impl PlanSteering for VacuumSteering {
             };
         };
         let tl = self.scales.time_nd(t_s - a.start_t_s);
-        let pv = costate::p_v(&costate::propagate(a.omega, &a.p0, tl));
+        let pv = costate::p_v(&a.gravity.costate(&a.p0, tl));
         Command {
             body_axis_eci: pv,
             throttle: a.thrust.throttle(tl).clamp(self.min_throttle, 1.0),

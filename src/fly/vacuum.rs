@@ -16,7 +16,6 @@
 use super::plan::GuidancePlan;
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::mission::Mission;
-use crate::vacuum::costate;
 use crate::vacuum::plan::{setup, solve_cold, solve_from, PlanError, VacuumPlan, VacuumSetup};
 use crate::vacuum::shooting::{Arc, Duration};
 use nalgebra::DVector;
@@ -34,11 +33,9 @@ pub fn setup_from(mission: &Mission, now: &FlightState) -> Result<VacuumSetup, P
     };
     let mut s = setup(mission, &start, mission.vacuum.coast)?;
     if now.coasting {
-        let omega = s.problem.arcs[0].omega();
-        s.problem.arcs.insert(0, Arc::Coast { omega });
+        let gravity = s.problem.arcs[0].gravity().clone();
+        s.problem.arcs.insert(0, Arc::Coast { gravity });
         s.arc_segments.insert(0, None);
-        let r = s.reference_radius_m[0];
-        s.reference_radius_m.insert(0, r);
         s.problem.validate()?;
     }
     Ok(s)
@@ -63,7 +60,7 @@ pub fn warm_start(new: &mut VacuumSetup, old: &VacuumPlan) -> Option<DVector<f64
     let start_nd: f64 = old_durs[..offset].iter().sum();
     let elapsed = sc.time_nd(new.start.time_s - old.setup.start.time_s) - start_nd;
     let (_, p_old) = opb.arc_start(&old.z, offset);
-    let p0 = costate::propagate(opb.arcs[offset].omega(), &p_old, elapsed);
+    let p0 = opb.arcs[offset].gravity().costate(&p_old, elapsed);
     let mut durs = Vec::with_capacity(n);
     for j in 0..n {
         let prev = old_durs[offset + j] - if j == 0 { elapsed } else { 0.0 };
@@ -80,9 +77,10 @@ pub fn warm_start(new: &mut VacuumSetup, old: &VacuumPlan) -> Option<DVector<f64
         });
     }
     for j in 0..n {
-        let w = opb.arcs[offset + j].omega();
-        new.problem.arcs[j].set_omega(w);
-        new.reference_radius_m[j] = old.setup.reference_radius_m[offset + j];
+        let g = opb.arcs[offset + j].gravity();
+        // The arc in progress is seen from the elapsed time on.
+        let g = if j == 0 { g.after(elapsed) } else { g.clone() };
+        new.problem.arcs[j].set_gravity(g);
     }
     let mut z = new.problem.shoot(&p0, &durs).ok()?;
     let nu = opb.multipliers(&old.z);

@@ -122,7 +122,8 @@ pub struct Summary {
     pub insertion: Insertion,
     pub errors: InsertionErrors,
     pub peaks: Peaks,
-    /// Reference radius behind each vacuum arc's linear-gravity Schuler frequency (m).
-    pub gravity_reference_radius_m: Vec<f64>,
+    /// Reference radius behind the linear-gravity Schuler frequency of each sub-arc of
+    /// each vacuum arc (m).
+    pub gravity_reference_radius_m: Vec<Vec<f64>>,
     pub truth_check: Option<TruthCheck>,
 }

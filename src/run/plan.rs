@@ -148,7 +148,7 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
             q_pa: rows.iter().map(|r| r.q_pa).fold(0.0, f64::max),
             axial_accel_g: rows.iter().map(|r| r.axial_accel_g).fold(0.0, f64::max),
         },
-        gravity_reference_radius_m: vac.setup.reference_radius_m.clone(),
+        gravity_reference_radius_m: vac.setup.reference_radii_m(),
         truth_check: None,
     }
 }

@@ -13,6 +13,7 @@
 //! vector; that is what is used here.)
 
 use super::costate::{self, Costate};
+use super::gravity::ArcGravity;
 use super::quadrature::Milne;
 use super::thrust::BurnThrust;
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
@@ -42,7 +43,16 @@ struct Integrals {
     dis_dt: Vector3<f64>,
 }
 
-fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64) -> Integrals {
+/// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
+/// law is read at t_off + z).
+fn integrals(
+    omega: f64,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    p0: &Costate,
+    t: f64,
+) -> Integrals {
     let mut out = Integrals {
         ic: Vector3::zeros(),
         is: Vector3::zeros(),
@@ -52,7 +62,13 @@ fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64
         dis_dt: Vector3::zeros(),
     };
     let mut edges = vec![0.0];
-    edges.extend(thrust.breakpoints().into_iter().filter(|&b| b < t));
+    edges.extend(
+        thrust
+            .breakpoints()
+            .into_iter()
+            .map(|b| b - t_off)
+            .filter(|&b| b > 0.0 && b < t),
+    );
     edges.push(t);
     let last = edges.len() - 2;
     for (k, w) in edges.windows(2).enumerate() {
@@ -64,7 +80,7 @@ fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64
             let n = pv.norm();
             let u = pv / n;
             let proj = (Matrix3::identity() - u * u.transpose()) / n;
-            let (acc, dacc) = thrust.accel(z);
+            let (acc, dacc) = thrust.accel(t_off + z);
             let (sz, cz) = (omega * z).sin_cos();
             let gc = u * (acc * cz);
             let gs = u * (acc * sz);
@@ -96,10 +112,80 @@ pub fn propagate(
     p0: &Costate,
     t: f64,
 ) -> ArcEnd {
+    propagate_offset(omega, thrust, 0.0, rule, x0, p0, t)
+}
+
+/// Propagate a burn over its sub-arcs ([`ArcGravity`]): Eqs. 5.66-5.71 on each, the state
+/// and costate carried across the nodes, the partials chained (only the last sub-arc's
+/// length depends on t). Each sub-arc uses the full quadrature rule.
+pub fn propagate_piecewise(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> ArcEnd {
+    propagate_piecewise_from(gravity, thrust, 0.0, rule, x0, p0, t)
+}
+
+/// [`propagate_piecewise`] from local time `t_off` of the burn over `t`.
+pub fn propagate_piecewise_from(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> ArcEnd {
+    let shifted;
+    let gravity = if t_off > 0.0 {
+        shifted = gravity.after(t_off);
+        &shifted
+    } else {
+        gravity
+    };
+    let spans = gravity.spans(t);
+    let mut acc: Option<ArcEnd> = None;
+    for s in spans {
+        let (x, p) = acc.as_ref().map_or((*x0, *p0), |a| (a.x, a.p));
+        let e = propagate_offset(
+            s.omega,
+            thrust,
+            t_off + s.start,
+            rule,
+            &x,
+            &p,
+            s.end - s.start,
+        );
+        acc = Some(match acc {
+            None => e,
+            Some(a) => ArcEnd {
+                dx_dx0: e.dx_dx0 * a.dx_dx0,
+                dx_dp0: e.dx_dx0 * a.dx_dp0 + e.dx_dp0 * a.dp_dp0,
+                dp_dp0: e.dp_dp0 * a.dp_dp0,
+                ..e
+            },
+        });
+    }
+    acc.expect("at least one sub-arc")
+}
+
+/// A burn sub-arc of duration `t` starting `t_off` after ignition.
+fn propagate_offset(
+    omega: f64,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> ArcEnd {
     let (s, c) = (omega * t).sin_cos();
     let r0 = x0.fixed_rows::<3>(0).into_owned();
     let v0 = x0.fixed_rows::<3>(3).into_owned();
-    let ig = integrals(omega, thrust, rule, p0, t);
+    let ig = integrals(omega, thrust, t_off, rule, p0, t);
     let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
     let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
     let mut dx_dx0 = Matrix6::zeros();
@@ -193,6 +279,40 @@ mod tests {
             );
             assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
         }
+    }
+
+    #[test]
+    fn piecewise_partials_match_central_differences() {
+        let (_, thrust, x0, p0) = case();
+        let rule = Milne::new(4);
+        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92]);
+        let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(&g, &thrust, &rule, x, p, t);
+        for &t in &[0.05, 0.26, 0.35] {
+            let e = f(&x0, &p0, t);
+            let h = 1e-6;
+            for j in 0..6 {
+                let (mut xp, mut xm) = (x0, x0);
+                xp[j] += h;
+                xm[j] -= h;
+                let d = (f(&xp, &p0, t).x - f(&xm, &p0, t).x) / (2.0 * h);
+                assert!((d - e.dx_dx0.column(j)).norm() < 1e-8, "dx/dx0 {j} {t}");
+                let (mut pp, mut pm) = (p0, p0);
+                pp[j] += h;
+                pm[j] -= h;
+                let (ep, em) = (f(&x0, &pp, t), f(&x0, &pm, t));
+                assert!(((ep.x - em.x) / (2.0 * h) - e.dx_dp0.column(j)).norm() < 1e-8);
+                assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dp0.column(j)).norm() < 1e-8);
+            }
+            let (ep, em) = (f(&x0, &p0, t + h), f(&x0, &p0, t - h));
+            assert!(((ep.x - em.x) / (2.0 * h) - e.dx_dt).norm() < 1e-7, "dx/dt {t}");
+            assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
+            // The costate is the piecewise model's (continuous at the nodes).
+            assert!((e.p - g.costate(&p0, t)).norm() < 1e-13);
+        }
+        // One sub-arc is the plain arc.
+        let u = ArcGravity::uniform(0.95);
+        let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
+        assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
     }
 
     #[test]

@@ -5,17 +5,19 @@
 
 use super::burn::{ArcEnd, State};
 use super::costate::{self, Costate};
+use super::gravity::ArcGravity;
 use crate::kepler::{self, KeplerError};
 use crate::mission::CoastMethod;
 use nalgebra::{Matrix6, Vector3};
 
-/// Propagate a coast of duration `t` (mu = 1).
+/// Propagate a coast of duration `t` (mu = 1); the costate over the arc's linear-gravity
+/// sub-arcs.
 ///
 /// With [`CoastMethod::Series`] the state comes from the truncated series of Eq. 5.73 and
 /// the partials from the exact universal-variable solution (the difference is the series
 /// truncation error, which the series-vs-universal tests bound).
 pub fn propagate(
-    omega: f64,
+    gravity: &ArcGravity,
     method: CoastMethod,
     x0: &State,
     p0: &Costate,
@@ -31,14 +33,14 @@ pub fn propagate(
             (s.r, s.v)
         }
     };
-    let p = costate::propagate(omega, p0, t);
+    let p = gravity.costate(p0, t);
     Ok(ArcEnd {
         x: costate::join(&r, &v),
         dx_dx0: stm,
         dx_dp0: Matrix6::zeros(),
-        dp_dp0: costate::transition(omega, t),
+        dp_dp0: gravity.transition(t),
         dx_dt: costate::join(&v, &(-r / r.norm().powi(3))),
-        dp_dt: costate::rate(omega, &p),
+        dp_dt: costate::rate(gravity.omega_at(t), &p),
         p,
     })
 }

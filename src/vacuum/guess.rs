@@ -156,7 +156,7 @@ pub fn guess_in_plane(
     // Scale the costate so that H(tau_f) = 0 (H is affine in the scale).
     if let Some(Arc::Burn { thrust, .. }) = problem.arcs.last() {
         let tf = *durations.last()?;
-        let omega = problem.arcs[problem.arcs.len() - 1].omega();
+        let omega = problem.arcs[problem.arcs.len() - 1].gravity().omega_at(tf);
         let base = terminal::final_hamiltonian(omega, &x, &p, thrust.accel(tf).0, 0.0);
         if base > 0.0 {
             p0 *= thrust.throttle(tf) / base;

@@ -7,6 +7,7 @@
 
 use super::burn::State;
 use super::elements_target::ElementConstraint;
+use super::gravity::ArcGravity;
 use super::guess;
 use super::newton;
 use super::quadrature::Milne;
@@ -161,7 +162,7 @@ pub fn solve(
         arcs.push(Arc::Burn {
             thrust,
             duration,
-            omega,
+            gravity: ArcGravity::uniform(omega),
         });
         mass = thrust.mass(t) - seg.jettison_kg;
     }

@@ -21,6 +21,7 @@ pub mod burn;
 pub mod coast;
 pub mod costate;
 pub mod elements_target;
+pub mod gravity;
 pub mod guess;
 pub mod liftoff;
 pub mod newton;

@@ -3,6 +3,7 @@
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
+use super::gravity::ArcGravity;
 use super::guess;
 use super::newton::{self, NewtonReport};
 use super::quadrature::Milne;
@@ -55,8 +56,24 @@ pub struct VacuumSetup {
     pub start: VacuumStart,
     /// Vehicle segment flown on each arc (None for a coast).
     pub arc_segments: Vec<Option<usize>>,
-    /// Reference radius behind omega (m), per arc.
-    pub reference_radius_m: Vec<f64>,
+}
+
+impl VacuumSetup {
+    /// Reference radius behind each sub-arc's Schuler frequency, r_bar = omega^-2/3 (m),
+    /// per arc.
+    pub fn reference_radii_m(&self) -> Vec<Vec<f64>> {
+        self.problem
+            .arcs
+            .iter()
+            .map(|a| {
+                a.gravity()
+                    .omegas()
+                    .iter()
+                    .map(|w| self.scales.len_m(w.powf(-2.0 / 3.0)))
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 /// Build the arc sequence: the remaining fixed burns, an optimal coast before the last
@@ -109,19 +126,21 @@ pub fn setup(
         let t = thrust.time_to_burn(propellant).ok_or_else(infeasible)?;
         if k == last {
             if coast && !arcs.is_empty() {
-                arcs.push(Arc::Coast { omega: 1.0 });
+                arcs.push(Arc::Coast {
+                    gravity: ArcGravity::uniform(1.0),
+                });
                 arc_segments.push(None);
             }
             arcs.push(Arc::Burn {
                 thrust,
                 duration: Duration::Free { max: t },
-                omega: 1.0,
+                gravity: ArcGravity::uniform(1.0),
             });
         } else {
             arcs.push(Arc::Burn {
                 thrust,
                 duration: Duration::Fixed(t),
-                omega: 1.0,
+                gravity: ArcGravity::uniform(1.0),
             });
             mass = thrust.mass(t) - seg.jettison_kg;
         }
@@ -146,13 +165,11 @@ pub fn setup(
         coast_method: mission.vacuum.coast_method,
     };
     problem.validate()?;
-    let reference_radius_m = vec![scales.len_m(r_bar); problem.arcs.len()];
     Ok(VacuumSetup {
         scales,
         problem,
         start: start.clone(),
         arc_segments,
-        reference_radius_m,
     })
 }
 
@@ -203,41 +220,170 @@ impl VacuumPlan {
     }
 }
 
-/// Time-averaged radius along each arc of a solution (9-point composite Simpson).
-pub fn mean_radii(problem: &Problem, z: &DVector<f64>) -> Vec<f64> {
+/// Bound on the estimated position error of one burn sub-arc's linear gravity (m).
+///
+/// On a burn whose radius moves by Delta r over a duration tau, linear gravity with the
+/// frequency that makes the radial acceleration error vanish on average (below) errs by
+/// 3 g (r - r_bar)/r_bar, roughly linear in time, which leaves the end position off by
+/// about eps = g Delta r tau^2 / (4 r_bar) (double integral of the error). Split into N
+/// equal sub-arcs, each with its own frequency, the error is about eps / N^2. Each burn
+/// gets N = ceil(sqrt(eps / SUBARC_ERROR_M)) sub-arcs (at most [`MAX_SUBARCS`]).
+pub const SUBARC_ERROR_M: f64 = 1.0;
+
+/// Most sub-arcs of one burn.
+pub const MAX_SUBARCS: usize = 64;
+
+/// Radius samples along arc k of a solution: SAMPLES + 1 equally spaced instants, each
+/// with (r, dr/dt) for a cubic Hermite interpolant.
+const SAMPLES: usize = 16;
+
+fn radius_samples(problem: &Problem, z: &DVector<f64>, k: usize) -> Vec<(f64, f64, f64)> {
+    let d = problem.durations(z)[k];
+    let (mut x, mut p) = problem.arc_start(z, k);
+    let h = d / SAMPLES as f64;
+    let radial = |x: &State| {
+        let r = x.fixed_rows::<3>(0).norm();
+        (r, x.fixed_rows::<3>(0).dot(&x.fixed_rows::<3>(3)) / r)
+    };
+    let rule = Milne::new(1);
+    let mut out = Vec::with_capacity(SAMPLES + 1);
+    let (r, rd) = radial(&x);
+    out.push((0.0, r, rd));
+    for i in 0..SAMPLES {
+        let t = i as f64 * h;
+        match problem.propagate_arc_between(k, t, &x, &p, h, &rule) {
+            Ok((xn, pn)) => (x, p) = (xn, pn),
+            Err(_) => break,
+        }
+        let (r, rd) = radial(&x);
+        out.push((t + h, r, rd));
+    }
+    out
+}
+
+/// r(t) from the samples (cubic Hermite), for t inside the arc.
+fn radius_at(samples: &[(f64, f64, f64)], t: f64) -> f64 {
+    let n = samples.len() - 1;
+    if n == 0 {
+        return samples[0].1;
+    }
+    let h = samples[1].0 - samples[0].0;
+    if h <= 0.0 {
+        return samples[0].1;
+    }
+    let i = ((t / h).floor() as usize).min(n - 1);
+    let (t0, r0, d0) = samples[i];
+    let (_, r1, d1) = samples[i + 1];
+    let s = ((t - t0) / h).clamp(0.0, 1.0);
+    let (s2, s3) = (s * s, s * s * s);
+    (2.0 * s3 - 3.0 * s2 + 1.0) * r0
+        + (s3 - 2.0 * s2 + s) * h * d0
+        + (-2.0 * s3 + 3.0 * s2) * r1
+        + (s3 - s2) * h * d1
+}
+
+/// Schuler frequency over [a, b] that makes the radial acceleration error of linear
+/// gravity, w^2 r - 1/r^2, vanish on average: w^2 = int r^-2 dt / int r dt (composite
+/// Simpson, 16 intervals on the interpolant).
+fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
+    let n = 16;
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..=n {
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let r = radius_at(samples, a + (b - a) * i as f64 / n as f64);
+        num += w / (r * r);
+        den += w * r;
+    }
+    if den > 0.0 && num > 0.0 {
+        (num / den).sqrt()
+    } else {
+        samples[0].1.powf(-1.5)
+    }
+}
+
+/// The linear-gravity model of every arc from a solution (default `per_arc` reference):
+/// each burn split into N equal sub-arcs by the rule of [`SUBARC_ERROR_M`] (never fewer
+/// than `previous` has, so the refinement settles), each coast one arc (its state is the
+/// exact Kepler solution, Eq. 5.72: its frequency acts on the costate only); the frequency
+/// of each (sub-)arc balanced on its radius history ([`balanced_omega`]).
+pub fn refine_gravity(
+    problem: &Problem,
+    z: &DVector<f64>,
+    scales: &Scales,
+    previous: &[ArcGravity],
+) -> Vec<ArcGravity> {
     let durs = problem.durations(z);
     (0..problem.arcs.len())
         .map(|k| {
-            let (x, p) = problem.arc_start(z, k);
-            let n = 8;
-            let mut acc = 0.0;
-            for i in 0..=n {
-                let w = if i == 0 || i == n {
-                    1.0
-                } else if i % 2 == 1 {
-                    4.0
-                } else {
-                    2.0
-                };
-                let t = durs[k] * i as f64 / n as f64;
-                let r = problem
-                    .propagate_arc(k, &x, &p, t)
-                    .map_or(x.fixed_rows::<3>(0).norm(), |e| {
-                        e.x.fixed_rows::<3>(0).norm()
-                    });
-                acc += w * r;
+            let samples = radius_samples(problem, z, k);
+            let d = durs[k];
+            if d <= 0.0 {
+                return problem.arcs[k].gravity().clone();
             }
-            acc / (3.0 * n as f64)
+            let pieces = match problem.arcs[k] {
+                Arc::Coast { .. } => 1,
+                Arc::Burn { .. } => {
+                    let (lo, hi) = samples
+                        .iter()
+                        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), s| {
+                            (lo.min(s.1), hi.max(s.1))
+                        });
+                    let r_bar = 0.5 * (lo + hi);
+                    let eps = (hi - lo) * d * d / (4.0 * r_bar.powi(3));
+                    let n = (scales.len_m(eps) / SUBARC_ERROR_M).sqrt().ceil() as usize;
+                    let before = previous.get(k).map_or(1, ArcGravity::len);
+                    n.clamp(1, MAX_SUBARCS).max(before)
+                }
+            };
+            let starts: Vec<f64> = (0..pieces).map(|j| d * j as f64 / pieces as f64).collect();
+            let omegas = (0..pieces)
+                .map(|j| balanced_omega(&samples, starts[j], d * (j + 1) as f64 / pieces as f64))
+                .collect();
+            ArcGravity::new(starts, omegas)
         })
         .collect()
 }
 
-/// Most re-solves of the per-arc reference radii.
+/// Largest relative change between two gravity models of the same sequence (frequencies
+/// and sub-arc starts; a different sub-arc count is a change of 1).
+fn gravity_change(a: &[ArcGravity], b: &[ArcGravity], durs: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .zip(durs)
+        .map(|((ga, gb), &d)| {
+            if ga.len() != gb.len() {
+                return 1.0;
+            }
+            let w = ga
+                .omegas()
+                .iter()
+                .zip(gb.omegas())
+                .map(|(x, y)| (x / y - 1.0).abs())
+                .fold(0.0, f64::max);
+            let s = ga
+                .starts()
+                .iter()
+                .zip(gb.starts())
+                .map(|(x, y)| (x - y).abs() / d.max(1e-12))
+                .fold(0.0, f64::max);
+            w.max(s)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Most re-solves of the per-arc linear-gravity models.
 pub const MAX_RADIUS_UPDATES: usize = 12;
 
 /// Newton from z0; with [`GravityReference::PerArc`], then re-solve with each arc's
-/// Schuler frequency set from its mean radius until the radii change by less than 1e-10
-/// (relative). The report sums the Newton iterations of every re-solve.
+/// linear gravity refined on the solution ([`refine_gravity`]) until the frequencies and
+/// sub-arc nodes change by less than 1e-10 (relative). The report sums the Newton
+/// iterations of every re-solve.
 pub fn newton_with_references(
     setup: &mut VacuumSetup,
     z0: DVector<f64>,
@@ -252,16 +398,12 @@ pub fn newton_with_references(
         if !report.converged() {
             break;
         }
-        let radii = mean_radii(&setup.problem, &z);
-        let change = radii
-            .iter()
-            .zip(setup.problem.arcs.iter())
-            .map(|(r, a)| (r.powf(-1.5) / a.omega() - 1.0).abs())
-            .fold(0.0, f64::max);
-        for (a, r) in setup.problem.arcs.iter_mut().zip(&radii) {
-            a.set_omega(r.powf(-1.5));
+        let old: Vec<ArcGravity> = setup.problem.arcs.iter().map(|a| a.gravity().clone()).collect();
+        let new = refine_gravity(&setup.problem, &z, &setup.scales, &old);
+        let change = gravity_change(&new, &old, &setup.problem.durations(&z));
+        for (a, g) in setup.problem.arcs.iter_mut().zip(new) {
+            a.set_gravity(g);
         }
-        setup.reference_radius_m = radii.iter().map(|&r| setup.scales.len_m(r)).collect();
         let (z2, r2) = newton::solve(&setup.problem, z.clone(), tol, maxit);
         let (its, ms) = (report.iterations, report.wall_ms);
         z = z2;
@@ -293,7 +435,7 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
     let seed = solve_cold(&seed_mission, start)?;
     let mut full = setup(mission, start, mission.vacuum.coast)?;
     for (a, b) in full.problem.arcs.iter_mut().zip(&seed.setup.problem.arcs) {
-        a.set_omega(b.omega());
+        a.set_gravity(b.gravity().clone());
     }
     let durations = seed.setup.problem.durations(&seed.z);
     let (_, p0) = seed.setup.problem.arc_start(&seed.z, 0);

@@ -17,6 +17,7 @@ use super::burn::{self, ArcEnd, State};
 use super::coast;
 use super::costate::{self, Costate};
 use super::elements_target;
+use super::gravity::ArcGravity;
 use super::quadrature::Milne;
 use super::terminal::{self, TerminalTarget};
 use super::thrust::BurnThrust;
@@ -34,31 +35,35 @@ pub enum Duration {
     },
 }
 
-/// One arc of the vacuum sequence. Each arc carries the Schuler frequency of its own
-/// linear-gravity model (Eq. 4.2 with a reference radius per arc; see
-/// [`super::plan`] for how it is chosen).
+/// One arc of the vacuum sequence. Each arc carries its own linear-gravity model
+/// (Eq. 4.2, piecewise in time: [`ArcGravity`]; see [`super::plan::refine_gravity`] for how
+/// it is chosen).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Arc {
     Burn {
         thrust: BurnThrust,
         duration: Duration,
-        omega: f64,
+        gravity: ArcGravity,
     },
     Coast {
-        omega: f64,
+        gravity: ArcGravity,
     },
 }
 
 impl Arc {
-    pub fn omega(&self) -> f64 {
+    pub fn gravity(&self) -> &ArcGravity {
         match self {
-            Arc::Burn { omega, .. } | Arc::Coast { omega } => *omega,
+            Arc::Burn { gravity, .. } | Arc::Coast { gravity } => gravity,
         }
     }
-    pub fn set_omega(&mut self, w: f64) {
+    pub fn set_gravity(&mut self, g: ArcGravity) {
         match self {
-            Arc::Burn { omega, .. } | Arc::Coast { omega } => *omega = w,
+            Arc::Burn { gravity, .. } | Arc::Coast { gravity } => *gravity = g,
         }
+    }
+    /// One Schuler frequency for the whole arc.
+    pub fn set_omega(&mut self, w: f64) {
+        self.set_gravity(ArcGravity::uniform(w));
     }
 }
 
@@ -201,10 +206,38 @@ impl Problem {
         t: f64,
     ) -> Result<ArcEnd, KeplerError> {
         match &self.arcs[k] {
-            Arc::Burn { thrust, omega, .. } => {
-                Ok(burn::propagate(*omega, thrust, &self.rule, x, p, t))
+            Arc::Burn {
+                thrust, gravity, ..
+            } => Ok(burn::propagate_piecewise(
+                gravity, thrust, &self.rule, x, p, t,
+            )),
+            Arc::Coast { gravity } => coast::propagate(gravity, self.coast_method, x, p, t),
+        }
+    }
+
+    /// State and costate of arc k at local time t_a + h from those at t_a (`rule`: the
+    /// quadrature of a burn's thrust integrals over h).
+    pub fn propagate_arc_between(
+        &self,
+        k: usize,
+        t_a: f64,
+        x: &State,
+        p: &Costate,
+        h: f64,
+        rule: &Milne,
+    ) -> Result<(State, Costate), KeplerError> {
+        match &self.arcs[k] {
+            Arc::Burn {
+                thrust, gravity, ..
+            } => {
+                let e = burn::propagate_piecewise_from(gravity, thrust, t_a, rule, x, p, h);
+                Ok((e.x, e.p))
             }
-            Arc::Coast { omega } => coast::propagate(*omega, self.coast_method, x, p, t),
+            Arc::Coast { gravity } => {
+                let g = gravity.after(t_a);
+                let e = coast::propagate(&g, self.coast_method, x, p, h)?;
+                Ok((e.x, e.p))
+            }
         }
     }
 
@@ -261,7 +294,7 @@ impl Problem {
                 let nu = self.multipliers(z);
                 let te = terminal::evaluate_any(
                     &self.target,
-                    self.arcs[k].omega(),
+                    self.arcs[k].gravity().omega_at(dur),
                     &end.x,
                     &end.p,
                     &nu,
@@ -304,7 +337,7 @@ impl Problem {
             let (r, v) = (x.fixed_rows::<3>(0), x.fixed_rows::<3>(3));
             let (pr, pv) = (costate::p_r(&p), costate::p_v(&p));
             // The switching condition belongs to the burn that starts here (S = 0, Eq. 4.10).
-            let w2 = self.arcs[k + 1].omega().powi(2);
+            let w2 = self.arcs[k + 1].gravity().first().powi(2);
             s[row] = pr.dot(&v) - w2 * pv.dot(&r);
             if let Some(j) = jac.as_mut() {
                 let o = Self::node_offset(k + 1);
@@ -394,13 +427,13 @@ mod tests {
                 Arc::Burn {
                     thrust: thrust2,
                     duration: Duration::Fixed(0.258),
-                    omega: 0.99,
+                    gravity: ArcGravity::uniform(0.99),
                 },
-                Arc::Coast { omega: 0.97 },
+                Arc::Coast { gravity: ArcGravity::uniform(0.97) },
                 Arc::Burn {
                     thrust: thrust3,
                     duration: Duration::Free { max: 0.5 },
-                    omega: 0.96,
+                    gravity: ArcGravity::uniform(0.96),
                 },
             ],
             target: TerminalTarget::new(
@@ -471,7 +504,7 @@ mod tests {
         pb.validate().unwrap();
         pb.arcs.swap(0, 2);
         assert!(pb.validate().is_err());
-        pb.arcs = vec![Arc::Coast { omega: 1.0 }];
+        pb.arcs = vec![Arc::Coast { gravity: ArcGravity::uniform(1.0) }];
         assert_eq!(pb.validate(), Err(SequenceError::LastNotFreeBurn));
     }
 }
