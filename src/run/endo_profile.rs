@@ -6,7 +6,7 @@ use crate::endo::bvp::split;
 use crate::junction::AscentPlan;
 use crate::mission::Mission;
 use crate::output::profile::{ProfileRow, RowContext};
-use crate::vacuum::profile::SteeringPoint;
+use crate::vacuum::profile::{SteeringPoint, SAME_INSTANT_S};
 use nalgebra::Vector3;
 
 /// Rows and steering points on [tau0, tau_1] (tau0 = 0 from lift-off; the row at tau_1
@@ -21,11 +21,16 @@ pub fn sample(
     let (tau0, tau1) = (plan.boundary.tau0, plan.boundary.tau1);
     let (t0_s, t1_s) = (sc.time_s(tau0), sc.time_s(tau1));
     let first = (t0_s / step_s).floor() as usize;
-    let count = (t1_s / step_s).ceil() as usize;
+    // A multiple of step_s within SAME_INSTANT_S of tau_1 is tau_1 (one row, not two).
+    let count = ((t1_s - SAME_INSTANT_S) / step_s).ceil() as usize;
     let mut rows = Vec::with_capacity(count + 1 - first);
     let mut steer = Vec::with_capacity(count + 1 - first);
     for k in first..=count {
-        let t_s = (k as f64 * step_s).clamp(t0_s, t1_s);
+        let t_s = if k == count {
+            t1_s
+        } else {
+            (k as f64 * step_s).max(t0_s)
+        };
         let tau = sc.time_nd(t_s);
         let y = plan.node_at(tau);
         let (x, _) = split(&y);

@@ -13,7 +13,7 @@
 //! vector; that is what is used here.)
 
 use super::costate::{self, Costate};
-use super::gravity::ArcGravity;
+use super::gravity::{ArcGravity, Forcing};
 use super::quadrature::Milne;
 use super::thrust::BurnThrust;
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
@@ -44,10 +44,11 @@ struct Integrals {
 }
 
 /// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
-/// law is read at t_off + z).
+/// law is read at t_off + z; the forcing, if any, at f_off + z of its own clock).
 fn integrals(
     omega: f64,
     thrust: &BurnThrust,
+    forcing: Option<(&Forcing, f64)>,
     t_off: f64,
     rule: &Milne,
     p0: &Costate,
@@ -89,6 +90,12 @@ fn integrals(
             let du_dp0 = proj * dpv;
             out.dic_dp0 += du_dp0 * (acc * cz * wt * h);
             out.dis_dp0 += du_dp0 * (acc * sz * wt * h);
+            // The known forcing (no dependence on p0).
+            let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |(f, f_off)| {
+                f.at(f_off + z, omega)
+            });
+            out.ic += fz * (cz * wt * h);
+            out.is += fz * (sz * wt * h);
             if k == last {
                 // d/dt of h * sum w g(a + frac h) with b = t: sum w g + h sum w g'(z) frac.
                 let prz = omega * sz * costate::p_v(p0) + cz * costate::p_r(p0);
@@ -97,6 +104,10 @@ fn integrals(
                 let dgs = du_dz * (acc * sz) + u * (dacc * sz + acc * omega * cz);
                 out.dic_dt += gc * *wt + dgc * (wt * h * frac);
                 out.dis_dt += gs * *wt + dgs * (wt * h * frac);
+                let dfc = dfz * cz - fz * (omega * sz);
+                let dfs = dfz * sz + fz * (omega * cz);
+                out.dic_dt += fz * (cz * wt) + dfc * (wt * h * frac);
+                out.dis_dt += fz * (sz * wt) + dfs * (wt * h * frac);
             }
         }
     }
@@ -112,7 +123,7 @@ pub fn propagate(
     p0: &Costate,
     t: f64,
 ) -> ArcEnd {
-    propagate_offset(omega, thrust, 0.0, rule, x0, p0, t)
+    propagate_offset(omega, thrust, None, 0.0, rule, x0, p0, t)
 }
 
 /// Propagate a burn over its sub-arcs ([`ArcGravity`]): Eqs. 5.66-5.71 on each, the state
@@ -153,6 +164,7 @@ pub fn propagate_piecewise_from(
         let e = propagate_offset(
             s.omega,
             thrust,
+            gravity.forcing().map(|f| (f, s.start)),
             t_off + s.start,
             rule,
             &x,
@@ -173,9 +185,11 @@ pub fn propagate_piecewise_from(
 }
 
 /// A burn sub-arc of duration `t` starting `t_off` after ignition.
+#[allow(clippy::too_many_arguments)]
 fn propagate_offset(
     omega: f64,
     thrust: &BurnThrust,
+    forcing: Option<(&Forcing, f64)>,
     t_off: f64,
     rule: &Milne,
     x0: &State,
@@ -185,7 +199,7 @@ fn propagate_offset(
     let (s, c) = (omega * t).sin_cos();
     let r0 = x0.fixed_rows::<3>(0).into_owned();
     let v0 = x0.fixed_rows::<3>(3).into_owned();
-    let ig = integrals(omega, thrust, t_off, rule, p0, t);
+    let ig = integrals(omega, thrust, forcing, t_off, rule, p0, t);
     let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
     let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
     let mut dx_dx0 = Matrix6::zeros();

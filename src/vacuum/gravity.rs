@@ -8,7 +8,100 @@
 //! [`super::plan::refine_gravity`].
 
 use super::costate::{self, Costate};
-use nalgebra::Matrix6;
+use nalgebra::{Matrix3, Matrix6, Vector3};
+
+/// The inverse-square field along a reference trajectory of a burn, to turn linear gravity
+/// into the true one along it: the burn flies r'' = -omega^2 r + f(t) + A_T 1_pV with the
+/// known forcing f(t) = g(r_ref(t)) + omega^2 r_ref(t), g(r) = -r/|r|^3 (mu = 1). Where the
+/// burn follows r_ref (the solution it was taken from, [`super::plan::refine_gravity`]) its
+/// gravity is the true one, to the interpolation error. f depends on time only, so the
+/// costate equations (4.7) and Eq. 5.66 are unchanged and the partials with respect to
+/// the start state and costate are those of Eqs. 8.7-8.13; f enters the thrust integrals
+/// of Eqs. 5.67-5.68 beside the thrust term.
+///
+/// r_ref and g(r_ref) are cubic Hermite interpolants of equally spaced samples (r, V)
+/// and (g, G V) with G = (3 u u^T - I)/r^3 the gravity gradient; past the ends the end
+/// cubics are extrapolated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Forcing {
+    /// Sample spacing (local time of the arc).
+    h: f64,
+    /// Local time of the arc at sample 0 (negative once the arc is seen from inside).
+    t0: f64,
+    r: Vec<Vector3<f64>>,
+    v: Vec<Vector3<f64>>,
+    g: Vec<Vector3<f64>>,
+    dg: Vec<Vector3<f64>>,
+}
+
+fn hermite(
+    s: f64,
+    h: f64,
+    (y0, d0): (&Vector3<f64>, &Vector3<f64>),
+    (y1, d1): (&Vector3<f64>, &Vector3<f64>),
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (s2, s3) = (s * s, s * s * s);
+    let y = (2.0 * s3 - 3.0 * s2 + 1.0) * y0
+        + (s3 - 2.0 * s2 + s) * h * d0
+        + (-2.0 * s3 + 3.0 * s2) * y1
+        + (s3 - s2) * h * d1;
+    let dy = ((6.0 * s2 - 6.0 * s) * (y0 - y1)) / h
+        + (3.0 * s2 - 4.0 * s + 1.0) * d0
+        + (3.0 * s2 - 2.0 * s) * d1;
+    (y, dy)
+}
+
+impl Forcing {
+    /// From states (r, V) sampled every `h` from local time 0 (at least two samples).
+    pub fn from_samples(h: f64, states: &[(Vector3<f64>, Vector3<f64>)]) -> Option<Self> {
+        if states.len() < 2 || h <= 0.0 {
+            return None;
+        }
+        let mut f = Self {
+            h,
+            t0: 0.0,
+            r: Vec::with_capacity(states.len()),
+            v: Vec::with_capacity(states.len()),
+            g: Vec::with_capacity(states.len()),
+            dg: Vec::with_capacity(states.len()),
+        };
+        for (r, v) in states {
+            let n = r.norm();
+            let u = r / n;
+            let gg = (3.0 * u * u.transpose() - Matrix3::identity()) / n.powi(3);
+            f.r.push(*r);
+            f.v.push(*v);
+            f.g.push(-r / n.powi(3));
+            f.dg.push(gg * v);
+        }
+        Some(f)
+    }
+
+    /// Largest distance between the reference positions of two forcings (radius units;
+    /// 1 if they are not sampled alike).
+    pub fn distance(&self, other: &Self) -> f64 {
+        if self.r.len() != other.r.len() || self.t0 != other.t0 {
+            return 1.0;
+        }
+        self.r
+            .iter()
+            .zip(&other.r)
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max)
+    }
+
+    /// f(t) and f'(t) at local time t for a sub-arc of frequency omega.
+    pub fn at(&self, t: f64, omega: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let n = self.r.len() - 1;
+        let x = (t - self.t0) / self.h;
+        let i = (x.floor().max(0.0) as usize).min(n - 1);
+        let s = x - i as f64;
+        let (r, v) = hermite(s, self.h, (&self.r[i], &self.v[i]), (&self.r[i + 1], &self.v[i + 1]));
+        let (g, dg) = hermite(s, self.h, (&self.g[i], &self.dg[i]), (&self.g[i + 1], &self.dg[i + 1]));
+        let w2 = omega * omega;
+        (g + w2 * r, dg + w2 * v)
+    }
+}
 
 /// The piecewise linear-gravity model of one arc.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,6 +111,8 @@ pub struct ArcGravity {
     starts: Vec<f64>,
     /// Schuler frequency of each sub-arc.
     omegas: Vec<f64>,
+    /// The forcing that makes a burn's gravity the true one along a reference trajectory.
+    forcing: Option<Forcing>,
 }
 
 /// One sub-arc over [start, end] of local time with frequency omega.
@@ -34,6 +129,7 @@ impl ArcGravity {
         Self {
             starts: vec![0.0],
             omegas: vec![omega],
+            forcing: None,
         }
     }
 
@@ -41,7 +137,28 @@ impl ArcGravity {
     pub fn new(starts: Vec<f64>, omegas: Vec<f64>) -> Self {
         assert!(!starts.is_empty() && starts.len() == omegas.len());
         assert!(starts[0] == 0.0 && starts.windows(2).all(|w| w[1] > w[0]));
-        Self { starts, omegas }
+        Self {
+            starts,
+            omegas,
+            forcing: None,
+        }
+    }
+
+    /// The same model with the forcing `f` on top of the linear field.
+    pub fn with_forcing(self, forcing: Option<Forcing>) -> Self {
+        Self { forcing, ..self }
+    }
+
+    pub fn forcing(&self) -> Option<&Forcing> {
+        self.forcing.as_ref()
+    }
+
+    /// The forcing f(t) and f'(t) at local time t (zero without one).
+    pub fn forcing_at(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        match &self.forcing {
+            Some(f) => f.at(t, self.omega_at(t)),
+            None => (Vector3::zeros(), Vector3::zeros()),
+        }
     }
 
     /// Number of sub-arcs.
@@ -112,6 +229,7 @@ impl ArcGravity {
         Self {
             starts,
             omegas: self.omegas[first..].to_vec(),
+            forcing: self.forcing.clone().map(|f| Forcing { t0: f.t0 - t0, ..f }),
         }
     }
 }

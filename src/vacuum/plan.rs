@@ -3,7 +3,7 @@
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
-use super::gravity::ArcGravity;
+use super::gravity::{ArcGravity, Forcing};
 use super::guess;
 use super::newton::{self, NewtonReport};
 use super::quadrature::Milne;
@@ -220,45 +220,41 @@ impl VacuumPlan {
     }
 }
 
-/// Bound on the estimated position error of one burn sub-arc's linear gravity (m).
-///
-/// On a burn whose radius moves by Delta r over a duration tau, linear gravity with the
-/// frequency that makes the radial acceleration error vanish on average (below) errs by
-/// 3 g (r - r_bar)/r_bar, roughly linear in time, which leaves the end position off by
-/// about eps = g Delta r tau^2 / (4 r_bar) (double integral of the error). Split into N
-/// equal sub-arcs, each with its own frequency, the error is about eps / N^2. Each burn
-/// gets N = ceil(sqrt(eps / SUBARC_ERROR_M)) sub-arcs (at most [`MAX_SUBARCS`]).
-pub const SUBARC_ERROR_M: f64 = 1.0;
+/// Longest burn sub-arc (s). Each burn is split into N = ceil(duration / MAX_SUBARC_S)
+/// equal sub-arcs (at most [`MAX_SUBARCS`]): each gets the mission's Milne rule (Eq. 5.71,
+/// `vacuum.milne_panels` panels), so a long burn keeps a short quadrature step, and its own
+/// Schuler frequency, so the costate's linear gravity (Eq. 4.7) follows the radius.
+pub const MAX_SUBARC_S: f64 = 150.0;
 
 /// Most sub-arcs of one burn.
 pub const MAX_SUBARCS: usize = 64;
 
-/// Radius samples along arc k of a solution: SAMPLES + 1 equally spaced instants, each
-/// with (r, dr/dt) for a cubic Hermite interpolant.
+/// States along arc k of a solution at SAMPLES + 1 equally spaced instants: the reference
+/// trajectory of a burn's [`Forcing`] and the radius history behind each frequency (a
+/// cubic Hermite interpolant of (r, dr/dt)).
 const SAMPLES: usize = 16;
 
-fn radius_samples(problem: &Problem, z: &DVector<f64>, k: usize) -> Vec<(f64, f64, f64)> {
+fn state_samples(problem: &Problem, z: &DVector<f64>, k: usize) -> Vec<(f64, State)> {
     let d = problem.durations(z)[k];
     let (mut x, mut p) = problem.arc_start(z, k);
     let h = d / SAMPLES as f64;
-    let radial = |x: &State| {
-        let r = x.fixed_rows::<3>(0).norm();
-        (r, x.fixed_rows::<3>(0).dot(&x.fixed_rows::<3>(3)) / r)
-    };
     let rule = Milne::new(1);
     let mut out = Vec::with_capacity(SAMPLES + 1);
-    let (r, rd) = radial(&x);
-    out.push((0.0, r, rd));
+    out.push((0.0, x));
     for i in 0..SAMPLES {
         let t = i as f64 * h;
         match problem.propagate_arc_between(k, t, &x, &p, h, &rule) {
             Ok((xn, pn)) => (x, p) = (xn, pn),
             Err(_) => break,
         }
-        let (r, rd) = radial(&x);
-        out.push((t + h, r, rd));
+        out.push((t + h, x));
     }
     out
+}
+
+fn radial(x: &State) -> (f64, f64) {
+    let r = x.fixed_rows::<3>(0).norm();
+    (r, x.fixed_rows::<3>(0).dot(&x.fixed_rows::<3>(3)) / r)
 }
 
 /// r(t) from the samples (cubic Hermite), for t inside the arc.
@@ -307,11 +303,12 @@ fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
     }
 }
 
-/// The linear-gravity model of every arc from a solution (default `per_arc` reference):
-/// each burn split into N equal sub-arcs by the rule of [`SUBARC_ERROR_M`] (never fewer
-/// than `previous` has, so the refinement settles), each coast one arc (its state is the
-/// exact Kepler solution, Eq. 5.72: its frequency acts on the costate only); the frequency
-/// of each (sub-)arc balanced on its radius history ([`balanced_omega`]).
+/// The gravity model of every arc from a solution (default `per_arc` reference): each burn
+/// split into equal sub-arcs by the rule of [`MAX_SUBARC_S`] (never fewer than `previous`
+/// has, so the refinement settles) and given the [`Forcing`] of its own trajectory, so that
+/// its state flies the inverse-square field; each coast one arc (its state is the exact
+/// Kepler solution, Eq. 5.72: its frequency acts on the costate only); the frequency of
+/// each (sub-)arc balanced on its radius history ([`balanced_omega`]).
 pub fn refine_gravity(
     problem: &Problem,
     z: &DVector<f64>,
@@ -321,7 +318,14 @@ pub fn refine_gravity(
     let durs = problem.durations(z);
     (0..problem.arcs.len())
         .map(|k| {
-            let samples = radius_samples(problem, z, k);
+            let states = state_samples(problem, z, k);
+            let samples: Vec<(f64, f64, f64)> = states
+                .iter()
+                .map(|(t, x)| {
+                    let (r, rd) = radial(x);
+                    (*t, r, rd)
+                })
+                .collect();
             let d = durs[k];
             if d <= 0.0 {
                 return problem.arcs[k].gravity().clone();
@@ -329,14 +333,7 @@ pub fn refine_gravity(
             let pieces = match problem.arcs[k] {
                 Arc::Coast { .. } => 1,
                 Arc::Burn { .. } => {
-                    let (lo, hi) = samples
-                        .iter()
-                        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), s| {
-                            (lo.min(s.1), hi.max(s.1))
-                        });
-                    let r_bar = 0.5 * (lo + hi);
-                    let eps = (hi - lo) * d * d / (4.0 * r_bar.powi(3));
-                    let n = (scales.len_m(eps) / SUBARC_ERROR_M).sqrt().ceil() as usize;
+                    let n = (scales.time_s(d) / MAX_SUBARC_S).ceil() as usize;
                     let before = previous.get(k).map_or(1, ArcGravity::len);
                     n.clamp(1, MAX_SUBARCS).max(before)
                 }
@@ -345,7 +342,17 @@ pub fn refine_gravity(
             let omegas = (0..pieces)
                 .map(|j| balanced_omega(&samples, starts[j], d * (j + 1) as f64 / pieces as f64))
                 .collect();
-            ArcGravity::new(starts, omegas)
+            let forcing = match problem.arcs[k] {
+                Arc::Burn { .. } if states.len() == SAMPLES + 1 => {
+                    let rv: Vec<_> = states
+                        .iter()
+                        .map(|(_, x)| (x.fixed_rows::<3>(0).into_owned(), x.fixed_rows::<3>(3).into_owned()))
+                        .collect();
+                    Forcing::from_samples(d / SAMPLES as f64, &rv)
+                }
+                _ => None,
+            };
+            ArcGravity::new(starts, omegas).with_forcing(forcing)
         })
         .collect()
 }
@@ -372,7 +379,12 @@ fn gravity_change(a: &[ArcGravity], b: &[ArcGravity], durs: &[f64]) -> f64 {
                 .zip(gb.starts())
                 .map(|(x, y)| (x - y).abs() / d.max(1e-12))
                 .fold(0.0, f64::max);
-            w.max(s)
+            let f = match (ga.forcing(), gb.forcing()) {
+                (Some(x), Some(y)) => x.distance(y),
+                (None, None) => 0.0,
+                _ => 1.0,
+            };
+            w.max(s).max(f)
         })
         .fold(0.0, f64::max)
 }

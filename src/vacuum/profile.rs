@@ -8,6 +8,9 @@ use crate::mission::Mission;
 use crate::output::profile::{ProfileRow, RowContext};
 use nalgebra::Vector3;
 
+/// Two sampled instants closer than this (s) are the same instant.
+pub const SAME_INSTANT_S: f64 = 1e-9;
+
 /// One commanded point of the planned steering: time (s), unit body axis (ECI), throttle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteeringPoint {
@@ -27,13 +30,16 @@ pub fn sample(
     let ctx = RowContext::new(mission);
     let durs = pb.durations(&plan.z);
     let mut rows = Vec::new();
-    let mut steer = Vec::new();
+    let mut steer: Vec<SteeringPoint> = Vec::new();
     let mut t0_s = setup.start.time_s;
     let g0 = sc.accel_mps2;
     for (k, arc) in pb.arcs.iter().enumerate() {
         let (x, p) = pb.arc_start(&plan.z, k);
         let d_s = sc.time_s(durs[k]);
-        let n = (d_s / step_s).ceil().max(1.0) as usize;
+        // Samples at the multiples of step_s inside the arc and at its end; a multiple
+        // within SAME_INSTANT_S of the end is the end (a whole-second arc whose duration
+        // came back from solver units as 110.00000000000001 s has one end, not two).
+        let n = (d_s / step_s - SAME_INSTANT_S / step_s).ceil().max(1.0) as usize;
         let phase = match setup.arc_segments[k] {
             Some(s) => mission.vehicle.segments[s].name.clone(),
             None => "coast".to_string(),
@@ -42,7 +48,7 @@ pub fn sample(
             if k > 0 && i == 0 && !rows.is_empty() {
                 continue; // the previous arc's end already holds this instant
             }
-            let tl_s = (i as f64 * step_s).min(d_s);
+            let tl_s = if i == n { d_s } else { i as f64 * step_s };
             let tl = sc.time_nd(tl_s);
             let Ok(end) = pb.propagate_arc(k, &x, &p, tl) else {
                 continue;
@@ -57,12 +63,24 @@ pub fn sample(
                 }
                 Arc::Coast { .. } => (coast_mass(pb, k, &durs), 0.0, 0.0),
             };
-            rows.push(ctx.row(t0_s + tl_s, &phase, &r, &v, mass, throttle, thrust_n, &ub));
-            steer.push(SteeringPoint {
+            let row = ctx.row(t0_s + tl_s, &phase, &r, &v, mass, throttle, thrust_n, &ub);
+            let point = SteeringPoint {
                 t_s: t0_s + tl_s,
                 body_axis: ub,
                 throttle,
-            });
+            };
+            // An arc of (nearly) zero length ends where it starts: its end replaces the
+            // previous sample, so the times stay strictly increasing.
+            match steer.last() {
+                Some(last) if point.t_s <= last.t_s + SAME_INSTANT_S => {
+                    *rows.last_mut().expect("rows and steering in step") = row;
+                    *steer.last_mut().expect("non-empty") = point;
+                }
+                _ => {
+                    rows.push(row);
+                    steer.push(point);
+                }
+            }
         }
         t0_s += d_s;
     }

@@ -292,7 +292,7 @@ impl Problem {
                 let (accel, daccel) = thrust.accel(dur);
                 let (cost, dcost) = (thrust.throttle(dur), thrust.throttle_rate(dur));
                 let nu = self.multipliers(z);
-                let te = terminal::evaluate_any(
+                let mut te = terminal::evaluate_any(
                     &self.target,
                     self.arcs[k].gravity().omega_at(dur),
                     &end.x,
@@ -302,6 +302,13 @@ impl Problem {
                     cost,
                 );
                 let nt = te.s.len();
+                // H(tau_f) with the burn's forcing (the p_V . f term of the Hamiltonian).
+                let (f, df) = self.arcs[k].gravity().forcing_at(dur);
+                let pv = costate::p_v(&end.p);
+                te.s[nt - 1] += pv.dot(&f);
+                for i in 0..3 {
+                    te.ds_dp[(nt - 1, 3 + i)] += f[i];
+                }
                 s.rows_mut(term_row, nt).copy_from(&te.s);
                 if let Some(j) = jac.as_mut() {
                     let dx_dp0 = DMatrix::from_column_slice(6, 6, end.dx_dp0.as_slice());
@@ -316,10 +323,11 @@ impl Problem {
                     if let Some(c) = dur_col(k) {
                         let dx_dt = DVector::from_column_slice(end.dx_dt.as_slice());
                         let dp_dt = DVector::from_column_slice(end.dp_dt.as_slice());
-                        let dt = &te.ds_dx * dx_dt
+                        let mut dt = &te.ds_dx * dx_dt
                             + &te.ds_dp * dp_dt
                             + &te.ds_daccel * daccel
                             + &te.ds_dcost * dcost;
+                        dt[nt - 1] += pv.dot(&df);
                         j.view_mut((term_row, c), (nt, 1)).copy_from(&dt);
                     }
                     let nm = self.target.n_multipliers();
@@ -337,15 +345,17 @@ impl Problem {
             let (r, v) = (x.fixed_rows::<3>(0), x.fixed_rows::<3>(3));
             let (pr, pv) = (costate::p_r(&p), costate::p_v(&p));
             // The switching condition belongs to the burn that starts here (S = 0, Eq. 4.10).
-            let w2 = self.arcs[k + 1].gravity().first().powi(2);
-            s[row] = pr.dot(&v) - w2 * pv.dot(&r);
+            let g = self.arcs[k + 1].gravity();
+            let w2 = g.first().powi(2);
+            let (f0, _) = g.forcing_at(0.0);
+            s[row] = pr.dot(&v) - w2 * pv.dot(&r) + pv.dot(&f0);
             if let Some(j) = jac.as_mut() {
                 let o = Self::node_offset(k + 1);
                 for i in 0..3 {
                     j[(row, o + i)] = -w2 * pv[i];
                     j[(row, o + 3 + i)] = pr[i];
                     j[(row, o + 6 + i)] = v[i];
-                    j[(row, o + 9 + i)] = -w2 * r[i];
+                    j[(row, o + 9 + i)] = -w2 * r[i] + f0[i];
                 }
             }
         }
