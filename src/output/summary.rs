@@ -101,6 +101,26 @@ pub struct TruthCheck {
     pub final_s: f64,
     pub insertion: Insertion,
     pub errors: InsertionErrors,
+    /// From lift-off: the truth at tau_1 minus the planned x(tau_1) (the atmospheric
+    /// part's share of the errors).
+    pub at_tau1: Option<JunctionDifference>,
+    /// From lift-off: the insertion errors of the vacuum part flown alone from the planned
+    /// x(tau_1) (the vacuum part's share).
+    pub vacuum_only: Option<InsertionErrors>,
+}
+
+/// Truth minus plan at tau_1.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JunctionDifference {
+    /// |r_truth - r_plan| (m).
+    pub dposition_m: f64,
+    /// |V_truth - V_plan| (m/s).
+    pub dvelocity_mps: f64,
+    /// |r_truth| - |r_plan| (m).
+    pub dradius_m: f64,
+    /// |V_truth| - |V_plan| (m/s).
+    pub dspeed_mps: f64,
+    pub dmass_kg: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -4,7 +4,7 @@
 
 use crate::error::Error;
 use crate::mission::Mission;
-use crate::output::summary::{Insertion, TruthCheck};
+use crate::output::summary::{Insertion, JunctionDifference, TruthCheck};
 use crate::truth::{
     start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings, TruthState,
 };
@@ -80,16 +80,49 @@ pub fn truth_check(
             }
         });
     }
+    let n_atmospheric = schedule.len() - plan.setup.problem.arcs.len();
     let traj = model
         .fly(&start_state(mission), &schedule, &mut law)
         .map_err(fail)?;
     let f = &traj.final_state;
     let insertion = Insertion::from_rv(&f.position_m, &f.velocity_mps, &mission.planet);
     let errors = insertion.errors(&mission.target, &mission.planet);
+    // From lift-off: where the atmospheric part leaves the truth at tau_1, and the vacuum
+    // part flown alone from the planned x(tau_1), so each part's share shows.
+    let (at_tau1, vacuum_only) = if n_atmospheric > 0 {
+        let planned = &plan.setup.start;
+        let at = traj
+            .samples
+            .iter()
+            .find(|s| s.phase == n_atmospheric)
+            .map(|s| JunctionDifference {
+                dposition_m: (s.r_m - planned.position_m).norm(),
+                dvelocity_mps: (s.v_mps - planned.velocity_mps).norm(),
+                dradius_m: s.r_m.norm() - planned.position_m.norm(),
+                dspeed_mps: s.v_mps.norm() - planned.velocity_mps.norm(),
+                dmass_kg: s.mass_kg - planned.mass_kg,
+            });
+        let mut vac_mission = mission.clone();
+        vac_mission.start = crate::mission::Start::State(planned.clone());
+        let vt = model
+            .fly(
+                &start_state(&vac_mission),
+                &schedule[n_atmospheric..],
+                &mut law,
+            )
+            .map_err(fail)?;
+        let vf = &vt.final_state;
+        let vi = Insertion::from_rv(&vf.position_m, &vf.velocity_mps, &mission.planet);
+        (at, Some(vi.errors(&mission.target, &mission.planet)))
+    } else {
+        (None, None)
+    };
     Ok(TruthCheck {
         final_mass_kg: f.mass_kg,
         final_s: f.t_s,
         insertion,
         errors,
+        at_tau1,
+        vacuum_only,
     })
 }
