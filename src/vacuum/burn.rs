@@ -44,11 +44,11 @@ struct Integrals {
 }
 
 /// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
-/// law is read at t_off + z; the forcing, if any, at f_off + z of its own clock).
+/// law and the forcing, if any, are read at t_off + z).
 fn integrals(
     omega: f64,
     thrust: &BurnThrust,
-    forcing: Option<(&Forcing, f64)>,
+    forcing: Option<&Forcing>,
     t_off: f64,
     rule: &Milne,
     p0: &Costate,
@@ -91,8 +91,8 @@ fn integrals(
             out.dic_dp0 += du_dp0 * (acc * cz * wt * h);
             out.dis_dp0 += du_dp0 * (acc * sz * wt * h);
             // The known forcing (no dependence on p0).
-            let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |(f, f_off)| {
-                f.at(f_off + z, omega)
+            let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |f| {
+                f.at(t_off + z, omega)
             });
             out.ic += fz * (cz * wt * h);
             out.is += fz * (sz * wt * h);
@@ -150,22 +150,15 @@ pub fn propagate_piecewise_from(
     p0: &Costate,
     t: f64,
 ) -> ArcEnd {
-    let shifted;
-    let gravity = if t_off > 0.0 {
-        shifted = gravity.after(t_off);
-        &shifted
-    } else {
-        gravity
-    };
-    let spans = gravity.spans(t);
+    let spans = gravity.spans_from(t_off, t);
     let mut acc: Option<ArcEnd> = None;
     for s in spans {
         let (x, p) = acc.as_ref().map_or((*x0, *p0), |a| (a.x, a.p));
         let e = propagate_offset(
             s.omega,
             thrust,
-            gravity.forcing().map(|f| (f, s.start)),
-            t_off + s.start,
+            gravity.forcing(),
+            s.start,
             rule,
             &x,
             &p,
@@ -189,7 +182,7 @@ pub fn propagate_piecewise_from(
 fn propagate_offset(
     omega: f64,
     thrust: &BurnThrust,
-    forcing: Option<(&Forcing, f64)>,
+    forcing: Option<&Forcing>,
     t_off: f64,
     rule: &Milne,
     x0: &State,

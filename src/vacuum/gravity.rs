@@ -187,14 +187,33 @@ impl ArcGravity {
     /// t (the last sub-arc extends past its planned end when t is longer). For t <= 0 the
     /// first sub-arc, run backwards.
     pub fn spans(&self, t: f64) -> Vec<Span> {
-        let n = self.starts.iter().skip(1).filter(|&&s| s < t).count() + 1;
-        (0..n)
+        self.spans_from(0.0, t)
+    }
+
+    /// The sub-arcs that cover [t0, t0 + t] of local time, cut at both ends (for t <= 0
+    /// the sub-arc holding t0, run backwards).
+    pub fn spans_from(&self, t0: f64, t: f64) -> Vec<Span> {
+        let end = t0 + t;
+        let first = self.starts.iter().skip(1).filter(|&&s| s <= t0).count();
+        let last = if t > 0.0 {
+            self.starts.iter().skip(1).filter(|&&s| s < end).count()
+        } else {
+            first
+        };
+        (first..=last)
             .map(|k| Span {
-                start: self.starts[k],
-                end: if k + 1 < n { self.starts[k + 1] } else { t },
+                start: if k == first { t0 } else { self.starts[k] },
+                end: if k == last { end } else { self.starts[k + 1] },
                 omega: self.omegas[k],
             })
             .collect()
+    }
+
+    /// Costate at t0 + t from p at local time t0.
+    pub fn costate_between(&self, p: &Costate, t0: f64, t: f64) -> Costate {
+        self.spans_from(t0, t)
+            .iter()
+            .fold(*p, |p, s| costate::propagate(s.omega, &p, s.end - s.start))
     }
 
     /// Frequency in force at local time t (the sub-arc ending at t if t is a node).

@@ -234,9 +234,10 @@ impl Problem {
                 Ok((e.x, e.p))
             }
             Arc::Coast { gravity } => {
-                let g = gravity.after(t_a);
-                let e = coast::propagate(&g, self.coast_method, x, p, h)?;
-                Ok((e.x, e.p))
+                let r0 = nalgebra::Vector3::new(x[0], x[1], x[2]);
+                let v0 = nalgebra::Vector3::new(x[3], x[4], x[5]);
+                let s = crate::kepler::propagate_universal(&r0, &v0, h, 1.0)?;
+                Ok((costate::join(&s.r, &s.v), gravity.costate_between(p, t_a, h)))
             }
         }
     }
