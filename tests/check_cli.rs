@@ -163,3 +163,16 @@ fn bad_input_exits_2_with_one_message_on_stderr() {
     assert_eq!(ascent(&["check"]).status.code(), Some(2));
     assert_eq!(ascent(&["no-such-command"]).status.code(), Some(2));
 }
+
+/// Issue 14 item 6: an elements target that leaves the insertion point free is not described
+/// as a perigee insertion, and its argument of perigee is printed.
+#[test]
+fn check_describes_a_free_insertion_point_and_the_argument_of_perigee() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/long-burn.toml");
+    let o = ascent(&["check", path.to_str().expect("utf-8 path")]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("argument of perigee 130.5 deg"), "{text}");
+    assert!(text.contains("insertion point free along the orbit"), "{text}");
+    assert!(!text.contains("insertion at perigee"), "{text}");
+}

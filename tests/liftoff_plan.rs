@@ -29,12 +29,12 @@ fn fd_plans_mission_4_open_loop_from_the_default_guess_and_the_truth_reaches_the
     // same 0.7-2.2 km (README). Bound 1 km.
     let t = s.truth_check.as_ref().unwrap();
     assert!(
-        t.errors.dr_m.abs() < 1000.0 && t.errors.dv_mps.abs() < 1.0,
+        t.errors.dr_m.expect("four/five target").abs() < 1000.0 && t.errors.dv_mps.expect("four/five target").abs() < 1.0,
         "{:?}",
         t.errors
     );
     assert!(
-        t.errors.dgamma_deg.abs() < 0.02 && t.errors.di_deg.abs() < 0.005,
+        t.errors.dgamma_deg.expect("four/five target").abs() < 0.02 && t.errors.di_deg.abs() < 0.005,
         "{:?}",
         t.errors
     );
@@ -76,7 +76,7 @@ fn split_stage_drag_only_vehicle_in_an_exponential_atmosphere_plans_and_flies() 
     // Measured truth-check errors: dr -699 m, dV +0.49 m/s.
     let t = s.truth_check.as_ref().unwrap();
     assert!(
-        t.errors.dr_m.abs() < 1500.0 && t.errors.dv_mps.abs() < 1.5,
+        t.errors.dr_m.expect("four/five target").abs() < 1500.0 && t.errors.dv_mps.expect("four/five target").abs() < 1.5,
         "{:?}",
         t.errors
     );

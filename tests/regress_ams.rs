@@ -83,12 +83,12 @@ fn check_rows(name: &str, rows: &[(f64, f64, f64, f64, f64)]) -> Vec<(f64, f64, 
             t.final_mass_kg
         );
         assert!(
-            t.errors.dr_m.abs() < 3000.0 && t.errors.dv_mps.abs() < 2.0,
+            t.errors.dr_m.expect("four/five target").abs() < 3000.0 && t.errors.dv_mps.expect("four/five target").abs() < 2.0,
             "{name} {alt}: truth {:?}",
             t.errors
         );
         assert!(
-            t.errors.dgamma_deg.abs() < 2e-3 && t.errors.di_deg.abs() < 2e-3,
+            t.errors.dgamma_deg.expect("four/five target").abs() < 2e-3 && t.errors.di_deg.abs() < 2e-3,
             "{name} {alt}: truth {:?}",
             t.errors
         );

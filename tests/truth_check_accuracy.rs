@@ -1,6 +1,7 @@
 //! Plans whose truth flight lands on the orbit (issue 14, item 5) and the whole-second arc
 //! defect (item 6): the open-loop truth check (the planned steering flown by the truth
-//! simulator under inverse-square gravity) against the target.
+//! simulator under inverse-square gravity) against the target, with the vacuum burns on
+//! `vacuum.gravity_reference = "along_path"` (README, "Sub-arcs and forcing").
 
 mod common;
 use ascent::mission::{load_mission, Mission, OrbitElement, Start, TargetKind};
@@ -12,8 +13,12 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The gravity model under test: `vacuum.gravity_reference = "along_path"`.
+const ALONG: &str = "vacuum.gravity_reference=\"along_path\"";
+
 fn load(path: &Path) -> Mission {
-    load_mission(path, &[]).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    load_mission(path, &[ALONG.to_string()])
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// The semi-major axis error (m) when the target constrains a, else the radius error.
@@ -21,9 +26,11 @@ fn size_error_m(m: &Mission, ins: &Insertion, e: &InsertionErrors) -> f64 {
     let t = &m.target;
     if t.kind == TargetKind::Elements && t.elements.contains(&OrbitElement::SemiMajorAxis) {
         let a_star = (m.planet.radius_m + 1e3 * t.insertion_altitude_km) / (1.0 - t.eccentricity);
-        ins.semi_major_axis_km * 1e3 - a_star
+        let da = ins.semi_major_axis_km * 1e3 - a_star;
+        assert!((e.da_m.expect("a is constrained") - da).abs() < 1e-6);
+        da
     } else {
-        e.dr_m
+        e.dr_m.expect("the insertion point is constrained")
     }
 }
 
@@ -31,8 +38,10 @@ fn size_error_m(m: &Mission, ins: &Insertion, e: &InsertionErrors) -> f64 {
 /// elements with "fpa"); None for an elements target that leaves it free.
 fn speed_error(m: &Mission, e: &InsertionErrors) -> Option<f64> {
     let t = &m.target;
-    (t.kind != TargetKind::Elements || t.elements.contains(&OrbitElement::FlightPath))
-        .then_some(e.dv_mps)
+    let constrained =
+        t.kind != TargetKind::Elements || t.elements.contains(&OrbitElement::FlightPath);
+    assert_eq!(constrained, e.dv_mps.is_some(), "{e:?}");
+    e.dv_mps
 }
 
 fn check_within(tag: &str, m: &Mission, ins: &Insertion, e: &InsertionErrors) {
@@ -81,7 +90,8 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
                 // The vacuum part's insertion; its a error is read from dr and dV here
                 // (no shipped lift-off mission targets elements).
                 assert_ne!(m.target.kind, TargetKind::Elements, "{tag}");
-                assert!(v.dr_m.abs() < 50.0 && v.dv_mps.abs() < 0.05, "{tag}: {v:?}");
+                let (dr, dv) = (v.dr_m.expect("four/five"), v.dv_mps.expect("four/five"));
+                assert!(dr.abs() < 50.0 && dv.abs() < 0.05, "{tag}: {v:?}");
             }
         }
     }
@@ -101,6 +111,12 @@ fn a_long_single_burn_lands_within_50_m_in_semi_major_axis() {
     let da = size_error_m(&m, &t.insertion, &t.errors);
     assert!(da.abs() < 50.0, "da {da:.2} m");
     assert!((t.insertion.eccentricity - 0.7308).abs() < 2e-6, "{:?}", t.insertion);
+    // Issue 14 item 6: the errors of the constrained elements, none against a perigee
+    // insertion the target does not ask for.
+    let e = &t.errors;
+    assert!(e.dr_m.is_none() && e.dv_mps.is_none() && e.dgamma_deg.is_none(), "{e:?}");
+    assert!(e.draan_deg.expect("node fixed").abs() < 1e-6, "{e:?}");
+    assert!(e.dargp_deg.expect("argp fixed").abs() < 1e-3, "{e:?}");
     assert!(out.summary.stage3_burn_s > 600.0);
 }
 
@@ -118,4 +134,48 @@ fn a_whole_second_vacuum_segment_plans_and_samples_each_instant_once() {
     assert!(out.rows.iter().any(|r| (r.t_s - 266.39).abs() < 1e-9));
     let t = out.summary.truth_check.expect("truth check");
     check_within("whole-second", &m, &t.insertion, &t.errors);
+}
+
+/// README's vacuum regression tables with `along_path`: Missions 1 and 2 against the
+/// independent optima (direct method, true gravity, this model). The plan's state flies the
+/// inverse-square field, so it cannot beat the optimum: it sits at or below it (measured
+/// -0.002 % at 152 km to -0.034 % at 550 km, the gap growing with the coast: what remains
+/// is the costate's linear gravity, Eq. 4.7). Pinned: this solver's masses to 0.01 kg and
+/// burns to 0.01 s; at most the optimum's 0.1 kg rounding above it; the insertion of the
+/// truth flight within 1 m and 1 mm/s.
+#[test]
+fn vacuum_regression_rows_sit_at_or_just_below_the_optima() {
+    // (mission, altitude km, optimum m(tau_f) kg, optimum burn s, pinned m kg, pinned burn s)
+    let rows: [(&str, f64, f64, f64, f64, f64); 9] = [
+        ("ch6-m1", 152.383325, 38913.7, 151.73, 38912.809, 151.80),
+        ("ch6-m1", 251.883325, 38441.5, 186.07, 38438.852, 186.27),
+        ("ch6-m1", 351.383325, 37980.9, 219.57, 37975.759, 219.94),
+        ("ch6-m1", 450.883325, 37519.3, 253.14, 37510.939, 253.75),
+        ("ch6-m1", 550.383325, 37052.1, 287.12, 37039.487, 288.04),
+        ("ch6-m2", 185.2, 38768.2, 162.31, 38766.551, 162.43),
+        ("ch6-m2", 285.2, 38329.0, 194.25, 38325.457, 194.51),
+        ("ch6-m2", 385.2, 37877.8, 227.07, 37871.552, 227.52),
+        ("ch6-m2", 485.2, 37417.9, 260.51, 37408.260, 261.22),
+    ];
+    for (name, alt, m_opt, burn_opt, m_pin, burn_pin) in rows {
+        let p = common::plan_at(name, alt, &[ALONG]);
+        let s = &p.summary;
+        assert!(s.final_mass_kg < m_opt + 0.1, "{name} {alt}: {} above optimum", s.final_mass_kg);
+        assert!(
+            (s.final_mass_kg - m_pin).abs() < 0.01,
+            "{name} {alt}: m {:.3} vs pinned {m_pin}",
+            s.final_mass_kg
+        );
+        assert!(
+            (s.stage3_burn_s - burn_pin).abs() < 0.01,
+            "{name} {alt}: burn {:.3} vs pinned {burn_pin}",
+            s.stage3_burn_s
+        );
+        // The longer burn is the propellant of the mass gap (13.75 kg/s).
+        let dm_burn = (s.stage3_burn_s - burn_opt) * 13.75;
+        assert!(dm_burn > 0.0 && dm_burn < 1.2 * (m_opt - s.final_mass_kg) + 1.0);
+        let e = &s.truth_check.as_ref().expect("truth check").errors;
+        let (dr, dv) = (e.dr_m.expect("four/five"), e.dv_mps.expect("four/five"));
+        assert!(dr.abs() < 1.0 && dv.abs() < 1e-3, "{name} {alt}: {e:?}");
+    }
 }

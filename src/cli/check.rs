@@ -8,7 +8,7 @@ use crate::atmosphere::Atmosphere;
 use crate::error::Error;
 use crate::mission::{
     launch_azimuth_deg, load_mission, CoastMethod, EndoSolver, GravityReference, Mission, Start,
-    TargetKind,
+    OrbitElement, TargetKind,
 };
 use crate::units::G_STD_MPS2;
 use crate::vehicle::{BurnLength, Vehicle};
@@ -113,12 +113,23 @@ fn write_all(s: &mut String, m: &Mission) -> std::fmt::Result {
         t.inclination_deg,
         t.raan_deg.map_or("free".to_string(), |o| format!("{o} deg")),
     )?;
-    writeln!(
-        s,
-        "  insertion at perigee: radius {:.6} km (Eq. 4.16), speed {:.4} m/s (Eq. 4.15), flight-path angle 0",
-        t.insertion_radius_m(p) / 1000.0,
-        t.insertion_speed_mps(p)
-    )?;
+    if let Some(w) = t.arg_perigee_deg {
+        writeln!(s, "  argument of perigee {w} deg")?;
+    }
+    if t.kind == TargetKind::Elements && !t.elements.contains(&OrbitElement::FlightPath) {
+        writeln!(
+            s,
+            "  insertion point free along the orbit (no flight-path angle constraint): the \
+             listed elements are the insertion conditions"
+        )?;
+    } else {
+        writeln!(
+            s,
+            "  insertion at perigee: radius {:.6} km (Eq. 4.16), speed {:.4} m/s (Eq. 4.15), flight-path angle 0",
+            t.insertion_radius_m(p) / 1000.0,
+            t.insertion_speed_mps(p)
+        )?;
+    }
     write_solvers(s, m)
 }
 
@@ -230,6 +241,10 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
     };
     let gravity = match vac.gravity_reference {
         GravityReference::PerArc => "per-arc mean radius (re-solved until settled)".to_string(),
+        GravityReference::AlongPath => {
+            "true gravity along each burn's path, sub-arcs of at most 150 s (re-solved until settled)"
+                .to_string()
+        }
         GravityReference::Mean => "mean radius".to_string(),
         GravityReference::Fixed { radius_m } => format!("fixed radius {} km", radius_m / 1000.0),
     };

@@ -33,10 +33,25 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
         s.mission, ams.iterations, ams.residual_norm, ams.wall_ms, s.coast_s, s.stage3_burn_s, s.events.final_s, s.final_mass_kg
     );
     if let Some(t) = &s.truth_check {
-        println!(
-            "truth check (inverse-square gravity, open loop): m(tau_f) {:.3} kg, dr {:.1} m, dV {:.3} m/s, dgamma {:.4} deg, di {:.5} deg",
-            t.final_mass_kg, t.errors.dr_m, t.errors.dv_mps, t.errors.dgamma_deg, t.errors.di_deg
+        let e = &t.errors;
+        let mut line = format!(
+            "truth check (inverse-square gravity, open loop): m(tau_f) {:.3} kg",
+            t.final_mass_kg
         );
+        if let (Some(dr), Some(dv), Some(dg)) = (e.dr_m, e.dv_mps, e.dgamma_deg) {
+            line += &format!(", dr {dr:.1} m, dV {dv:.3} m/s, dgamma {dg:.4} deg");
+        }
+        if let Some(da) = e.da_m {
+            line += &format!(", da {da:.1} m");
+        }
+        line += &format!(", de {:.2e}, di {:.5} deg", e.de, e.di_deg);
+        if let Some(d) = e.draan_deg {
+            line += &format!(", dRAAN {d:.5} deg");
+        }
+        if let Some(d) = e.dargp_deg {
+            line += &format!(", dargp {d:.5} deg");
+        }
+        println!("{line}");
     }
     println!(
         "wrote {}/summary.json and {}/profile.csv",

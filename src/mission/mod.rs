@@ -109,6 +109,11 @@ pub enum GravityReference {
     /// Each arc has its own r_bar: the time-averaged radius along that arc in the
     /// solution, found by re-solving until the radii settle (default).
     PerArc,
+    /// The burns fly the inverse-square field along their own trajectory (a known forcing
+    /// on top of linear gravity) on sub-arcs of at most 150 s, each with its own r_bar
+    /// (`vacuum::gravity`; README, "Sub-arcs and forcing"): the truth flight lands on the
+    /// orbit.
+    AlongPath,
     /// r_bar = mean of the radius at the start of the vacuum phase and the target radius.
     Mean,
     /// r_bar = this radius (m).

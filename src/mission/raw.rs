@@ -223,10 +223,11 @@ pub enum RawCoastMethod {
     Series,
 }
 
-/// `gravity_reference = "per_arc"`, `"mean"` or `{ radius_km = ... }`.
+/// `gravity_reference = "per_arc"`, `"along_path"`, `"mean"` or `{ radius_km = ... }`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RawGravityReference {
     PerArc,
+    AlongPath,
     Mean,
     Fixed { radius_km: f64 },
 }
@@ -398,7 +399,8 @@ pub enum RawPlannerAtmosphere {
 impl<'de> Deserialize<'de> for RawGravityReference {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         struct GravityVisitor;
-        const EXPECTED: &str = "\"per_arc\", \"mean\" or a table { radius_km = <radius in km> }";
+        const EXPECTED: &str =
+            "\"per_arc\", \"along_path\", \"mean\" or a table { radius_km = <radius in km> }";
         impl<'de> Visitor<'de> for GravityVisitor {
             type Value = RawGravityReference;
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
@@ -409,6 +411,8 @@ impl<'de> Deserialize<'de> for RawGravityReference {
                     Ok(RawGravityReference::Mean)
                 } else if v == "per_arc" {
                     Ok(RawGravityReference::PerArc)
+                } else if v == "along_path" {
+                    Ok(RawGravityReference::AlongPath)
                 } else {
                     Err(E::invalid_value(de::Unexpected::Str(v), &self))
                 }

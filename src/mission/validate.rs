@@ -469,6 +469,7 @@ fn validate_vacuum(raw: &RawVacuum) -> Checked<VacuumOptions> {
     };
     let gravity_reference = match raw.gravity_reference.unwrap_or(RawGravityReference::PerArc) {
         RawGravityReference::PerArc => GravityReference::PerArc,
+        RawGravityReference::AlongPath => GravityReference::AlongPath,
         RawGravityReference::Mean => GravityReference::Mean,
         RawGravityReference::Fixed { radius_km } => GravityReference::Fixed {
             radius_m: 1000.0 * positive("vacuum.gravity_reference.radius_km", radius_km, "km")?,

@@ -24,9 +24,10 @@ pub struct InsertionPrecision {
 impl From<&InsertionErrors> for InsertionPrecision {
     fn from(e: &InsertionErrors) -> Self {
         Self {
-            delta_r_m: e.dr_m,
-            delta_v_mps: e.dv_mps,
-            delta_gamma_deg: e.dgamma_deg,
+            // NaN (null in JSON) where the target leaves the insertion point free.
+            delta_r_m: e.dr_m.unwrap_or(f64::NAN),
+            delta_v_mps: e.dv_mps.unwrap_or(f64::NAN),
+            delta_gamma_deg: e.dgamma_deg.unwrap_or(f64::NAN),
             delta_i_deg: e.di_deg,
             delta_e: e.de,
             delta_omega_deg: e.draan_deg,

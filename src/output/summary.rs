@@ -1,7 +1,7 @@
 //! `summary.json`: the plan (or flight) in numbers (SI units; angles in degrees).
 
 use crate::elements;
-use crate::mission::{Target, TargetKind};
+use crate::mission::{OrbitElement, Target, TargetKind};
 use crate::planet::Planet;
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -41,16 +41,24 @@ pub struct Insertion {
     pub apogee_altitude_km: f64,
 }
 
-/// Insertion minus target, as Table 6.12 gives them.
+/// Insertion minus target, as Table 6.12 gives them, for the conditions the target
+/// constrains.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct InsertionErrors {
-    pub dr_m: f64,
-    pub dv_mps: f64,
-    pub dgamma_deg: f64,
+    /// |r| - r*, |V| - V* and the flight-path angle against the perigee insertion
+    /// (Eqs. 4.15-4.16); None for a kind `elements` target without `"fpa"`, which leaves
+    /// the insertion point free along the orbit.
+    pub dr_m: Option<f64>,
+    pub dv_mps: Option<f64>,
+    pub dgamma_deg: Option<f64>,
     pub di_deg: f64,
     pub de: f64,
     /// Only for targets that fix the node.
     pub draan_deg: Option<f64>,
+    /// a - a* (m): kind `elements` targets listing `"a"`.
+    pub da_m: Option<f64>,
+    /// omega - omega* (deg): kind `elements` targets listing `"argp"`.
+    pub dargp_deg: Option<f64>,
 }
 
 impl Insertion {
@@ -78,10 +86,17 @@ impl Insertion {
         let e = target.eccentricity;
         let v_star = (planet.mu_m3_s2 * (1.0 + e) / r_star).sqrt();
         let wrap = |d: f64| (d + 180.0).rem_euclid(360.0) - 180.0;
+        let elements = target.kind == TargetKind::Elements;
+        let has = |el: OrbitElement| elements && target.elements.contains(&el);
+        let at_perigee = !elements || has(OrbitElement::FlightPath);
         InsertionErrors {
-            dr_m: self.radius_m - r_star,
-            dv_mps: self.speed_mps - v_star,
-            dgamma_deg: self.fpa_deg,
+            dr_m: at_perigee.then_some(self.radius_m - r_star),
+            dv_mps: at_perigee.then_some(self.speed_mps - v_star),
+            dgamma_deg: at_perigee.then_some(self.fpa_deg),
+            da_m: has(OrbitElement::SemiMajorAxis)
+                .then(|| 1e3 * self.semi_major_axis_km - r_star / (1.0 - e)),
+            dargp_deg: has(OrbitElement::ArgPerigee)
+                .then(|| wrap(self.arg_perigee_deg - target.arg_perigee_deg.unwrap_or(0.0))),
             di_deg: self.inclination_deg - target.inclination_deg,
             de: self.eccentricity - e,
             draan_deg: match target.kind {

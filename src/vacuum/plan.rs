@@ -150,7 +150,9 @@ pub fn setup(
     let r_star = scales.len_nd(mission.planet.radius_m + target.insertion_altitude_km * 1e3);
     let r0 = scales.pos_nd(&start.position_m);
     let r_bar = match mission.vacuum.gravity_reference {
-        GravityReference::Mean | GravityReference::PerArc => 0.5 * (r0.norm() + r_star),
+        GravityReference::Mean | GravityReference::PerArc | GravityReference::AlongPath => {
+            0.5 * (r0.norm() + r_star)
+        }
         GravityReference::Fixed { radius_m } => scales.len_nd(radius_m),
     };
     for a in arcs.iter_mut() {
@@ -303,7 +305,7 @@ fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
     }
 }
 
-/// The gravity model of every arc from a solution (default `per_arc` reference): each burn
+/// The gravity model of every arc from a solution (`along_path` reference): each burn
 /// split into equal sub-arcs by the rule of [`MAX_SUBARC_S`] (never fewer than `previous`
 /// has, so the refinement settles) and given the [`Forcing`] of its own trajectory, so that
 /// its state flies the inverse-square field; each coast one arc (its state is the exact
@@ -389,12 +391,43 @@ fn gravity_change(a: &[ArcGravity], b: &[ArcGravity], durs: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Time-averaged radius along each arc of a solution (9-point composite Simpson).
+pub fn mean_radii(problem: &Problem, z: &DVector<f64>) -> Vec<f64> {
+    let durs = problem.durations(z);
+    (0..problem.arcs.len())
+        .map(|k| {
+            let (x, p) = problem.arc_start(z, k);
+            let n = 8;
+            let mut acc = 0.0;
+            for i in 0..=n {
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                let t = durs[k] * i as f64 / n as f64;
+                let r = problem
+                    .propagate_arc(k, &x, &p, t)
+                    .map_or(x.fixed_rows::<3>(0).norm(), |e| {
+                        e.x.fixed_rows::<3>(0).norm()
+                    });
+                acc += w * r;
+            }
+            acc / (3.0 * n as f64)
+        })
+        .collect()
+}
+
 /// Most re-solves of the per-arc linear-gravity models.
 pub const MAX_RADIUS_UPDATES: usize = 12;
 
 /// Newton from z0; with [`GravityReference::PerArc`], then re-solve with each arc's
-/// linear gravity refined on the solution ([`refine_gravity`]) until the frequencies and
-/// sub-arc nodes change by less than 1e-10 (relative). The report sums the Newton
+/// Schuler frequency set from its mean radius ([`mean_radii`]), with
+/// [`GravityReference::AlongPath`] with each arc's gravity refined on the solution
+/// ([`refine_gravity`]), until the frequencies (and sub-arc nodes and forcing) change by
+/// less than 1e-10 (relative). The report sums the Newton
 /// iterations of every re-solve.
 pub fn newton_with_references(
     setup: &mut VacuumSetup,
@@ -403,19 +436,37 @@ pub fn newton_with_references(
 ) -> (DVector<f64>, NewtonReport) {
     let (tol, maxit) = (mission.vacuum.tolerance, mission.vacuum.max_iterations);
     let (mut z, mut report) = newton::solve(&setup.problem, z0, tol, maxit);
-    if mission.vacuum.gravity_reference != GravityReference::PerArc {
-        return (z, report);
-    }
+    let along = match mission.vacuum.gravity_reference {
+        GravityReference::PerArc => false,
+        GravityReference::AlongPath => true,
+        _ => return (z, report),
+    };
     for _ in 0..MAX_RADIUS_UPDATES {
         if !report.converged() {
             break;
         }
-        let old: Vec<ArcGravity> = setup.problem.arcs.iter().map(|a| a.gravity().clone()).collect();
-        let new = refine_gravity(&setup.problem, &z, &setup.scales, &old);
-        let change = gravity_change(&new, &old, &setup.problem.durations(&z));
-        for (a, g) in setup.problem.arcs.iter_mut().zip(new) {
-            a.set_gravity(g);
-        }
+        let change = if along {
+            let old: Vec<ArcGravity> =
+                setup.problem.arcs.iter().map(|a| a.gravity().clone()).collect();
+            let new = refine_gravity(&setup.problem, &z, &setup.scales, &old);
+            let change = gravity_change(&new, &old, &setup.problem.durations(&z));
+            for (a, g) in setup.problem.arcs.iter_mut().zip(new) {
+                a.set_gravity(g);
+            }
+            change
+        } else {
+            // One frequency per arc from its time-averaged radius.
+            let radii = mean_radii(&setup.problem, &z);
+            let change = radii
+                .iter()
+                .zip(setup.problem.arcs.iter())
+                .map(|(r, a)| (r.powf(-1.5) / a.gravity().first() - 1.0).abs())
+                .fold(0.0, f64::max);
+            for (a, r) in setup.problem.arcs.iter_mut().zip(&radii) {
+                a.set_omega(r.powf(-1.5));
+            }
+            change
+        };
         let (z2, r2) = newton::solve(&setup.problem, z.clone(), tol, maxit);
         let (its, ms) = (report.iterations, report.wall_ms);
         z = z2;
