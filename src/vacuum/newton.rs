@@ -2,8 +2,11 @@
 //!
 //! Direction: J dz = -S (Eq. 5.85 prints J dz = S with the update z + sigma dz; the sign
 //! is that of a Newton step). Step: sigma = 2^-j, the largest for which |S|^2 decreases
-//! (Eq. 5.86), and the trial point must keep every free duration inside its bounds
-//! (coasts >= 0, last burn within its propellant). Convergence: |S| <= tolerance.
+//! (Eq. 5.86), and the trial point must keep every free duration non-negative and the last
+//! burn within [`OVERSHOOT`] times its propellant limit: the iterates may pass the limit
+//! (the thrust law runs on past it), so an optimum that ends just inside the limit is
+//! reached from either side. Convergence: |S| <= tolerance; a converged burn longer than its
+//! limit is [`Termination::PropellantLimit`] (the target is out of reach with that load).
 
 use super::shooting::Problem;
 use nalgebra::DVector;
@@ -21,7 +24,13 @@ pub enum Termination {
     SingularJacobian,
     /// The coast propagation failed (e.g. the Kepler solver did not converge).
     PropagationFailed,
+    /// Converged, but the last burn is longer than its propellant allows: the target is
+    /// out of reach with the propellant loaded.
+    PropellantLimit,
 }
+
+/// How far past its propellant limit the last burn may run during the iterations.
+pub const OVERSHOOT: f64 = 1.25;
 
 /// Statistics of a solve.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -49,7 +58,9 @@ pub fn solve(
 ) -> (DVector<f64>, NewtonReport) {
     let start = Instant::now();
     let bounds = problem.duration_bounds();
-    let feasible = |z: &DVector<f64>| bounds.iter().all(|&(i, max)| z[i] >= 0.0 && z[i] <= max);
+    let feasible =
+        |z: &DVector<f64>| bounds.iter().all(|&(i, max)| z[i] >= 0.0 && z[i] <= OVERSHOOT * max);
+    let within = |z: &DVector<f64>| bounds.iter().all(|&(i, max)| z[i] <= max * (1.0 + 1e-12));
     let mut z = z0;
     let mut report = NewtonReport {
         termination: Termination::MaxIterations,
@@ -71,7 +82,12 @@ pub fn solve(
     report.history.push(report.residual_norm);
     while report.iterations < max_iterations {
         if report.residual_norm <= tolerance {
-            return finish(report, Termination::Converged, z);
+            let term = if within(&z) {
+                Termination::Converged
+            } else {
+                Termination::PropellantLimit
+            };
+            return finish(report, term, z);
         }
         let Some(dz) = jac.take().and_then(|j| j.lu().solve(&(-&s))) else {
             return finish(report, Termination::SingularJacobian, z);
@@ -103,8 +119,10 @@ pub fn solve(
         report.residual_norm = norm2.sqrt();
         report.history.push(report.residual_norm);
     }
-    let term = if report.residual_norm <= tolerance {
+    let term = if report.residual_norm <= tolerance && within(&z) {
         Termination::Converged
+    } else if report.residual_norm <= tolerance {
+        Termination::PropellantLimit
     } else {
         Termination::MaxIterations
     };

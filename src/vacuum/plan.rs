@@ -34,6 +34,15 @@ pub enum PlanError {
         propellant_kg: f64,
         mass_kg: f64,
     },
+    #[error(
+        "the target is out of reach with the propellant loaded: the last burn ('{name}') would need {needed_s:.2} s, its propellant lasts {available_s:.2} s ({shortfall_kg:.1} kg short)"
+    )]
+    OutOfReach {
+        name: String,
+        needed_s: f64,
+        available_s: f64,
+        shortfall_kg: f64,
+    },
     #[error(transparent)]
     Sequence(#[from] super::shooting::SequenceError),
     #[error(
@@ -482,6 +491,31 @@ pub fn newton_with_references(
     (z, report)
 }
 
+/// The out-of-reach error of a solution whose last burn runs past its propellant limit
+/// ([`newton::Termination::PropellantLimit`]).
+fn out_of_reach(mission: &Mission, setup: &VacuumSetup, z: &DVector<f64>) -> PlanError {
+    let pb = &setup.problem;
+    let k = pb.arcs.len() - 1;
+    let d = pb.durations(z)[k];
+    let (max, mass) = match &pb.arcs[k] {
+        Arc::Burn {
+            duration: Duration::Free { max },
+            thrust,
+            ..
+        } => (*max, thrust.mass(*max) - thrust.mass(d)),
+        _ => (d, 0.0),
+    };
+    let name = setup.arc_segments[k]
+        .map(|s| mission.vehicle.segments[s].name.clone())
+        .unwrap_or_default();
+    PlanError::OutOfReach {
+        name,
+        needed_s: setup.scales.time_s(d),
+        available_s: setup.scales.time_s(max),
+        shortfall_kg: mass,
+    }
+}
+
 /// A kind `Elements` target by continuation: first the four-constraint problem (five if
 /// the node is fixed) with the same insertion radius, eccentricity and inclination, whose
 /// solution seeds the general problem (costate, durations, the per-arc radii; the
@@ -495,7 +529,18 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
     } else {
         TargetKind::Four
     };
-    let seed = solve_cold(&seed_mission, start)?;
+    // The seed's perigee insertion may need more propellant than the target itself: then
+    // it is solved with the last burn's load raised by a fifth (it only seeds the costate,
+    // the durations and the gravity model).
+    let seed = match solve_cold(&seed_mission, start) {
+        Err(PlanError::OutOfReach { .. }) => {
+            if let Some(last) = seed_mission.vehicle.segments.last_mut() {
+                last.propellant_kg *= 1.2;
+            }
+            solve_cold(&seed_mission, start)?
+        }
+        other => other?,
+    };
     let mut full = setup(mission, start, mission.vacuum.coast)?;
     for (a, b) in full.problem.arcs.iter_mut().zip(&seed.setup.problem.arcs) {
         a.set_gravity(b.gravity().clone());
@@ -513,6 +558,9 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
             attempts: seed.attempts + 1,
         })?;
     let (z, report) = newton_with_references(&mut full, z0, mission);
+    if report.termination == newton::Termination::PropellantLimit {
+        return Err(out_of_reach(mission, &full, &z));
+    }
     if !report.converged() {
         return Err(PlanError::NotConverged {
             termination: report.termination,
@@ -565,12 +613,16 @@ pub fn solve_cold(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
     let tol = mission.vacuum.tolerance;
     let mut attempts = 0;
     let mut best: Option<NewtonReport> = None;
-    let try_z = |z0: DVector<f64>, attempts: &mut usize, best: &mut Option<NewtonReport>| {
+    let mut reach: Option<PlanError> = None;
+    let mut try_z = |z0: DVector<f64>, attempts: &mut usize, best: &mut Option<NewtonReport>| {
         *attempts += 1;
         let mut s = base.clone();
         let (z, report) = newton_with_references(&mut s, z0, mission);
         if report.converged() {
             return Some((s, z, report));
+        }
+        if report.termination == newton::Termination::PropellantLimit && reach.is_none() {
+            reach = Some(out_of_reach(mission, &s, &z));
         }
         if best
             .as_ref()
@@ -591,6 +643,9 @@ pub fn solve_cold(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
                 });
             }
         }
+    }
+    if let Some(e) = reach {
+        return Err(e);
     }
     let b = best.unwrap_or(NewtonReport {
         termination: newton::Termination::PropagationFailed,
