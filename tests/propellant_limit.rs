@@ -3,8 +3,8 @@
 //! stage (tests/data/long-burn.toml: 24.03 kg/s, so 16082.1 kg last 669.29 s) to the
 //! benchmark orbit, whose optimum burns 668.89 s.
 
+use ascent::app::plan::plan;
 use ascent::mission::load_mission;
-use ascent::run::plan::plan;
 use std::path::PathBuf;
 
 fn mission(propellant_kg: f64) -> ascent::mission::Mission {
@@ -33,8 +33,14 @@ fn an_optimum_just_inside_the_propellant_limit_converges() {
 fn a_target_out_of_reach_says_so_with_the_shortfall() {
     let err = plan(&mission(15860.0)).expect_err("out of reach");
     let msg = err.to_string();
-    assert!(msg.contains("out of reach with the propellant loaded"), "{msg}");
-    assert!(msg.contains("'stage2'") && msg.contains("kg short"), "{msg}");
+    assert!(
+        msg.contains("out of reach with the propellant loaded"),
+        "{msg}"
+    );
+    assert!(
+        msg.contains("'stage2'") && msg.contains("kg short"),
+        "{msg}"
+    );
     assert!(msg.contains("lasts 660.05 s"), "{msg}");
     assert_eq!(err.exit_code(), 1, "{msg}");
 }

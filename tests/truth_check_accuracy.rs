@@ -4,9 +4,9 @@
 //! `vacuum.gravity_reference = "along_path"` (README, "Sub-arcs and forcing").
 
 mod common;
+use ascent::app::plan::plan;
 use ascent::mission::{load_mission, Mission, OrbitElement, Start, TargetKind};
 use ascent::output::summary::{Insertion, InsertionErrors};
-use ascent::run::plan::plan;
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
@@ -17,8 +17,7 @@ fn root() -> PathBuf {
 const ALONG: &str = "vacuum.gravity_reference=\"along_path\"";
 
 fn load(path: &Path) -> Mission {
-    load_mission(path, &[ALONG.to_string()])
-        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    load_mission(path, &[ALONG.to_string()]).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// The semi-major axis error (m) when the target constrains a, else the radius error.
@@ -85,7 +84,10 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
             }
             Start::Liftoff => {
                 let at = t.at_tau1.as_ref().expect("lift-off: truth at tau_1");
-                assert!(at.dposition_m.is_finite() && at.dmass_kg.abs() < 1e-3, "{at:?}");
+                assert!(
+                    at.dposition_m.is_finite() && at.dmass_kg.abs() < 1e-3,
+                    "{at:?}"
+                );
                 let v = t.vacuum_only.as_ref().expect("lift-off: vacuum part alone");
                 // The vacuum part's insertion; its a error is read from dr and dV here
                 // (no shipped lift-off mission targets elements).
@@ -110,11 +112,18 @@ fn a_long_single_burn_lands_within_50_m_in_semi_major_axis() {
     let t = out.summary.truth_check.expect("truth check");
     let da = size_error_m(&m, &t.insertion, &t.errors);
     assert!(da.abs() < 50.0, "da {da:.2} m");
-    assert!((t.insertion.eccentricity - 0.7308).abs() < 2e-6, "{:?}", t.insertion);
+    assert!(
+        (t.insertion.eccentricity - 0.7308).abs() < 2e-6,
+        "{:?}",
+        t.insertion
+    );
     // Issue 14 item 6: the errors of the constrained elements, none against a perigee
     // insertion the target does not ask for.
     let e = &t.errors;
-    assert!(e.dr_m.is_none() && e.dv_mps.is_none() && e.dgamma_deg.is_none(), "{e:?}");
+    assert!(
+        e.dr_m.is_none() && e.dv_mps.is_none() && e.dgamma_deg.is_none(),
+        "{e:?}"
+    );
     assert!(e.draan_deg.expect("node fixed").abs() < 1e-6, "{e:?}");
     assert!(e.dargp_deg.expect("argp fixed").abs() < 1e-3, "{e:?}");
     assert!(out.summary.stage3_burn_s > 600.0);
@@ -160,7 +169,11 @@ fn vacuum_regression_rows_sit_at_or_just_below_the_optima() {
     for (name, alt, m_opt, burn_opt, m_pin, burn_pin) in rows {
         let p = common::plan_at(name, alt, &[ALONG]);
         let s = &p.summary;
-        assert!(s.final_mass_kg < m_opt + 0.1, "{name} {alt}: {} above optimum", s.final_mass_kg);
+        assert!(
+            s.final_mass_kg < m_opt + 0.1,
+            "{name} {alt}: {} above optimum",
+            s.final_mass_kg
+        );
         assert!(
             (s.final_mass_kg - m_pin).abs() < 0.01,
             "{name} {alt}: m {:.3} vs pinned {m_pin}",

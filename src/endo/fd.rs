@@ -21,8 +21,9 @@
 //! ([`FdError::Stalled`]; off by default).
 
 use super::block::{Block, SingularBlock, Staircase};
-use super::bvp::{split, Boundary, Half, Memo, Rhs, Y};
+use super::bvp::{split, Boundary, Half, Rhs, Y};
 use super::grid::{self, Counted, SetupError};
+use crate::solver::{Reported, SolveReport, Termination};
 use std::time::Instant;
 use thiserror::Error;
 
@@ -49,6 +50,10 @@ pub const CHORD_STEP: f64 = 1e-3;
 
 /// An accepted step length below this (6 or more halvings) counts as a stalled iteration.
 pub const STALL_LAMBDA: f64 = 1.0 / 32.0;
+/// Sufficient decrease of the line search: phi(y + lambda dy) <= (1 - c lambda) phi(y) with
+/// c = 2e-4 (half of the 1e-4 of the Armijo rule on |E|^2, Dennis and Schnabel's value, in
+/// the form the module docs give).
+pub const ARMIJO_C: f64 = 2e-4;
 
 impl Default for FdOptions {
     fn default() -> Self {
@@ -117,6 +122,22 @@ pub struct FdReport {
     pub history: Vec<f64>,
 }
 
+impl Reported for FdReport {
+    /// The Newton iteration's work in the common shape (the residual is |E|_inf).
+    fn solve_report(&self) -> SolveReport {
+        SolveReport {
+            solver: "fd",
+            termination: Termination::Converged,
+            iterations: self.iterations,
+            residual: self.residual_norm,
+            rhs_evaluations: self.rhs_evaluations,
+            jacobian_evaluations: self.jacobian_evaluations,
+            wall_ms: self.wall_ms,
+            history: self.history.clone(),
+        }
+    }
+}
+
 /// Why an FD solve failed.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FdError {
@@ -157,7 +178,7 @@ fn residual<R: Rhs + ?Sized>(
     bc: &Boundary,
     y: &[Y],
     e: &mut [Y],
-    memo: &mut [Memo],
+    memo: &mut [R::Memo],
 ) -> Result<(f64, f64), usize> {
     let h = bc.h();
     let n = bc.n;
@@ -198,7 +219,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     let mut dy = vec![Y::zeros(); n + 1];
     let mut ws = Staircase::new(n);
     // The memos of the residual at y and at the trial profile (swapped with them).
-    let mut memo = vec![Memo::default(); n];
+    let mut memo = vec![R::Memo::default(); n];
     let mut memo_trial = memo.clone();
     let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e, &mut memo)
         .map_err(|interval| FdError::NonFiniteResidual { interval })?;
@@ -239,7 +260,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             }
             if let Ok((phi_t, res_t)) = residual(&rhs, bc, &trial, &mut e, &mut memo_trial) {
                 let small = res <= opts.residual_tol && full <= opts.step_tol;
-                if small || phi_t <= (1.0 - 2e-4 * lambda) * phi {
+                if small || phi_t <= (1.0 - ARMIJO_C * lambda) * phi {
                     (phi, res) = (phi_t, res_t);
                     halvings += halving;
                     accepted = true;
@@ -304,6 +325,7 @@ mod tests {
     }
 
     impl Rhs for Overshoot {
+        type Memo = ();
         fn rhs(&self, _tau: f64, y: &Y) -> Y {
             y.map(|v| 2.0 * (v - v.atan()) / self.h)
         }

@@ -311,7 +311,10 @@ mod tests {
                 assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dp0.column(j)).norm() < 1e-8);
             }
             let (ep, em) = (f(&x0, &p0, t + h), f(&x0, &p0, t - h));
-            assert!(((ep.x - em.x) / (2.0 * h) - e.dx_dt).norm() < 1e-7, "dx/dt {t}");
+            assert!(
+                ((ep.x - em.x) / (2.0 * h) - e.dx_dt).norm() < 1e-7,
+                "dx/dt {t}"
+            );
             assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
             // The costate is the piecewise model's (continuous at the nodes).
             assert!((e.p - g.costate(&p0, t)).norm() < 1e-13);

@@ -96,8 +96,18 @@ impl Forcing {
         let x = (t - self.t0) / self.h;
         let i = (x.floor().max(0.0) as usize).min(n - 1);
         let s = x - i as f64;
-        let (r, v) = hermite(s, self.h, (&self.r[i], &self.v[i]), (&self.r[i + 1], &self.v[i + 1]));
-        let (g, dg) = hermite(s, self.h, (&self.g[i], &self.dg[i]), (&self.g[i + 1], &self.dg[i + 1]));
+        let (r, v) = hermite(
+            s,
+            self.h,
+            (&self.r[i], &self.v[i]),
+            (&self.r[i + 1], &self.v[i + 1]),
+        );
+        let (g, dg) = hermite(
+            s,
+            self.h,
+            (&self.g[i], &self.dg[i]),
+            (&self.g[i + 1], &self.dg[i + 1]),
+        );
         let w2 = omega * omega;
         (g + w2 * r, dg + w2 * v)
     }

@@ -13,21 +13,8 @@ use nalgebra::DVector;
 use serde::Serialize;
 use std::time::Instant;
 
-/// How a Newton solve ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Termination {
-    Converged,
-    MaxIterations,
-    /// No step 2^-j (j <= 40) decreased |S| inside the bounds.
-    LineSearchFailed,
-    SingularJacobian,
-    /// The coast propagation failed (e.g. the Kepler solver did not converge).
-    PropagationFailed,
-    /// Converged, but the last burn is longer than its propellant allows: the target is
-    /// out of reach with the propellant loaded.
-    PropellantLimit,
-}
+pub use crate::solver::Termination;
+use crate::solver::{Reported, SolveReport};
 
 /// How far past its propellant limit the last burn may run during the iterations.
 pub const OVERSHOOT: f64 = 1.25;
@@ -49,6 +36,20 @@ impl NewtonReport {
     }
 }
 
+impl Reported for NewtonReport {
+    /// The Newton iteration in the common shape (the residual is |S|).
+    fn solve_report(&self) -> SolveReport {
+        SolveReport {
+            termination: self.termination,
+            iterations: self.iterations,
+            residual: self.residual_norm,
+            wall_ms: self.wall_ms,
+            history: self.history.clone(),
+            ..SolveReport::new("ams")
+        }
+    }
+}
+
 /// Solve S(z) = 0 from z0.
 pub fn solve(
     problem: &Problem,
@@ -58,8 +59,11 @@ pub fn solve(
 ) -> (DVector<f64>, NewtonReport) {
     let start = Instant::now();
     let bounds = problem.duration_bounds();
-    let feasible =
-        |z: &DVector<f64>| bounds.iter().all(|&(i, max)| z[i] >= 0.0 && z[i] <= OVERSHOOT * max);
+    let feasible = |z: &DVector<f64>| {
+        bounds
+            .iter()
+            .all(|&(i, max)| z[i] >= 0.0 && z[i] <= OVERSHOOT * max)
+    };
     let within = |z: &DVector<f64>| bounds.iter().all(|&(i, max)| z[i] <= max * (1.0 + 1e-12));
     let mut z = z0;
     let mut report = NewtonReport {

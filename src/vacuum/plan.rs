@@ -1,5 +1,5 @@
 //! From a mission to a solved vacuum plan: SI inputs converted once through
-//! [`crate::units::Scales`], the arc sequence built from the vehicle's segments, the
+//! [`crate::model::units::Scales`], the arc sequence built from the vehicle's segments, the
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
@@ -11,7 +11,7 @@ use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
 use crate::mission::{GravityReference, Mission};
-use crate::units::Scales;
+use crate::model::units::Scales;
 use nalgebra::DVector;
 
 /// Where the vacuum phase starts (SI): the mission's given-state type.
@@ -105,7 +105,7 @@ pub fn setup(
         });
     }
     let last = segs.len() - 1;
-    if segs[last].burn != crate::vehicle::BurnLength::Free {
+    if segs[last].burn != crate::model::vehicle::BurnLength::Free {
         return Err(PlanError::LastNotFree(segs[last].name.clone()));
     }
     let g0 = scales.accel_mps2;
@@ -156,7 +156,7 @@ pub fn setup(
         arc_segments.push(Some(k));
     }
     let target = &mission.target;
-    let r_star = scales.len_nd(mission.planet.radius_m + target.insertion_altitude_km * 1e3);
+    let r_star = scales.len_nd(target.insertion_radius_m(&mission.planet));
     let r0 = scales.pos_nd(&start.position_m);
     let r_bar = match mission.vacuum.gravity_reference {
         GravityReference::Mean | GravityReference::PerArc | GravityReference::AlongPath => {
@@ -357,7 +357,12 @@ pub fn refine_gravity(
                 Arc::Burn { .. } if states.len() == SAMPLES + 1 => {
                     let rv: Vec<_> = states
                         .iter()
-                        .map(|(_, x)| (x.fixed_rows::<3>(0).into_owned(), x.fixed_rows::<3>(3).into_owned()))
+                        .map(|(_, x)| {
+                            (
+                                x.fixed_rows::<3>(0).into_owned(),
+                                x.fixed_rows::<3>(3).into_owned(),
+                            )
+                        })
                         .collect();
                     Forcing::from_samples(d / SAMPLES as f64, &rv)
                 }
@@ -455,8 +460,12 @@ pub fn newton_with_references(
             break;
         }
         let change = if along {
-            let old: Vec<ArcGravity> =
-                setup.problem.arcs.iter().map(|a| a.gravity().clone()).collect();
+            let old: Vec<ArcGravity> = setup
+                .problem
+                .arcs
+                .iter()
+                .map(|a| a.gravity().clone())
+                .collect();
             let new = refine_gravity(&setup.problem, &z, &setup.scales, &old);
             let change = gravity_change(&new, &old, &setup.problem.durations(&z));
             for (a, g) in setup.problem.arcs.iter_mut().zip(new) {

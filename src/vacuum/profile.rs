@@ -5,7 +5,7 @@ use super::costate;
 use super::plan::VacuumPlan;
 use super::shooting::Arc;
 use crate::mission::Mission;
-use crate::output::profile::{ProfileRow, RowContext};
+use crate::truth::observables::{ProfileRow, RowContext};
 use nalgebra::Vector3;
 
 /// Two sampled instants closer than this (s) are the same instant.

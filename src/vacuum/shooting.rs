@@ -21,8 +21,8 @@ use super::gravity::ArcGravity;
 use super::quadrature::Milne;
 use super::terminal::{self, TerminalTarget};
 use super::thrust::BurnThrust;
-use crate::kepler::KeplerError;
 use crate::mission::CoastMethod;
+use crate::numerics::kepler::KeplerError;
 use nalgebra::{DMatrix, DVector, Vector6};
 
 /// Duration of an arc.
@@ -236,8 +236,11 @@ impl Problem {
             Arc::Coast { gravity } => {
                 let r0 = nalgebra::Vector3::new(x[0], x[1], x[2]);
                 let v0 = nalgebra::Vector3::new(x[3], x[4], x[5]);
-                let s = crate::kepler::propagate_universal(&r0, &v0, h, 1.0)?;
-                Ok((costate::join(&s.r, &s.v), gravity.costate_between(p, t_a, h)))
+                let s = crate::numerics::kepler::propagate_universal(&r0, &v0, h, 1.0)?;
+                Ok((
+                    costate::join(&s.r, &s.v),
+                    gravity.costate_between(p, t_a, h),
+                ))
             }
         }
     }
@@ -440,7 +443,9 @@ mod tests {
                     duration: Duration::Fixed(0.258),
                     gravity: ArcGravity::uniform(0.99),
                 },
-                Arc::Coast { gravity: ArcGravity::uniform(0.97) },
+                Arc::Coast {
+                    gravity: ArcGravity::uniform(0.97),
+                },
                 Arc::Burn {
                     thrust: thrust3,
                     duration: Duration::Free { max: 0.5 },
@@ -515,7 +520,9 @@ mod tests {
         pb.validate().unwrap();
         pb.arcs.swap(0, 2);
         assert!(pb.validate().is_err());
-        pb.arcs = vec![Arc::Coast { gravity: ArcGravity::uniform(1.0) }];
+        pb.arcs = vec![Arc::Coast {
+            gravity: ArcGravity::uniform(1.0),
+        }];
         assert_eq!(pb.validate(), Err(SequenceError::LastNotFreeBurn));
     }
 }
