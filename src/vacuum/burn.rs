@@ -292,7 +292,17 @@ mod tests {
     fn piecewise_partials_match_central_differences() {
         let (_, thrust, x0, p0) = case();
         let rule = Milne::new(4);
-        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92]);
+        // A reference trajectory for the forcing: a circle of radius 1.05, 17 samples.
+        let states: Vec<_> = (0..=16)
+            .map(|i| {
+                let t = 0.025 * i as f64;
+                let r = nalgebra::Vector3::new(t.cos(), t.sin(), 0.1) * 1.05;
+                let v = nalgebra::Vector3::new(-t.sin(), t.cos(), 0.0) * 1.05;
+                (r, v)
+            })
+            .collect();
+        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
+            .with_forcing(Forcing::from_samples(0.025, &states));
         let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(&g, &thrust, &rule, x, p, t);
         for &t in &[0.05, 0.26, 0.35] {
             let e = f(&x0, &p0, t);

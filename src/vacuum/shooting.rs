@@ -449,7 +449,22 @@ mod tests {
                 Arc::Burn {
                     thrust: thrust3,
                     duration: Duration::Free { max: 0.5 },
-                    gravity: ArcGravity::uniform(0.96),
+                    // Two sub-arcs and a forcing (a reference circle of radius 1.03), so
+                    // the Jacobian test covers the p_V . f terms of H(tau_f) and of the
+                    // coast switching condition.
+                    gravity: ArcGravity::new(vec![0.0, 0.12], vec![0.96, 0.955]).with_forcing(
+                        super::super::gravity::Forcing::from_samples(
+                            0.05,
+                            &(0..=16)
+                                .map(|i| {
+                                    let t = 0.05 * i as f64;
+                                    let r = nalgebra::Vector3::new(t.cos(), 0.2, t.sin()) * 1.03;
+                                    let v = nalgebra::Vector3::new(-t.sin(), 0.0, t.cos());
+                                    (r, v)
+                                })
+                                .collect::<Vec<_>>(),
+                        ),
+                    ),
                 },
             ],
             target: TerminalTarget::new(
