@@ -272,9 +272,11 @@ fn check_plan(case: usize, m: &Mission, text: &str) {
     if s.converged && m.target.kind != TargetKind::Elements {
         // The plan's own insertion against its target: at the loosest accepted vacuum
         // tolerance (1e-4) it is within a few metres (mission::plausible).
+        // Four- and five-constraint targets fix the perigee insertion, so these are set.
         let e = &s.errors;
+        let within = |v: Option<f64>, bound: f64| v.is_some_and(|v| v.abs() < bound);
         assert!(
-            e.dr_m.abs() < 100.0 && e.dv_mps.abs() < 1.0 && e.dgamma_deg.abs() < 0.01,
+            within(e.dr_m, 100.0) && within(e.dv_mps, 1.0) && within(e.dgamma_deg, 0.01),
             "case {case}: a converged plan misses its target by {e:?} in\n{text}"
         );
     }

@@ -469,6 +469,7 @@ fn validate_vacuum(raw: &RawVacuum, planet: &Planet) -> Checked<VacuumOptions> {
     };
     let gravity_reference = match raw.gravity_reference.unwrap_or(RawGravityReference::PerArc) {
         RawGravityReference::PerArc => GravityReference::PerArc,
+        RawGravityReference::AlongPath => GravityReference::AlongPath,
         RawGravityReference::Mean => GravityReference::Mean,
         RawGravityReference::Fixed { radius_km } => {
             let r0_km = planet.radius_m / 1000.0;

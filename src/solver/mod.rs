@@ -31,6 +31,9 @@ pub enum Termination {
     PropagationFailed,
     /// An inner solve (a node of FPI, an atmospheric solve inside the junction) failed.
     InnerFailed,
+    /// AMS converged, but the last burn is longer than its propellant allows: the target
+    /// is out of reach with the propellant loaded.
+    PropellantLimit,
 }
 
 impl Termination {
@@ -50,6 +53,7 @@ impl fmt::Display for Termination {
             Termination::NonFinite => "non-finite residual",
             Termination::PropagationFailed => "propagation failed",
             Termination::InnerFailed => "inner solve failed",
+            Termination::PropellantLimit => "last burn past its propellant limit",
         })
     }
 }

@@ -13,6 +13,7 @@
 //! vector; that is what is used here.)
 
 use super::costate::{self, Costate};
+use super::gravity::{ArcGravity, Forcing};
 use super::quadrature::Milne;
 use super::thrust::BurnThrust;
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
@@ -42,7 +43,17 @@ struct Integrals {
     dis_dt: Vector3<f64>,
 }
 
-fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64) -> Integrals {
+/// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
+/// law and the forcing, if any, are read at t_off + z).
+fn integrals(
+    omega: f64,
+    thrust: &BurnThrust,
+    forcing: Option<&Forcing>,
+    t_off: f64,
+    rule: &Milne,
+    p0: &Costate,
+    t: f64,
+) -> Integrals {
     let mut out = Integrals {
         ic: Vector3::zeros(),
         is: Vector3::zeros(),
@@ -52,7 +63,13 @@ fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64
         dis_dt: Vector3::zeros(),
     };
     let mut edges = vec![0.0];
-    edges.extend(thrust.breakpoints().into_iter().filter(|&b| b < t));
+    edges.extend(
+        thrust
+            .breakpoints()
+            .into_iter()
+            .map(|b| b - t_off)
+            .filter(|&b| b > 0.0 && b < t),
+    );
     edges.push(t);
     let last = edges.len() - 2;
     for (k, w) in edges.windows(2).enumerate() {
@@ -64,7 +81,7 @@ fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64
             let n = pv.norm();
             let u = pv / n;
             let proj = (Matrix3::identity() - u * u.transpose()) / n;
-            let (acc, dacc) = thrust.accel(z);
+            let (acc, dacc) = thrust.accel(t_off + z);
             let (sz, cz) = (omega * z).sin_cos();
             let gc = u * (acc * cz);
             let gs = u * (acc * sz);
@@ -73,6 +90,12 @@ fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64
             let du_dp0 = proj * dpv;
             out.dic_dp0 += du_dp0 * (acc * cz * wt * h);
             out.dis_dp0 += du_dp0 * (acc * sz * wt * h);
+            // The known forcing (no dependence on p0).
+            let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |f| {
+                f.at(t_off + z, omega)
+            });
+            out.ic += fz * (cz * wt * h);
+            out.is += fz * (sz * wt * h);
             if k == last {
                 // d/dt of h * sum w g(a + frac h) with b = t: sum w g + h sum w g'(z) frac.
                 let prz = omega * sz * costate::p_v(p0) + cz * costate::p_r(p0);
@@ -81,6 +104,10 @@ fn integrals(omega: f64, thrust: &BurnThrust, rule: &Milne, p0: &Costate, t: f64
                 let dgs = du_dz * (acc * sz) + u * (dacc * sz + acc * omega * cz);
                 out.dic_dt += gc * *wt + dgc * (wt * h * frac);
                 out.dis_dt += gs * *wt + dgs * (wt * h * frac);
+                let dfc = dfz * cz - fz * (omega * sz);
+                let dfs = dfz * sz + fz * (omega * cz);
+                out.dic_dt += fz * (cz * wt) + dfc * (wt * h * frac);
+                out.dis_dt += fz * (sz * wt) + dfs * (wt * h * frac);
             }
         }
     }
@@ -96,10 +123,76 @@ pub fn propagate(
     p0: &Costate,
     t: f64,
 ) -> ArcEnd {
+    propagate_offset(omega, thrust, None, 0.0, rule, x0, p0, t)
+}
+
+/// Propagate a burn over its sub-arcs ([`ArcGravity`]): Eqs. 5.66-5.71 on each, the state
+/// and costate carried across the nodes, the partials chained (only the last sub-arc's
+/// length depends on t). Each sub-arc uses the full quadrature rule.
+pub fn propagate_piecewise(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> ArcEnd {
+    propagate_piecewise_from(gravity, thrust, 0.0, rule, x0, p0, t)
+}
+
+/// [`propagate_piecewise`] from local time `t_off` of the burn over `t`.
+pub fn propagate_piecewise_from(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> ArcEnd {
+    let spans = gravity.spans_from(t_off, t);
+    let mut acc: Option<ArcEnd> = None;
+    for s in spans {
+        let (x, p) = acc.as_ref().map_or((*x0, *p0), |a| (a.x, a.p));
+        let e = propagate_offset(
+            s.omega,
+            thrust,
+            gravity.forcing(),
+            s.start,
+            rule,
+            &x,
+            &p,
+            s.end - s.start,
+        );
+        acc = Some(match acc {
+            None => e,
+            Some(a) => ArcEnd {
+                dx_dx0: e.dx_dx0 * a.dx_dx0,
+                dx_dp0: e.dx_dx0 * a.dx_dp0 + e.dx_dp0 * a.dp_dp0,
+                dp_dp0: e.dp_dp0 * a.dp_dp0,
+                ..e
+            },
+        });
+    }
+    acc.expect("at least one sub-arc")
+}
+
+/// A burn sub-arc of duration `t` starting `t_off` after ignition.
+#[allow(clippy::too_many_arguments)]
+fn propagate_offset(
+    omega: f64,
+    thrust: &BurnThrust,
+    forcing: Option<&Forcing>,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> ArcEnd {
     let (s, c) = (omega * t).sin_cos();
     let r0 = x0.fixed_rows::<3>(0).into_owned();
     let v0 = x0.fixed_rows::<3>(3).into_owned();
-    let ig = integrals(omega, thrust, rule, p0, t);
+    let ig = integrals(omega, thrust, forcing, t_off, rule, p0, t);
     let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
     let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
     let mut dx_dx0 = Matrix6::zeros();
@@ -193,6 +286,53 @@ mod tests {
             );
             assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
         }
+    }
+
+    #[test]
+    fn piecewise_partials_match_central_differences() {
+        let (_, thrust, x0, p0) = case();
+        let rule = Milne::new(4);
+        // A reference trajectory for the forcing: a circle of radius 1.05, 17 samples.
+        let states: Vec<_> = (0..=16)
+            .map(|i| {
+                let t = 0.025 * i as f64;
+                let r = nalgebra::Vector3::new(t.cos(), t.sin(), 0.1) * 1.05;
+                let v = nalgebra::Vector3::new(-t.sin(), t.cos(), 0.0) * 1.05;
+                (r, v)
+            })
+            .collect();
+        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
+            .with_forcing(Forcing::from_samples(0.025, &states));
+        let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(&g, &thrust, &rule, x, p, t);
+        for &t in &[0.05, 0.26, 0.35] {
+            let e = f(&x0, &p0, t);
+            let h = 1e-6;
+            for j in 0..6 {
+                let (mut xp, mut xm) = (x0, x0);
+                xp[j] += h;
+                xm[j] -= h;
+                let d = (f(&xp, &p0, t).x - f(&xm, &p0, t).x) / (2.0 * h);
+                assert!((d - e.dx_dx0.column(j)).norm() < 1e-8, "dx/dx0 {j} {t}");
+                let (mut pp, mut pm) = (p0, p0);
+                pp[j] += h;
+                pm[j] -= h;
+                let (ep, em) = (f(&x0, &pp, t), f(&x0, &pm, t));
+                assert!(((ep.x - em.x) / (2.0 * h) - e.dx_dp0.column(j)).norm() < 1e-8);
+                assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dp0.column(j)).norm() < 1e-8);
+            }
+            let (ep, em) = (f(&x0, &p0, t + h), f(&x0, &p0, t - h));
+            assert!(
+                ((ep.x - em.x) / (2.0 * h) - e.dx_dt).norm() < 1e-7,
+                "dx/dt {t}"
+            );
+            assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
+            // The costate is the piecewise model's (continuous at the nodes).
+            assert!((e.p - g.costate(&p0, t)).norm() < 1e-13);
+        }
+        // One sub-arc is the plain arc.
+        let u = ArcGravity::uniform(0.95);
+        let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
+        assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
     }
 
     #[test]

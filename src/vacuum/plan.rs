@@ -3,6 +3,7 @@
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
+use super::gravity::{ArcGravity, Forcing};
 use super::guess;
 use super::newton::{self, NewtonReport};
 use super::quadrature::Milne;
@@ -33,6 +34,15 @@ pub enum PlanError {
         propellant_kg: f64,
         mass_kg: f64,
     },
+    #[error(
+        "the target is out of reach with the propellant loaded: the last burn ('{name}') would need {needed_s:.2} s, its propellant lasts {available_s:.2} s ({shortfall_kg:.1} kg short)"
+    )]
+    OutOfReach {
+        name: String,
+        needed_s: f64,
+        available_s: f64,
+        shortfall_kg: f64,
+    },
     #[error(transparent)]
     Sequence(#[from] super::shooting::SequenceError),
     #[error(
@@ -55,8 +65,24 @@ pub struct VacuumSetup {
     pub start: VacuumStart,
     /// Vehicle segment flown on each arc (None for a coast).
     pub arc_segments: Vec<Option<usize>>,
-    /// Reference radius behind omega (m), per arc.
-    pub reference_radius_m: Vec<f64>,
+}
+
+impl VacuumSetup {
+    /// Reference radius behind each sub-arc's Schuler frequency, r_bar = omega^-2/3 (m),
+    /// per arc.
+    pub fn reference_radii_m(&self) -> Vec<Vec<f64>> {
+        self.problem
+            .arcs
+            .iter()
+            .map(|a| {
+                a.gravity()
+                    .omegas()
+                    .iter()
+                    .map(|w| self.scales.len_m(w.powf(-2.0 / 3.0)))
+                    .collect()
+            })
+            .collect()
+    }
 }
 
 /// Build the arc sequence: the remaining fixed burns, an optimal coast before the last
@@ -109,19 +135,21 @@ pub fn setup(
         let t = thrust.time_to_burn(propellant).ok_or_else(infeasible)?;
         if k == last {
             if coast && !arcs.is_empty() {
-                arcs.push(Arc::Coast { omega: 1.0 });
+                arcs.push(Arc::Coast {
+                    gravity: ArcGravity::uniform(1.0),
+                });
                 arc_segments.push(None);
             }
             arcs.push(Arc::Burn {
                 thrust,
                 duration: Duration::Free { max: t },
-                omega: 1.0,
+                gravity: ArcGravity::uniform(1.0),
             });
         } else {
             arcs.push(Arc::Burn {
                 thrust,
                 duration: Duration::Fixed(t),
-                omega: 1.0,
+                gravity: ArcGravity::uniform(1.0),
             });
             mass = thrust.mass(t) - seg.jettison_kg;
         }
@@ -131,7 +159,9 @@ pub fn setup(
     let r_star = scales.len_nd(target.insertion_radius_m(&mission.planet));
     let r0 = scales.pos_nd(&start.position_m);
     let r_bar = match mission.vacuum.gravity_reference {
-        GravityReference::Mean | GravityReference::PerArc => 0.5 * (r0.norm() + r_star),
+        GravityReference::Mean | GravityReference::PerArc | GravityReference::AlongPath => {
+            0.5 * (r0.norm() + r_star)
+        }
         GravityReference::Fixed { radius_m } => scales.len_nd(radius_m),
     };
     for a in arcs.iter_mut() {
@@ -146,13 +176,11 @@ pub fn setup(
         coast_method: mission.vacuum.coast_method,
     };
     problem.validate()?;
-    let reference_radius_m = vec![scales.len_m(r_bar); problem.arcs.len()];
     Ok(VacuumSetup {
         scales,
         problem,
         start: start.clone(),
         arc_segments,
-        reference_radius_m,
     })
 }
 
@@ -203,6 +231,180 @@ impl VacuumPlan {
     }
 }
 
+/// Longest burn sub-arc (s). Each burn is split into N = ceil(duration / MAX_SUBARC_S)
+/// equal sub-arcs (at most [`MAX_SUBARCS`]): each gets the mission's Milne rule (Eq. 5.71,
+/// `vacuum.milne_panels` panels), so a long burn keeps a short quadrature step, and its own
+/// Schuler frequency, so the costate's linear gravity (Eq. 4.7) follows the radius.
+pub const MAX_SUBARC_S: f64 = 150.0;
+
+/// Most sub-arcs of one burn.
+pub const MAX_SUBARCS: usize = 64;
+
+/// States along arc k of a solution at SAMPLES + 1 equally spaced instants: the reference
+/// trajectory of a burn's [`Forcing`] and the radius history behind each frequency (a
+/// cubic Hermite interpolant of (r, dr/dt)).
+const SAMPLES: usize = 16;
+
+fn state_samples(problem: &Problem, z: &DVector<f64>, k: usize) -> Vec<(f64, State)> {
+    let d = problem.durations(z)[k];
+    let (mut x, mut p) = problem.arc_start(z, k);
+    let h = d / SAMPLES as f64;
+    let rule = Milne::new(1);
+    let mut out = Vec::with_capacity(SAMPLES + 1);
+    out.push((0.0, x));
+    for i in 0..SAMPLES {
+        let t = i as f64 * h;
+        match problem.propagate_arc_between(k, t, &x, &p, h, &rule) {
+            Ok((xn, pn)) => (x, p) = (xn, pn),
+            Err(_) => break,
+        }
+        out.push((t + h, x));
+    }
+    out
+}
+
+fn radial(x: &State) -> (f64, f64) {
+    let r = x.fixed_rows::<3>(0).norm();
+    (r, x.fixed_rows::<3>(0).dot(&x.fixed_rows::<3>(3)) / r)
+}
+
+/// r(t) from the samples (cubic Hermite), for t inside the arc.
+fn radius_at(samples: &[(f64, f64, f64)], t: f64) -> f64 {
+    let n = samples.len() - 1;
+    if n == 0 {
+        return samples[0].1;
+    }
+    let h = samples[1].0 - samples[0].0;
+    if h <= 0.0 {
+        return samples[0].1;
+    }
+    let i = ((t / h).floor() as usize).min(n - 1);
+    let (t0, r0, d0) = samples[i];
+    let (_, r1, d1) = samples[i + 1];
+    let s = ((t - t0) / h).clamp(0.0, 1.0);
+    let (s2, s3) = (s * s, s * s * s);
+    (2.0 * s3 - 3.0 * s2 + 1.0) * r0
+        + (s3 - 2.0 * s2 + s) * h * d0
+        + (-2.0 * s3 + 3.0 * s2) * r1
+        + (s3 - s2) * h * d1
+}
+
+/// Schuler frequency over [a, b] that makes the radial acceleration error of linear
+/// gravity, w^2 r - 1/r^2, vanish on average: w^2 = int r^-2 dt / int r dt (composite
+/// Simpson, 16 intervals on the interpolant).
+fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
+    let n = 16;
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..=n {
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let r = radius_at(samples, a + (b - a) * i as f64 / n as f64);
+        num += w / (r * r);
+        den += w * r;
+    }
+    if den > 0.0 && num > 0.0 {
+        (num / den).sqrt()
+    } else {
+        samples[0].1.powf(-1.5)
+    }
+}
+
+/// The gravity model of every arc from a solution (`along_path` reference): each burn
+/// split into equal sub-arcs by the rule of [`MAX_SUBARC_S`] (never fewer than `previous`
+/// has, so the refinement settles) and given the [`Forcing`] of its own trajectory, so that
+/// its state flies the inverse-square field; each coast one arc (its state is the exact
+/// Kepler solution, Eq. 5.72: its frequency acts on the costate only); the frequency of
+/// each (sub-)arc balanced on its radius history ([`balanced_omega`]).
+pub fn refine_gravity(
+    problem: &Problem,
+    z: &DVector<f64>,
+    scales: &Scales,
+    previous: &[ArcGravity],
+) -> Vec<ArcGravity> {
+    let durs = problem.durations(z);
+    (0..problem.arcs.len())
+        .map(|k| {
+            let states = state_samples(problem, z, k);
+            let samples: Vec<(f64, f64, f64)> = states
+                .iter()
+                .map(|(t, x)| {
+                    let (r, rd) = radial(x);
+                    (*t, r, rd)
+                })
+                .collect();
+            let d = durs[k];
+            if d <= 0.0 {
+                return problem.arcs[k].gravity().clone();
+            }
+            let pieces = match problem.arcs[k] {
+                Arc::Coast { .. } => 1,
+                Arc::Burn { .. } => {
+                    let n = (scales.time_s(d) / MAX_SUBARC_S).ceil() as usize;
+                    let before = previous.get(k).map_or(1, ArcGravity::len);
+                    n.clamp(1, MAX_SUBARCS).max(before)
+                }
+            };
+            let starts: Vec<f64> = (0..pieces).map(|j| d * j as f64 / pieces as f64).collect();
+            let omegas = (0..pieces)
+                .map(|j| balanced_omega(&samples, starts[j], d * (j + 1) as f64 / pieces as f64))
+                .collect();
+            let forcing = match problem.arcs[k] {
+                Arc::Burn { .. } if states.len() == SAMPLES + 1 => {
+                    let rv: Vec<_> = states
+                        .iter()
+                        .map(|(_, x)| {
+                            (
+                                x.fixed_rows::<3>(0).into_owned(),
+                                x.fixed_rows::<3>(3).into_owned(),
+                            )
+                        })
+                        .collect();
+                    Forcing::from_samples(d / SAMPLES as f64, &rv)
+                }
+                _ => None,
+            };
+            ArcGravity::new(starts, omegas).with_forcing(forcing)
+        })
+        .collect()
+}
+
+/// Largest relative change between two gravity models of the same sequence (frequencies
+/// and sub-arc starts; a different sub-arc count is a change of 1).
+fn gravity_change(a: &[ArcGravity], b: &[ArcGravity], durs: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .zip(durs)
+        .map(|((ga, gb), &d)| {
+            if ga.len() != gb.len() {
+                return 1.0;
+            }
+            let w = ga
+                .omegas()
+                .iter()
+                .zip(gb.omegas())
+                .map(|(x, y)| (x / y - 1.0).abs())
+                .fold(0.0, f64::max);
+            let s = ga
+                .starts()
+                .iter()
+                .zip(gb.starts())
+                .map(|(x, y)| (x - y).abs() / d.max(1e-12))
+                .fold(0.0, f64::max);
+            let f = match (ga.forcing(), gb.forcing()) {
+                (Some(x), Some(y)) => x.distance(y),
+                (None, None) => 0.0,
+                _ => 1.0,
+            };
+            w.max(s).max(f)
+        })
+        .fold(0.0, f64::max)
+}
+
 /// Time-averaged radius along each arc of a solution (9-point composite Simpson).
 pub fn mean_radii(problem: &Problem, z: &DVector<f64>) -> Vec<f64> {
     let durs = problem.durations(z);
@@ -232,12 +434,15 @@ pub fn mean_radii(problem: &Problem, z: &DVector<f64>) -> Vec<f64> {
         .collect()
 }
 
-/// Most re-solves of the per-arc reference radii.
+/// Most re-solves of the per-arc linear-gravity models.
 pub const MAX_RADIUS_UPDATES: usize = 12;
 
 /// Newton from z0; with [`GravityReference::PerArc`], then re-solve with each arc's
-/// Schuler frequency set from its mean radius until the radii change by less than 1e-10
-/// (relative). The report sums the Newton iterations of every re-solve.
+/// Schuler frequency set from its mean radius ([`mean_radii`]), with
+/// [`GravityReference::AlongPath`] with each arc's gravity refined on the solution
+/// ([`refine_gravity`]), until the frequencies (and sub-arc nodes and forcing) change by
+/// less than 1e-10 (relative). The report sums the Newton
+/// iterations of every re-solve.
 pub fn newton_with_references(
     setup: &mut VacuumSetup,
     z0: DVector<f64>,
@@ -245,23 +450,41 @@ pub fn newton_with_references(
 ) -> (DVector<f64>, NewtonReport) {
     let (tol, maxit) = (mission.vacuum.tolerance, mission.vacuum.max_iterations);
     let (mut z, mut report) = newton::solve(&setup.problem, z0, tol, maxit);
-    if mission.vacuum.gravity_reference != GravityReference::PerArc {
-        return (z, report);
-    }
+    let along = match mission.vacuum.gravity_reference {
+        GravityReference::PerArc => false,
+        GravityReference::AlongPath => true,
+        _ => return (z, report),
+    };
     for _ in 0..MAX_RADIUS_UPDATES {
         if !report.converged() {
             break;
         }
-        let radii = mean_radii(&setup.problem, &z);
-        let change = radii
-            .iter()
-            .zip(setup.problem.arcs.iter())
-            .map(|(r, a)| (r.powf(-1.5) / a.omega() - 1.0).abs())
-            .fold(0.0, f64::max);
-        for (a, r) in setup.problem.arcs.iter_mut().zip(&radii) {
-            a.set_omega(r.powf(-1.5));
-        }
-        setup.reference_radius_m = radii.iter().map(|&r| setup.scales.len_m(r)).collect();
+        let change = if along {
+            let old: Vec<ArcGravity> = setup
+                .problem
+                .arcs
+                .iter()
+                .map(|a| a.gravity().clone())
+                .collect();
+            let new = refine_gravity(&setup.problem, &z, &setup.scales, &old);
+            let change = gravity_change(&new, &old, &setup.problem.durations(&z));
+            for (a, g) in setup.problem.arcs.iter_mut().zip(new) {
+                a.set_gravity(g);
+            }
+            change
+        } else {
+            // One frequency per arc from its time-averaged radius.
+            let radii = mean_radii(&setup.problem, &z);
+            let change = radii
+                .iter()
+                .zip(setup.problem.arcs.iter())
+                .map(|(r, a)| (r.powf(-1.5) / a.gravity().first() - 1.0).abs())
+                .fold(0.0, f64::max);
+            for (a, r) in setup.problem.arcs.iter_mut().zip(&radii) {
+                a.set_omega(r.powf(-1.5));
+            }
+            change
+        };
         let (z2, r2) = newton::solve(&setup.problem, z.clone(), tol, maxit);
         let (its, ms) = (report.iterations, report.wall_ms);
         z = z2;
@@ -277,6 +500,31 @@ pub fn newton_with_references(
     (z, report)
 }
 
+/// The out-of-reach error of a solution whose last burn runs past its propellant limit
+/// ([`newton::Termination::PropellantLimit`]).
+fn out_of_reach(mission: &Mission, setup: &VacuumSetup, z: &DVector<f64>) -> PlanError {
+    let pb = &setup.problem;
+    let k = pb.arcs.len() - 1;
+    let d = pb.durations(z)[k];
+    let (max, mass) = match &pb.arcs[k] {
+        Arc::Burn {
+            duration: Duration::Free { max },
+            thrust,
+            ..
+        } => (*max, thrust.mass(*max) - thrust.mass(d)),
+        _ => (d, 0.0),
+    };
+    let name = setup.arc_segments[k]
+        .map(|s| mission.vehicle.segments[s].name.clone())
+        .unwrap_or_default();
+    PlanError::OutOfReach {
+        name,
+        needed_s: setup.scales.time_s(d),
+        available_s: setup.scales.time_s(max),
+        shortfall_kg: mass,
+    }
+}
+
 /// A kind `Elements` target by continuation: first the four-constraint problem (five if
 /// the node is fixed) with the same insertion radius, eccentricity and inclination, whose
 /// solution seeds the general problem (costate, durations, the per-arc radii; the
@@ -290,10 +538,21 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
     } else {
         TargetKind::Four
     };
-    let seed = solve_cold(&seed_mission, start)?;
+    // The seed's perigee insertion may need more propellant than the target itself: then
+    // it is solved with the last burn's load raised by a fifth (it only seeds the costate,
+    // the durations and the gravity model).
+    let seed = match solve_cold(&seed_mission, start) {
+        Err(PlanError::OutOfReach { .. }) => {
+            if let Some(last) = seed_mission.vehicle.segments.last_mut() {
+                last.propellant_kg *= 1.2;
+            }
+            solve_cold(&seed_mission, start)?
+        }
+        other => other?,
+    };
     let mut full = setup(mission, start, mission.vacuum.coast)?;
     for (a, b) in full.problem.arcs.iter_mut().zip(&seed.setup.problem.arcs) {
-        a.set_omega(b.omega());
+        a.set_gravity(b.gravity().clone());
     }
     let durations = seed.setup.problem.durations(&seed.z);
     let (_, p0) = seed.setup.problem.arc_start(&seed.z, 0);
@@ -308,6 +567,9 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
             attempts: seed.attempts + 1,
         })?;
     let (z, report) = newton_with_references(&mut full, z0, mission);
+    if report.termination == newton::Termination::PropellantLimit {
+        return Err(out_of_reach(mission, &full, &z));
+    }
     if !report.converged() {
         return Err(PlanError::NotConverged {
             termination: report.termination,
@@ -360,12 +622,16 @@ pub fn solve_cold(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
     let tol = mission.vacuum.tolerance;
     let mut attempts = 0;
     let mut best: Option<NewtonReport> = None;
-    let try_z = |z0: DVector<f64>, attempts: &mut usize, best: &mut Option<NewtonReport>| {
+    let mut reach: Option<PlanError> = None;
+    let mut try_z = |z0: DVector<f64>, attempts: &mut usize, best: &mut Option<NewtonReport>| {
         *attempts += 1;
         let mut s = base.clone();
         let (z, report) = newton_with_references(&mut s, z0, mission);
         if report.converged() {
             return Some((s, z, report));
+        }
+        if report.termination == newton::Termination::PropellantLimit && reach.is_none() {
+            reach = Some(out_of_reach(mission, &s, &z));
         }
         if best
             .as_ref()
@@ -386,6 +652,9 @@ pub fn solve_cold(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
                 });
             }
         }
+    }
+    if let Some(e) = reach {
+        return Err(e);
     }
     let b = best.unwrap_or(NewtonReport {
         termination: newton::Termination::PropagationFailed,

@@ -17,6 +17,7 @@ use super::burn::{self, ArcEnd, State};
 use super::coast;
 use super::costate::{self, Costate};
 use super::elements_target;
+use super::gravity::ArcGravity;
 use super::quadrature::Milne;
 use super::terminal::{self, TerminalTarget};
 use super::thrust::BurnThrust;
@@ -34,31 +35,35 @@ pub enum Duration {
     },
 }
 
-/// One arc of the vacuum sequence. Each arc carries the Schuler frequency of its own
-/// linear-gravity model (Eq. 4.2 with a reference radius per arc; see
-/// [`super::plan`] for how it is chosen).
+/// One arc of the vacuum sequence. Each arc carries its own linear-gravity model
+/// (Eq. 4.2, piecewise in time: [`ArcGravity`]; see [`super::plan::refine_gravity`] for how
+/// it is chosen).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Arc {
     Burn {
         thrust: BurnThrust,
         duration: Duration,
-        omega: f64,
+        gravity: ArcGravity,
     },
     Coast {
-        omega: f64,
+        gravity: ArcGravity,
     },
 }
 
 impl Arc {
-    pub fn omega(&self) -> f64 {
+    pub fn gravity(&self) -> &ArcGravity {
         match self {
-            Arc::Burn { omega, .. } | Arc::Coast { omega } => *omega,
+            Arc::Burn { gravity, .. } | Arc::Coast { gravity } => gravity,
         }
     }
-    pub fn set_omega(&mut self, w: f64) {
+    pub fn set_gravity(&mut self, g: ArcGravity) {
         match self {
-            Arc::Burn { omega, .. } | Arc::Coast { omega } => *omega = w,
+            Arc::Burn { gravity, .. } | Arc::Coast { gravity } => *gravity = g,
         }
+    }
+    /// One Schuler frequency for the whole arc.
+    pub fn set_omega(&mut self, w: f64) {
+        self.set_gravity(ArcGravity::uniform(w));
     }
 }
 
@@ -201,10 +206,42 @@ impl Problem {
         t: f64,
     ) -> Result<ArcEnd, KeplerError> {
         match &self.arcs[k] {
-            Arc::Burn { thrust, omega, .. } => {
-                Ok(burn::propagate(*omega, thrust, &self.rule, x, p, t))
+            Arc::Burn {
+                thrust, gravity, ..
+            } => Ok(burn::propagate_piecewise(
+                gravity, thrust, &self.rule, x, p, t,
+            )),
+            Arc::Coast { gravity } => coast::propagate(gravity, self.coast_method, x, p, t),
+        }
+    }
+
+    /// State and costate of arc k at local time t_a + h from those at t_a (`rule`: the
+    /// quadrature of a burn's thrust integrals over h).
+    pub fn propagate_arc_between(
+        &self,
+        k: usize,
+        t_a: f64,
+        x: &State,
+        p: &Costate,
+        h: f64,
+        rule: &Milne,
+    ) -> Result<(State, Costate), KeplerError> {
+        match &self.arcs[k] {
+            Arc::Burn {
+                thrust, gravity, ..
+            } => {
+                let e = burn::propagate_piecewise_from(gravity, thrust, t_a, rule, x, p, h);
+                Ok((e.x, e.p))
             }
-            Arc::Coast { omega } => coast::propagate(*omega, self.coast_method, x, p, t),
+            Arc::Coast { gravity } => {
+                let r0 = nalgebra::Vector3::new(x[0], x[1], x[2]);
+                let v0 = nalgebra::Vector3::new(x[3], x[4], x[5]);
+                let s = crate::numerics::kepler::propagate_universal(&r0, &v0, h, 1.0)?;
+                Ok((
+                    costate::join(&s.r, &s.v),
+                    gravity.costate_between(p, t_a, h),
+                ))
+            }
         }
     }
 
@@ -259,9 +296,9 @@ impl Problem {
                 let (accel, daccel) = thrust.accel(dur);
                 let (cost, dcost) = (thrust.throttle(dur), thrust.throttle_rate(dur));
                 let nu = self.multipliers(z);
-                let te = terminal::evaluate_any(
+                let mut te = terminal::evaluate_any(
                     &self.target,
-                    self.arcs[k].omega(),
+                    self.arcs[k].gravity().omega_at(dur),
                     &end.x,
                     &end.p,
                     &nu,
@@ -269,6 +306,13 @@ impl Problem {
                     cost,
                 );
                 let nt = te.s.len();
+                // H(tau_f) with the burn's forcing (the p_V . f term of the Hamiltonian).
+                let (f, df) = self.arcs[k].gravity().forcing_at(dur);
+                let pv = costate::p_v(&end.p);
+                te.s[nt - 1] += pv.dot(&f);
+                for i in 0..3 {
+                    te.ds_dp[(nt - 1, 3 + i)] += f[i];
+                }
                 s.rows_mut(term_row, nt).copy_from(&te.s);
                 if let Some(j) = jac.as_mut() {
                     let dx_dp0 = DMatrix::from_column_slice(6, 6, end.dx_dp0.as_slice());
@@ -283,10 +327,11 @@ impl Problem {
                     if let Some(c) = dur_col(k) {
                         let dx_dt = DVector::from_column_slice(end.dx_dt.as_slice());
                         let dp_dt = DVector::from_column_slice(end.dp_dt.as_slice());
-                        let dt = &te.ds_dx * dx_dt
+                        let mut dt = &te.ds_dx * dx_dt
                             + &te.ds_dp * dp_dt
                             + &te.ds_daccel * daccel
                             + &te.ds_dcost * dcost;
+                        dt[nt - 1] += pv.dot(&df);
                         j.view_mut((term_row, c), (nt, 1)).copy_from(&dt);
                     }
                     let nm = self.target.n_multipliers();
@@ -304,15 +349,17 @@ impl Problem {
             let (r, v) = (x.fixed_rows::<3>(0), x.fixed_rows::<3>(3));
             let (pr, pv) = (costate::p_r(&p), costate::p_v(&p));
             // The switching condition belongs to the burn that starts here (S = 0, Eq. 4.10).
-            let w2 = self.arcs[k + 1].omega().powi(2);
-            s[row] = pr.dot(&v) - w2 * pv.dot(&r);
+            let g = self.arcs[k + 1].gravity();
+            let w2 = g.first().powi(2);
+            let (f0, _) = g.forcing_at(0.0);
+            s[row] = pr.dot(&v) - w2 * pv.dot(&r) + pv.dot(&f0);
             if let Some(j) = jac.as_mut() {
                 let o = Self::node_offset(k + 1);
                 for i in 0..3 {
                     j[(row, o + i)] = -w2 * pv[i];
                     j[(row, o + 3 + i)] = pr[i];
                     j[(row, o + 6 + i)] = v[i];
-                    j[(row, o + 9 + i)] = -w2 * r[i];
+                    j[(row, o + 9 + i)] = -w2 * r[i] + f0[i];
                 }
             }
         }
@@ -394,13 +441,30 @@ mod tests {
                 Arc::Burn {
                     thrust: thrust2,
                     duration: Duration::Fixed(0.258),
-                    omega: 0.99,
+                    gravity: ArcGravity::uniform(0.99),
                 },
-                Arc::Coast { omega: 0.97 },
+                Arc::Coast {
+                    gravity: ArcGravity::uniform(0.97),
+                },
                 Arc::Burn {
                     thrust: thrust3,
                     duration: Duration::Free { max: 0.5 },
-                    omega: 0.96,
+                    // Two sub-arcs and a forcing (a reference circle of radius 1.03), so
+                    // the Jacobian test covers the p_V . f terms of H(tau_f) and of the
+                    // coast switching condition.
+                    gravity: ArcGravity::new(vec![0.0, 0.12], vec![0.96, 0.955]).with_forcing(
+                        super::super::gravity::Forcing::from_samples(
+                            0.05,
+                            &(0..=16)
+                                .map(|i| {
+                                    let t = 0.05 * i as f64;
+                                    let r = nalgebra::Vector3::new(t.cos(), 0.2, t.sin()) * 1.03;
+                                    let v = nalgebra::Vector3::new(-t.sin(), 0.0, t.cos());
+                                    (r, v)
+                                })
+                                .collect::<Vec<_>>(),
+                        ),
+                    ),
                 },
             ],
             target: TerminalTarget::new(
@@ -471,7 +535,9 @@ mod tests {
         pb.validate().unwrap();
         pb.arcs.swap(0, 2);
         assert!(pb.validate().is_err());
-        pb.arcs = vec![Arc::Coast { omega: 1.0 }];
+        pb.arcs = vec![Arc::Coast {
+            gravity: ArcGravity::uniform(1.0),
+        }];
         assert_eq!(pb.validate(), Err(SequenceError::LastNotFreeBurn));
     }
 }

@@ -1,0 +1,194 @@
+//! Plans whose truth flight lands on the orbit (issue 14, item 5) and the whole-second arc
+//! defect (item 6): the open-loop truth check (the planned steering flown by the truth
+//! simulator under inverse-square gravity) against the target, with the vacuum burns on
+//! `vacuum.gravity_reference = "along_path"` (README, "Sub-arcs and forcing").
+
+mod common;
+use ascent::app::plan::plan;
+use ascent::mission::{load_mission, Mission, OrbitElement, Start, TargetKind};
+use ascent::output::summary::{Insertion, InsertionErrors};
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The gravity model under test: `vacuum.gravity_reference = "along_path"`.
+const ALONG: &str = "vacuum.gravity_reference=\"along_path\"";
+
+fn load(path: &Path) -> Mission {
+    load_mission(path, &[ALONG.to_string()]).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The semi-major axis error (m) when the target constrains a, else the radius error.
+fn size_error_m(m: &Mission, ins: &Insertion, e: &InsertionErrors) -> f64 {
+    let t = &m.target;
+    if t.kind == TargetKind::Elements && t.elements.contains(&OrbitElement::SemiMajorAxis) {
+        let a_star = (m.planet.radius_m + 1e3 * t.insertion_altitude_km) / (1.0 - t.eccentricity);
+        let da = ins.semi_major_axis_km * 1e3 - a_star;
+        assert!((e.da_m.expect("a is constrained") - da).abs() < 1e-6);
+        da
+    } else {
+        e.dr_m.expect("the insertion point is constrained")
+    }
+}
+
+/// The speed error (m/s) when the target constrains the insertion point (four, five, or
+/// elements with "fpa"); None for an elements target that leaves it free.
+fn speed_error(m: &Mission, e: &InsertionErrors) -> Option<f64> {
+    let t = &m.target;
+    let constrained =
+        t.kind != TargetKind::Elements || t.elements.contains(&OrbitElement::FlightPath);
+    assert_eq!(constrained, e.dv_mps.is_some(), "{e:?}");
+    e.dv_mps
+}
+
+fn check_within(tag: &str, m: &Mission, ins: &Insertion, e: &InsertionErrors) {
+    let dr = size_error_m(m, ins, e);
+    assert!(dr.abs() < 50.0, "{tag}: radius/a error {dr:.2} m ({e:?})");
+    if let Some(dv) = speed_error(m, e) {
+        assert!(dv.abs() < 0.05, "{tag}: speed error {dv:.4} m/s ({e:?})");
+    }
+}
+
+/// Every shipped mission: from a given state the whole truth check; from lift-off the
+/// vacuum part flown from the planned x(tau_1) (the atmospheric part's own discretisation
+/// error, reported as `at_tau1`, is not the vacuum model's: README, "Truth check").
+/// Measured: vacuum missions dr -0.2 m, dV 3e-4 m/s; the vacuum parts of the lift-off
+/// missions -0.14 to -0.20 m, 2.4e-4 to 3.1e-4 m/s (with one linear-gravity frequency per
+/// arc and no forcing they were -0.16 to -2.2 km and up to 1.6 m/s).
+#[test]
+fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
+    let mut names: Vec<PathBuf> = std::fs::read_dir(root().join("missions"))
+        .expect("missions/")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 11, "{names:?}");
+    for path in names {
+        let m = load(&path);
+        let tag = path.file_name().unwrap().to_string_lossy().to_string();
+        let out = plan(&m).unwrap_or_else(|e| panic!("{tag}: {e}"));
+        let t = out.summary.truth_check.expect("plan runs the truth check");
+        assert!(
+            (t.final_mass_kg - out.summary.final_mass_kg).abs() < 1.0,
+            "{tag}: truth mass {} vs plan {}",
+            t.final_mass_kg,
+            out.summary.final_mass_kg
+        );
+        match m.start {
+            Start::State(_) => {
+                assert!(t.at_tau1.is_none() && t.vacuum_only.is_none());
+                check_within(&tag, &m, &t.insertion, &t.errors);
+            }
+            Start::Liftoff => {
+                let at = t.at_tau1.as_ref().expect("lift-off: truth at tau_1");
+                assert!(
+                    at.dposition_m.is_finite() && at.dmass_kg.abs() < 1e-3,
+                    "{at:?}"
+                );
+                let v = t.vacuum_only.as_ref().expect("lift-off: vacuum part alone");
+                // The vacuum part's insertion; its a error is read from dr and dV here
+                // (no shipped lift-off mission targets elements).
+                assert_ne!(m.target.kind, TargetKind::Elements, "{tag}");
+                let (dr, dv) = (v.dr_m.expect("four/five"), v.dv_mps.expect("four/five"));
+                assert!(dr.abs() < 50.0 && dv.abs() < 0.05, "{tag}: {v:?}");
+            }
+        }
+    }
+}
+
+/// A Delta-III-like long single burn (about 670 s, 131 km of radius) to a highly
+/// elliptical orbit, where 1 mm/s of speed is 29 m of semi-major axis: measured da 36 m
+/// (with one frequency and no forcing: 4-5 km as issue 14 found; with the forcing but the
+/// whole burn as one 4-panel Milne arc, -143 m: the sub-arcs of at most 150 s keep the
+/// quadrature step short).
+#[test]
+fn a_long_single_burn_lands_within_50_m_in_semi_major_axis() {
+    let path = root().join("tests/data/long-burn.toml");
+    let m = load(&path);
+    let out = plan(&m).expect("long burn plans");
+    let t = out.summary.truth_check.expect("truth check");
+    let da = size_error_m(&m, &t.insertion, &t.errors);
+    assert!(da.abs() < 50.0, "da {da:.2} m");
+    assert!(
+        (t.insertion.eccentricity - 0.7308).abs() < 2e-6,
+        "{:?}",
+        t.insertion
+    );
+    // Issue 14 item 6: the errors of the constrained elements, none against a perigee
+    // insertion the target does not ask for.
+    let e = &t.errors;
+    assert!(
+        e.dr_m.is_none() && e.dv_mps.is_none() && e.dgamma_deg.is_none(),
+        "{e:?}"
+    );
+    assert!(e.draan_deg.expect("node fixed").abs() < 1e-6, "{e:?}");
+    assert!(e.dargp_deg.expect("argp fixed").abs() < 1e-3, "{e:?}");
+    assert!(out.summary.stage3_burn_s > 600.0);
+}
+
+/// Issue 14 item 6: a vacuum segment with a whole-second `duration_s` (110.0 s) made
+/// `plan` exit 1 ("steering table row N: times must be finite and strictly increasing": the
+/// arc end, back from solver units as 110.00000000000001 s, was sampled twice).
+#[test]
+fn a_whole_second_vacuum_segment_plans_and_samples_each_instant_once() {
+    let path = root().join("tests/data/whole-second.toml");
+    let m = load(&path);
+    let out = plan(&m).expect("whole-second segment plans");
+    assert!(out.steering.windows(2).all(|w| w[1].t_s > w[0].t_s));
+    assert!(out.rows.windows(2).all(|w| w[1].t_s > w[0].t_s));
+    // The 110 s segment's end is a row: 156.39 + 110 s.
+    assert!(out.rows.iter().any(|r| (r.t_s - 266.39).abs() < 1e-9));
+    let t = out.summary.truth_check.expect("truth check");
+    check_within("whole-second", &m, &t.insertion, &t.errors);
+}
+
+/// README's vacuum regression tables with `along_path`: Missions 1 and 2 against the
+/// independent optima (direct method, true gravity, this model). The plan's state flies the
+/// inverse-square field, so it cannot beat the optimum: it sits at or below it (measured
+/// -0.002 % at 152 km to -0.034 % at 550 km, the gap growing with the coast: what remains
+/// is the costate's linear gravity, Eq. 4.7). Pinned: this solver's masses to 0.01 kg and
+/// burns to 0.01 s; at most the optimum's 0.1 kg rounding above it; the insertion of the
+/// truth flight within 1 m and 1 mm/s.
+#[test]
+fn vacuum_regression_rows_sit_at_or_just_below_the_optima() {
+    // (mission, altitude km, optimum m(tau_f) kg, optimum burn s, pinned m kg, pinned burn s)
+    let rows: [(&str, f64, f64, f64, f64, f64); 9] = [
+        ("ch6-m1", 152.383325, 38913.7, 151.73, 38912.809, 151.80),
+        ("ch6-m1", 251.883325, 38441.5, 186.07, 38438.852, 186.27),
+        ("ch6-m1", 351.383325, 37980.9, 219.57, 37975.759, 219.94),
+        ("ch6-m1", 450.883325, 37519.3, 253.14, 37510.939, 253.75),
+        ("ch6-m1", 550.383325, 37052.1, 287.12, 37039.487, 288.04),
+        ("ch6-m2", 185.2, 38768.2, 162.31, 38766.551, 162.43),
+        ("ch6-m2", 285.2, 38329.0, 194.25, 38325.457, 194.51),
+        ("ch6-m2", 385.2, 37877.8, 227.07, 37871.552, 227.52),
+        ("ch6-m2", 485.2, 37417.9, 260.51, 37408.260, 261.22),
+    ];
+    for (name, alt, m_opt, burn_opt, m_pin, burn_pin) in rows {
+        let p = common::plan_at(name, alt, &[ALONG]);
+        let s = &p.summary;
+        assert!(
+            s.final_mass_kg < m_opt + 0.1,
+            "{name} {alt}: {} above optimum",
+            s.final_mass_kg
+        );
+        assert!(
+            (s.final_mass_kg - m_pin).abs() < 0.01,
+            "{name} {alt}: m {:.3} vs pinned {m_pin}",
+            s.final_mass_kg
+        );
+        assert!(
+            (s.stage3_burn_s - burn_pin).abs() < 0.01,
+            "{name} {alt}: burn {:.3} vs pinned {burn_pin}",
+            s.stage3_burn_s
+        );
+        // The longer burn is the propellant of the mass gap (13.75 kg/s).
+        let dm_burn = (s.stage3_burn_s - burn_opt) * 13.75;
+        assert!(dm_burn > 0.0 && dm_burn < 1.2 * (m_opt - s.final_mass_kg) + 1.0);
+        let e = &s.truth_check.as_ref().expect("truth check").errors;
+        let (dr, dv) = (e.dr_m.expect("four/five"), e.dv_mps.expect("four/five"));
+        assert!(dr.abs() < 1.0 && dv.abs() < 1e-3, "{name} {alt}: {e:?}");
+    }
+}
