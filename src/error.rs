@@ -1,7 +1,9 @@
 //! Top-level error type and the exit codes of the `ascent` binary.
 //!
 //! Exit codes: 0 success; 1 a solver did not converge (or another run-time failure);
-//! 2 bad input (mission or vehicle file, command-line value).
+//! 2 bad input (mission or vehicle file, command-line value); 3 the orbit was not reached
+//! (a `fly` whose insertion is outside the target tolerances, a `montecarlo` campaign with
+//! any run that did not reach it; the outputs are written).
 
 use thiserror::Error;
 
@@ -59,6 +61,10 @@ pub enum Error {
     },
     #[error("{0}")]
     Other(String),
+    /// The flight (or campaign) ran, its outputs are written, and the orbit was not
+    /// reached (exit 3).
+    #[error("{0}")]
+    OrbitMissed(String),
 }
 
 impl Error {
@@ -66,6 +72,7 @@ impl Error {
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Input(_) => 2,
+            Error::OrbitMissed(_) => 3,
             _ => 1,
         }
     }

@@ -95,6 +95,9 @@ pub fn throttle_samples_from(
         mass_flow_scale: 1.0,
         density_scale: 1.0,
         aero_scale: 1.0,
+        axial_scale: 1.0,
+        normal_scale: 1.0,
+        density_factor: None,
         wind: None,
         rel_tol,
         ..mission.truth.clone()

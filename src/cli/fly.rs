@@ -10,7 +10,8 @@ use std::path::PathBuf;
 /// `guidance.cycle_s`) and write DIR/summary.json, DIR/cycles.csv and DIR/profile.csv
 /// (docs/output-format.md). Exits 1, writing nothing, when no plan could be made at the
 /// first cycle or the truth simulation fails; failed later cycles are counted in the
-/// summary and the flight goes on.
+/// summary and the flight goes on. Exits 3 (outputs written, one line on stderr with the
+/// largest error) when the insertion is outside `[guidance.insertion_tolerance]`.
 #[derive(Debug, Args)]
 pub struct FlyArgs {
     /// The mission file (TOML; see docs/mission-format.md).
@@ -32,8 +33,9 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
     let mission = load_mission(&args.mission, &args.set)?;
     let out = fly_with_progress(&mission, args.quiet)?;
     write(&out, &args.out)?;
+    let missed = missed_orbit(&out.summary);
     if args.quiet {
-        return Ok(());
+        return missed;
     }
     let s = &out.summary;
     let (e, c) = (&s.errors, &s.cycles);
@@ -59,5 +61,24 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
         "wrote {0}/summary.json, {0}/cycles.csv and {0}/profile.csv",
         args.out.display()
     );
-    Ok(())
+    missed
+}
+
+/// Exit 3 with one line naming the largest error when the insertion is outside the
+/// tolerances ([`crate::output::outcome`]).
+fn missed_orbit(s: &crate::output::flight::FlightSummary) -> Result<(), Error> {
+    let o = &s.outcome;
+    if o.orbit_reached {
+        return Ok(());
+    }
+    Err(Error::OrbitMissed(format!(
+        "{}: orbit not reached: largest error {}; cut-off {:?} at {:.3} s, {} failed cycles",
+        s.mission,
+        o.largest_error
+            .as_ref()
+            .map_or("none".to_string(), |c| c.describe()),
+        o.cutoff_reason,
+        s.cutoff.t_s,
+        o.failed_cycles
+    )))
 }

@@ -15,7 +15,8 @@ use clap::{Parser, Subcommand};
 /// launch vehicle ascent guidance".
 ///
 /// Exit status: 0 success, 1 a solver failed to converge (or another run-time failure),
-/// 2 bad input (mission or vehicle file, command-line value).
+/// 2 bad input (mission or vehicle file, command-line value), 3 the orbit was not reached
+/// (`fly`, `montecarlo`; outputs written).
 #[derive(Debug, Parser)]
 #[command(
     name = "ascent",
@@ -23,7 +24,8 @@ use clap::{Parser, Subcommand};
     about,
     long_about = None,
     after_help = "Exit status: 0 success; 1 a solver did not converge (or another run-time failure); \
-                  2 bad input (mission or vehicle file, command-line value)."
+                  2 bad input (mission or vehicle file, command-line value); 3 the orbit was not reached \
+                  (a `fly` outside its insertion tolerances, a `montecarlo` with any unsuccessful run; outputs written)."
 )]
 pub struct Cli {
     #[command(subcommand)]

@@ -37,6 +37,13 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
             "truth check (inverse-square gravity, open loop): m(tau_f) {:.3} kg, dr {:.1} m, dV {:.3} m/s, dgamma {:.4} deg, di {:.5} deg",
             t.final_mass_kg, t.errors.dr_m, t.errors.dv_mps, t.errors.dgamma_deg, t.errors.di_deg
         );
+        if !t.within_tolerance {
+            eprintln!(
+                "warning: {}: the open-loop truth check misses [truth.check_tolerance]: largest error {} (the plan is written; closed-loop flight re-plans this away)",
+                s.mission,
+                t.largest_error.as_ref().map_or("none".to_string(), |c| c.describe())
+            );
+        }
     }
     println!(
         "wrote {}/summary.json and {}/profile.csv",

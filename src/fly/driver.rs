@@ -54,12 +54,27 @@ struct Flier<'a> {
 /// Fly `mission` in closed loop: at every cycle the first of `replanners` that handles
 /// the state re-plans.
 pub fn fly(mission: &Mission, replanners: &mut [Box<dyn Replanner>]) -> Result<Flight, FlyError> {
+    fly_truth(mission, mission, replanners, None)
+}
+
+/// [`fly`] with the truth of another mission: `truth`'s vehicle, start state and
+/// `[truth]` options are flown (a dispersed truth of `ascent montecarlo`) while the
+/// guidance (`replanners`, cut-off, cycle settings) keeps `mission`, the nominal one. The
+/// two must have the same vehicle segments. With a `deadline`, a flight still running at
+/// a cycle boundary past it stops with [`FlyError::TimeCap`] (the check is cooperative:
+/// one re-plan or one cycle of flight is never interrupted).
+pub fn fly_truth(
+    mission: &Mission,
+    truth: &Mission,
+    replanners: &mut [Box<dyn Replanner>],
+    deadline: Option<Instant>,
+) -> Result<Flight, FlyError> {
     let g = &mission.guidance;
     let settings = TruthSettings {
         q_limit: mission.endo.q_limit,
         ..TruthSettings::default()
     };
-    let model = TruthModel::from_mission(mission, settings).map_err(FlyError::Model)?;
+    let model = TruthModel::from_mission(truth, settings).map_err(FlyError::Model)?;
     let cutoff = match g.cutoff {
         CutoffRule::Energy => EnergyCutoff::for_mission(mission),
         CutoffRule::Time => None,
@@ -68,7 +83,7 @@ pub fn fly(mission: &Mission, replanners: &mut [Box<dyn Replanner>]) -> Result<F
         mission,
         model,
         now: FlightState {
-            state: start_state(mission),
+            state: start_state(truth),
             coasting: false,
         },
         cutoff,
@@ -84,6 +99,9 @@ pub fn fly(mission: &Mission, replanners: &mut [Box<dyn Replanner>]) -> Result<F
     for k in 0..MAX_CYCLES {
         f.cycle = k;
         let t = f.now.state.t_s;
+        if deadline.is_some_and(|d| Instant::now() > d) {
+            return Err(FlyError::TimeCap { cycle: k, t_s: t });
+        }
         if endgame_t_s.is_none() {
             if let Some(p) = &plan {
                 if p.final_t_s() - t <= g.endgame_s {

@@ -23,4 +23,6 @@ pub enum FlyError {
     Model(TruthError),
     #[error("the flight did not reach cut-off within {cycles} guidance cycles (t = {t_s:.1} s)")]
     TooLong { cycles: usize, t_s: f64 },
+    #[error("the flight passed its wall-clock cap at guidance cycle {cycle} (t = {t_s:.1} s)")]
+    TimeCap { cycle: usize, t_s: f64 },
 }

@@ -57,7 +57,7 @@ mod vacuum;
 
 pub use closed_loop::{ClosedLoopFirstStage, HANDOVER_S};
 pub use cutoff::{CycleSteering, EnergyCutoff};
-pub use driver::{fly, Flight, MAX_CYCLES};
+pub use driver::{fly, fly_truth, Flight, MAX_CYCLES};
 pub use error::FlyError;
 pub use open_loop::{guidance_plan, OpenLoopFirstStage, TABLE_STEP_S};
 pub use plan::{GuidancePlan, PlanSteering, PlannedPhase, StagedSteering, VacuumSteering};

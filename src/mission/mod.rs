@@ -5,6 +5,8 @@
 
 mod checks;
 pub mod derived;
+pub mod dispersions;
+mod dispersions_validate;
 pub mod load;
 pub mod overrides;
 pub mod raw;
@@ -246,6 +248,51 @@ impl WindProfile {
     }
 }
 
+/// A multiplicative density factor against altitude (the truth density is the model's
+/// times the factor), linearly interpolated, held constant beyond the table ends.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DensityFactorProfile {
+    pub altitude_m: Vec<f64>,
+    pub factor: Vec<f64>,
+}
+
+impl DensityFactorProfile {
+    /// (factor, d factor / d altitude (1/m)) at an altitude; the slope is 0 beyond the
+    /// table ends and that of the right-hand interval on a node.
+    pub fn at(&self, altitude_m: f64) -> (f64, f64) {
+        let h = &self.altitude_m;
+        let n = h.len();
+        if n == 0 {
+            return (1.0, 0.0);
+        }
+        if altitude_m <= h[0] {
+            return (self.factor[0], 0.0);
+        }
+        if altitude_m >= h[n - 1] {
+            return (self.factor[n - 1], 0.0);
+        }
+        let k = h.partition_point(|&x| x <= altitude_m) - 1;
+        let slope = (self.factor[k + 1] - self.factor[k]) / (h[k + 1] - h[k]);
+        (self.factor[k] + slope * (altitude_m - h[k]), slope)
+    }
+}
+
+/// How close to the target an insertion must land to count as reaching the orbit
+/// (`[guidance.insertion_tolerance]` for `fly`, `[truth.check_tolerance]` for the open-loop
+/// truth check of `plan`). Each bound applies to the absolute error; which errors are
+/// checked depends on the target (docs/mission-format.md).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InsertionTolerance {
+    pub radius_m: f64,
+    pub speed_mps: f64,
+    pub flight_path_deg: f64,
+    pub inclination_deg: f64,
+    pub eccentricity: f64,
+    pub raan_deg: f64,
+    pub semi_major_axis_m: f64,
+    pub arg_perigee_deg: f64,
+}
+
 /// How the truth model differs from the planner's (off-nominal flights) and how
 /// tightly it is integrated.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -254,7 +301,15 @@ pub struct TruthOptions {
     pub mass_flow_scale: f64,
     pub density_scale: f64,
     pub aero_scale: f64,
+    /// C_A times this (on top of `aero_scale`).
+    pub axial_scale: f64,
+    /// C_N and the side force C_Y times this (on top of `aero_scale`).
+    pub normal_scale: f64,
+    /// Density times this altitude profile (on top of `density_scale`); None = 1.
+    pub density_factor: Option<DensityFactorProfile>,
     pub wind: Option<WindProfile>,
+    /// Tolerance of the open-loop truth check of `ascent plan`.
+    pub check_tolerance: InsertionTolerance,
     /// Relative and absolute tolerance of the Dormand-Prince integrator.
     pub rel_tol: f64,
     pub abs_tol: f64,
@@ -297,6 +352,8 @@ pub struct GuidanceOptions {
     pub junction_tolerance: f64,
     pub cutoff: CutoffRule,
     pub first_stage: FirstStageGuidance,
+    /// When a flight counts as having reached the orbit.
+    pub insertion_tolerance: InsertionTolerance,
 }
 
 /// A validated mission.
@@ -326,4 +383,6 @@ pub struct Mission {
     /// [`Atmosphere::smoothed`] of `atmosphere` by default ("smooth"), or `atmosphere`
     /// itself ("exact"). The truth model always flies `atmosphere`.
     pub planner_atmosphere: Atmosphere,
+    /// The dispersions of `ascent montecarlo` (`[dispersions]`; empty if none).
+    pub dispersions: crate::mission::dispersions::Dispersions,
 }

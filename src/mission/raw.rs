@@ -132,6 +132,8 @@ pub struct RawMission {
     pub guidance: RawGuidance,
     #[serde(default)]
     pub model: RawModel,
+    #[serde(default)]
+    pub dispersions: super::dispersions_validate::RawDispersions,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -340,9 +342,35 @@ pub struct RawTruth {
     pub mass_flow_scale: Option<f64>,
     pub density_scale: Option<f64>,
     pub aero_scale: Option<f64>,
+    pub axial_scale: Option<f64>,
+    pub normal_scale: Option<f64>,
     pub rel_tol: Option<f64>,
     pub abs_tol: Option<f64>,
     pub wind: Option<RawWind>,
+    pub density_factor: Option<RawDensityFactor>,
+    pub check_tolerance: Option<RawTolerance>,
+}
+
+/// `[truth.density_factor]`: density factor against altitude.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDensityFactor {
+    pub altitude_m: Vec<f64>,
+    pub factor: Vec<f64>,
+}
+
+/// `[guidance.insertion_tolerance]` and `[truth.check_tolerance]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawTolerance {
+    pub radius_m: Option<f64>,
+    pub speed_mps: Option<f64>,
+    pub flight_path_deg: Option<f64>,
+    pub inclination_deg: Option<f64>,
+    pub eccentricity: Option<f64>,
+    pub raan_deg: Option<f64>,
+    pub semi_major_axis_m: Option<f64>,
+    pub arg_perigee_deg: Option<f64>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -353,6 +381,7 @@ pub struct RawGuidance {
     pub junction_tolerance: Option<f64>,
     pub cutoff: Option<RawCutoff>,
     pub first_stage: Option<RawFirstStage>,
+    pub insertion_tolerance: Option<RawTolerance>,
 }
 
 /// `cutoff = "energy" | "time"`.

@@ -38,6 +38,60 @@ pub const DEFAULT_GUIDANCE_ENDGAME_S: f64 = 2.0;
 /// against 763 at 1e-9, the same m(tau_f) to 1 g and insertion errors to 1e-8 m.
 pub const DEFAULT_GUIDANCE_JUNCTION_TOLERANCE: f64 = 1e-7;
 
+/// Default `[guidance.insertion_tolerance]`: the precision issue 5 asks of a closed-loop
+/// insertion after Table 6.12 (|dr| < 10 m, |dV| < 0.5 m/s, |dgamma| < 0.01 deg,
+/// |di| < 1e-3 deg, |de| < 1e-4; Omega as i). The nominal flights of ch6-m1..m8 land
+/// within 1e-5 m and 1e-8 m/s of the target (tests/regress_closed_loop.rs, README
+/// "Closed-loop guidance"), and the off-nominal ones of tests/fly_closed_loop.rs within
+/// 0.06 m; a flight that runs dry misses by kilometres. a* (elements targets): 1 km, the
+/// change of a a 0.5 m/s speed error makes in low orbit (2 a^2 V dV / mu); omega: 0.1 deg.
+pub const DEFAULT_INSERTION_TOLERANCE: InsertionTolerance = InsertionTolerance {
+    radius_m: 10.0,
+    speed_mps: 0.5,
+    flight_path_deg: 0.01,
+    inclination_deg: 1e-3,
+    eccentricity: 1e-4,
+    raan_deg: 1e-3,
+    semi_major_axis_m: 1000.0,
+    arg_perigee_deg: 0.1,
+};
+
+/// Default `[truth.check_tolerance]` of the open-loop truth check of `plan`: the plan's
+/// linear-gravity arcs flown in inverse-square gravity without re-planning (README
+/// "Truth check"). About twice the worst of the shipped missions ch6-m1..m8, ch7-m1..m3
+/// and of ch6-m1/m2 at 185.2-550.4 km: |dr| 2.64 km, |dV| 1.95 m/s, |dgamma| 0.0054 deg,
+/// |di| 5.4e-4 deg, |de| 1.3e-4, |dOmega| 3.8e-4 deg (ch6-m1 at 550.4 km the largest).
+pub const DEFAULT_CHECK_TOLERANCE: InsertionTolerance = InsertionTolerance {
+    radius_m: 5000.0,
+    speed_mps: 5.0,
+    flight_path_deg: 0.05,
+    inclination_deg: 0.01,
+    eccentricity: 1e-3,
+    raan_deg: 0.01,
+    semi_major_axis_m: 10_000.0,
+    arg_perigee_deg: 1.0,
+};
+
+/// A tolerance table: each key > 0, defaults from `default`.
+fn validate_tolerance(
+    prefix: &str,
+    raw: &Option<RawTolerance>,
+    default: &InsertionTolerance,
+) -> Checked<InsertionTolerance> {
+    let r = raw.clone().unwrap_or_default();
+    let p = |key: &str, v: Option<f64>, d: f64, unit: &str| positive(&join(prefix, key), v.unwrap_or(d), unit);
+    Ok(InsertionTolerance {
+        radius_m: p("radius_m", r.radius_m, default.radius_m, "m")?,
+        speed_mps: p("speed_mps", r.speed_mps, default.speed_mps, "m/s")?,
+        flight_path_deg: p("flight_path_deg", r.flight_path_deg, default.flight_path_deg, "deg")?,
+        inclination_deg: p("inclination_deg", r.inclination_deg, default.inclination_deg, "deg")?,
+        eccentricity: p("eccentricity", r.eccentricity, default.eccentricity, "")?,
+        raan_deg: p("raan_deg", r.raan_deg, default.raan_deg, "deg")?,
+        semi_major_axis_m: p("semi_major_axis_m", r.semi_major_axis_m, default.semi_major_axis_m, "m")?,
+        arg_perigee_deg: p("arg_perigee_deg", r.arg_perigee_deg, default.arg_perigee_deg, "deg")?,
+    })
+}
+
 /// Check a raw mission against its vehicle and build the domain type.
 pub(crate) fn validate_mission(
     raw: &RawMission,
@@ -62,6 +116,8 @@ pub(crate) fn validate_mission(
     };
     let robustness =
         super::robustness::validate_robustness(&raw.robustness, &site, &start, &vehicle)?;
+    let dispersions =
+        super::dispersions_validate::validate_dispersions(&raw.dispersions, &vehicle, &start)?;
     Ok(Mission {
         name: raw.name.clone(),
         file: file.to_path_buf(),
@@ -85,6 +141,7 @@ pub(crate) fn validate_mission(
             None | Some(RawPlannerAtmosphere::Smooth) => atmosphere.smoothed(),
             Some(RawPlannerAtmosphere::Exact) => atmosphere,
         },
+        dispersions,
     })
 }
 
@@ -591,6 +648,11 @@ fn validate_guidance(raw: &RawGuidance) -> Checked<GuidanceOptions> {
             None | Some(RawFirstStage::ClosedLoop) => FirstStageGuidance::ClosedLoop,
             Some(RawFirstStage::OpenLoop) => FirstStageGuidance::OpenLoop,
         },
+        insertion_tolerance: validate_tolerance(
+            "guidance.insertion_tolerance",
+            &raw.insertion_tolerance,
+            &DEFAULT_INSERTION_TOLERANCE,
+        )?,
     })
 }
 
@@ -613,11 +675,38 @@ fn validate_truth(raw: &RawTruth) -> Checked<TruthOptions> {
         }
         None => None,
     };
+    let density_factor = match &raw.density_factor {
+        Some(d) => {
+            table(
+                "truth.density_factor",
+                "altitude_m",
+                &d.altitude_m,
+                1,
+                &[("factor", &d.factor)],
+            )?;
+            for (k, &f) in d.factor.iter().enumerate() {
+                positive(&format!("truth.density_factor.factor[{k}]"), f, "")?;
+            }
+            Some(DensityFactorProfile {
+                altitude_m: d.altitude_m.clone(),
+                factor: d.factor.clone(),
+            })
+        }
+        None => None,
+    };
     Ok(TruthOptions {
         thrust_scale: scale("thrust_scale", raw.thrust_scale)?,
         mass_flow_scale: scale("mass_flow_scale", raw.mass_flow_scale)?,
         density_scale: scale("density_scale", raw.density_scale)?,
         aero_scale: scale("aero_scale", raw.aero_scale)?,
+        axial_scale: scale("axial_scale", raw.axial_scale)?,
+        normal_scale: scale("normal_scale", raw.normal_scale)?,
+        density_factor,
+        check_tolerance: validate_tolerance(
+            "truth.check_tolerance",
+            &raw.check_tolerance,
+            &DEFAULT_CHECK_TOLERANCE,
+        )?,
         wind,
         rel_tol: tolerance("truth.rel_tol", raw.rel_tol.unwrap_or(DEFAULT_REL_TOL))?,
         abs_tol: tolerance("truth.abs_tol", raw.abs_tol.unwrap_or(DEFAULT_ABS_TOL))?,

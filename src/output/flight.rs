@@ -1,6 +1,9 @@
 //! summary.json of a closed-loop flight (`ascent fly`; contract: docs/output-format.md).
 
+use super::outcome::{insertion_checks, largest, FlightOutcome};
 use super::summary::{Events, Insertion, InsertionErrors, Peaks};
+use crate::truth::TruthState;
+use crate::vehicle::Vehicle;
 use crate::fly::{CutoffReason, CycleStats, Flight, FlightEvent, FlightEventKind};
 use crate::mission::{CutoffRule, GuidanceOptions, Mission, Start};
 use serde::Serialize;
@@ -60,13 +63,49 @@ pub struct FlightSummary {
     pub cycles: CycleStats,
     pub peaks: Peaks,
     pub flight_events: Vec<FlightEvent>,
+    /// Whether the orbit was reached, and why not.
+    pub outcome: FlightOutcome,
+}
+
+/// Propellant left in the last segment of `vehicle` at `state` (kg): all of it when the
+/// flight ended before that segment, none once every segment is spent.
+pub fn reserve_kg(vehicle: &Vehicle, state: &TruthState) -> f64 {
+    let Some(last) = vehicle.segments.len().checked_sub(1) else {
+        return 0.0;
+    };
+    let load = vehicle.segments[last].propellant_kg;
+    match state.segment.cmp(&last) {
+        std::cmp::Ordering::Less => load,
+        std::cmp::Ordering::Equal => (load - state.segment_propellant_used_kg).max(0.0),
+        std::cmp::Ordering::Greater => 0.0,
+    }
 }
 
 impl FlightSummary {
     pub fn new(mission: &Mission, flight: &Flight) -> Self {
+        Self::flown(mission, &mission.vehicle, flight)
+    }
+
+    /// The summary of a flight whose truth vehicle (propellant loads) is `truth_vehicle`
+    /// (the mission's own, or a dispersed one of `ascent montecarlo`).
+    pub fn flown(mission: &Mission, truth_vehicle: &Vehicle, flight: &Flight) -> Self {
         let f = &flight.final_state;
         let insertion = Insertion::from_rv(&f.position_m, &f.velocity_mps, &mission.planet);
-        let errors = InsertionPrecision::from(&insertion.errors(&mission.target, &mission.planet));
+        let raw_errors = insertion.errors(&mission.target, &mission.planet);
+        let tolerance = mission.guidance.insertion_tolerance;
+        let checks =
+            insertion_checks(&insertion, &raw_errors, &mission.target, &mission.planet, &tolerance);
+        let cycle_stats = CycleStats::from_records(&flight.cycles, flight.endgame_t_s);
+        let outcome = FlightOutcome {
+            orbit_reached: checks.iter().all(|c| c.within),
+            tolerance,
+            largest_error: largest(&checks).cloned(),
+            checks,
+            cutoff_reason: flight.cutoff,
+            failed_cycles: cycle_stats.failures,
+            reserve_kg: reserve_kg(truth_vehicle, f),
+        };
+        let errors = InsertionPrecision::from(&raw_errors);
         let veh = &mission.vehicle;
         let last = veh.segments.len().saturating_sub(1);
         let first_vac = veh.first_vacuum_segment();
@@ -119,7 +158,7 @@ impl FlightSummary {
             final_mass_kg: f.mass_kg,
             insertion,
             errors,
-            cycles: CycleStats::from_records(&flight.cycles, flight.endgame_t_s),
+            cycles: cycle_stats,
             peaks: Peaks {
                 q_pa: flight.samples.iter().map(|s| s.q_pa).fold(0.0, f64::max),
                 axial_accel_g: flight
@@ -129,6 +168,7 @@ impl FlightSummary {
                     .fold(0.0, f64::max),
             },
             flight_events: flight.events.clone(),
+            outcome,
         }
     }
 }

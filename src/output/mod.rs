@@ -3,6 +3,7 @@
 //! half-written file.
 
 pub mod flight;
+pub mod outcome;
 pub mod profile;
 pub mod summary;
 

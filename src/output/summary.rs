@@ -101,6 +101,11 @@ pub struct TruthCheck {
     pub final_s: f64,
     pub insertion: Insertion,
     pub errors: InsertionErrors,
+    /// Every error the target constrains within `[truth.check_tolerance]`.
+    pub within_tolerance: bool,
+    pub tolerance: crate::mission::InsertionTolerance,
+    /// The error with the largest |error| / tolerance.
+    pub largest_error: Option<super::outcome::ToleranceCheck>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -4,6 +4,7 @@
 
 use crate::error::Error;
 use crate::mission::Mission;
+use crate::output::outcome::{insertion_checks, largest};
 use crate::output::summary::{Insertion, TruthCheck};
 use crate::truth::{
     start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings, TruthState,
@@ -86,10 +87,21 @@ pub fn truth_check(
     let f = &traj.final_state;
     let insertion = Insertion::from_rv(&f.position_m, &f.velocity_mps, &mission.planet);
     let errors = insertion.errors(&mission.target, &mission.planet);
+    let tolerance = mission.truth.check_tolerance;
+    let checks = insertion_checks(
+        &insertion,
+        &errors,
+        &mission.target,
+        &mission.planet,
+        &tolerance,
+    );
     Ok(TruthCheck {
         final_mass_kg: f.mass_kg,
         final_s: f.t_s,
         insertion,
         errors,
+        within_tolerance: checks.iter().all(|c| c.within),
+        tolerance,
+        largest_error: largest(&checks).cloned(),
     })
 }

@@ -20,7 +20,9 @@
 //! reported body axis is the inertial-velocity direction. Off-nominal scales: thrust
 //! (including DeltaT) times `thrust_scale`, mass flow times `mass_flow_scale`, density
 //! (and its slope) times `density_scale`, C_A, C_N (and the heads-up side force C_Y)
-//! times `aero_scale`. alpha, 1_n and the side force follow the mission's
+//! times `aero_scale`, C_A also times `axial_scale`, C_N and C_Y also times
+//! `normal_scale`; the density also times the altitude profile `density_factor` (its slope
+//! by the product rule). alpha, 1_n and the side force follow the mission's
 //! `model.aero_frame` ([`crate::frames`], "aero").
 //!
 //! Integration: [`crate::integrate::Dopri5`] with `truth.rel_tol` / `truth.abs_tol`

@@ -183,6 +183,8 @@ impl TruthModel {
             ("mass_flow_scale", truth.mass_flow_scale),
             ("density_scale", truth.density_scale),
             ("aero_scale", truth.aero_scale),
+            ("axial_scale", truth.axial_scale),
+            ("normal_scale", truth.normal_scale),
         ];
         for (name, v) in scales {
             if !(v.is_finite() && v >= 0.0) {
@@ -258,7 +260,15 @@ impl TruthModel {
         let wind = self.wind_mps(&r);
         let vrel = v - omega.cross(&r) - wind;
         let air = self.atmosphere.sample(altitude_m);
-        let rho = air.density_kg_m3 * self.truth.density_scale;
+        // The density factor profile f(h) (Monte Carlo dispersions): rho f, (rho f)' =
+        // rho' f + rho f'.
+        let (factor, factor_slope) = match &self.truth.density_factor {
+            Some(p) => p.at(altitude_m),
+            None => (1.0, 0.0),
+        };
+        let rho = air.density_kg_m3 * factor * self.truth.density_scale;
+        let rho_slope = (air.density_slope_kg_m4 * factor + air.density_kg_m3 * factor_slope)
+            * self.truth.density_scale;
         let vr = vrel.norm();
         let q_pa = 0.5 * rho * vr * vr;
         let mach = vr / air.sound_speed_mps;
@@ -307,7 +317,8 @@ impl TruthModel {
             } else {
                 side_force_coefficient(cn_alpha_at_zero, geo.sideslip_rad)
             };
-            ub * (-qs * ca) + geo.un * (qs * cn) + geo.uy * (qs * cy)
+            let (ka, kn) = (self.truth.axial_scale, self.truth.normal_scale);
+            ub * (-qs * ca * ka) + geo.un * (qs * cn * kn) + geo.uy * (qs * cy * kn)
         } else {
             Vector3::zeros()
         };
@@ -321,7 +332,7 @@ impl TruthModel {
                 wind_mps: wind,
                 wind_rate_mps2: self.wind_rate_mps2(&r, &v),
                 density_kg_m3: rho,
-                density_slope_kg_m4: air.density_slope_kg_m4 * self.truth.density_scale,
+                density_slope_kg_m4: rho_slope,
                 accel_without_throttle_mps2: gravity
                     + aero_accel
                     + ub * (engine.delta_thrust_n(altitude_m).0 / m),

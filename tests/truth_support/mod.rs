@@ -61,7 +61,11 @@ pub fn nominal_truth() -> TruthOptions {
         mass_flow_scale: 1.0,
         density_scale: 1.0,
         aero_scale: 1.0,
+        axial_scale: 1.0,
+        normal_scale: 1.0,
+        density_factor: None,
         wind: None,
+        check_tolerance: ascent::mission::validate::DEFAULT_CHECK_TOLERANCE,
         rel_tol: 1e-10,
         abs_tol: 1e-12,
     }
