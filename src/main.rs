@@ -1,7 +1,7 @@
 //! `ascent` binary: parse the command line, dispatch, map errors to exit codes
 //! (see [`ascent::error::Error::exit_code`]: 2 bad input, 1 failure).
 
-use ascent::cli::{check, fly, plan, plot, robustness, sweep, Cli, Command};
+use ascent::cli::{check, fly, montecarlo, plan, plot, robustness, sweep, Cli, Command};
 use clap::Parser;
 
 fn main() {
@@ -13,6 +13,8 @@ fn main() {
         Command::Plot(args) => plot::run(args),
         Command::Fly(args) => fly::run(args),
         Command::Robustness(args) => robustness::run(args),
+        Command::Montecarlo(args) => montecarlo::run(args),
+        Command::Merge(args) => montecarlo::run_merge(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

@@ -4,6 +4,7 @@
 
 pub mod check;
 pub mod fly;
+pub mod montecarlo;
 pub mod plan;
 pub mod plot;
 pub mod robustness;
@@ -49,4 +50,9 @@ pub enum Command {
     /// Plan from lift-off from each initial guess (Tables 7.2-7.4) with each solver, in
     /// parallel with a time cap per case; print the work/fail matrix.
     Robustness(robustness::RobustnessArgs),
+    /// Fly a dispersion campaign (Monte Carlo) of closed-loop flights, in parallel or as
+    /// one shard of a job array; rows, statistics and plots in a directory.
+    Montecarlo(montecarlo::MonteCarloArgs),
+    /// Merge the shard directories of one campaign into its rows and statistics.
+    Merge(montecarlo::MergeArgs),
 }

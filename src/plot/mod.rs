@@ -9,6 +9,7 @@
 //! - [`render`]: drawing the sheet (plotters, SVG backend)
 //! - [`sweep`]: drawing a sweep
 
+pub mod campaign;
 pub mod layout;
 pub mod render;
 pub mod run;

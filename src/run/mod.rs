@@ -4,6 +4,7 @@
 pub mod endo_profile;
 pub mod fly;
 pub mod isolate;
+pub mod montecarlo;
 pub mod plan;
 pub mod robustness;
 pub mod robustness_table;
