@@ -8,7 +8,7 @@
 //! `cargo bench --bench montecarlo`; README quotes the medians.
 
 use ascent::mission::load_mission;
-use ascent::run::montecarlo::run::fly_run;
+use ascent::app::montecarlo::run::fly_run;
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode};
 use std::path::PathBuf;
 

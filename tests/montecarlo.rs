@@ -4,9 +4,9 @@
 
 mod common;
 
-use ascent::run::montecarlo::campaign::read_rows;
-use ascent::run::montecarlo::row::{RunOutcome, RunRow};
-use ascent::run::montecarlo::run::fly_run;
+use ascent::app::montecarlo::campaign::read_rows;
+use ascent::output::campaign_row::{RunOutcome, RunRow};
+use ascent::app::montecarlo::run::fly_run;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -61,7 +61,7 @@ fn zero_sigma_runs_equal_the_nominal_flight() {
     let cov = format!("dispersions.start.covariance=[{}]", ["[0,0,0,0,0,0]"; 6].join(","));
     vac.push(&cov);
     let nominal = common::mission("ch6-m1", &[]);
-    let fly = ascent::run::fly::fly(&nominal).unwrap().summary;
+    let fly = ascent::app::fly::fly(&nominal).unwrap().summary;
     let dispersed = common::mission("ch6-m1", &vac);
     assert!(!dispersed.dispersions.is_empty());
     for run in 0..3 {
@@ -71,7 +71,7 @@ fn zero_sigma_runs_equal_the_nominal_flight() {
     }
     let set = ["endo.solver=fd"];
     let nominal = common::mission("ch6-m6", &set);
-    let fly = ascent::run::fly::fly(&nominal).unwrap().summary;
+    let fly = ascent::app::fly::fly(&nominal).unwrap().summary;
     let mut lift: Vec<&str> = ZERO.to_vec();
     lift.extend(set);
     let dispersed = common::mission("ch6-m6", &lift);

@@ -5,8 +5,8 @@
 //! merged rows equal a single-process campaign's. It fails (does not skip) when the
 //! variable is set and Slurm cannot be brought up. Without the variable it is skipped.
 
-use ascent::run::montecarlo::campaign::read_rows;
-use ascent::run::montecarlo::row::RunRow;
+use ascent::app::montecarlo::campaign::read_rows;
+use ascent::output::campaign_row::RunRow;
 use std::path::PathBuf;
 use std::process::Command;
 

@@ -3,9 +3,9 @@
 
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
-use crate::run::montecarlo::campaign::{run_campaign, CampaignOptions, CampaignSummary};
-use crate::run::montecarlo::merge::merge;
-use crate::run::montecarlo::shard::{self, Shard};
+use crate::app::montecarlo::campaign::{run_campaign, CampaignOptions, CampaignSummary};
+use crate::app::montecarlo::merge::merge;
+use crate::app::montecarlo::shard::{self, Shard};
 use clap::Args;
 use std::path::PathBuf;
 use std::time::Duration;

@@ -1,7 +1,7 @@
 //! `[dispersions]`: the random truth of a Monte Carlo campaign (`ascent montecarlo`),
 //! validated. Each run draws its truth from these distributions; the guidance keeps
 //! planning with the nominal mission. Schema and meaning: docs/mission-format.md
-//! ("[dispersions]"); sampling: `crate::run::montecarlo::draw`.
+//! ("[dispersions]"); sampling: `crate::app::montecarlo::draw`.
 
 use nalgebra::Matrix6;
 use serde::Serialize;

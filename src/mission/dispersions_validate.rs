@@ -4,7 +4,7 @@
 use super::checks::{finite, issue, join, non_negative, positive, Checked};
 use super::dispersions::*;
 use super::Start;
-use crate::vehicle::Vehicle;
+use crate::model::vehicle::Vehicle;
 use nalgebra::Matrix6;
 use serde::Deserialize;
 use std::collections::BTreeMap;

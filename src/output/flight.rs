@@ -3,7 +3,7 @@
 use super::outcome::{insertion_checks, largest, FlightOutcome};
 use super::summary::{Events, Insertion, InsertionErrors, Peaks};
 use crate::truth::TruthState;
-use crate::vehicle::Vehicle;
+use crate::model::vehicle::Vehicle;
 use crate::fly::{CutoffReason, CycleStats, Flight, FlightEvent, FlightEventKind};
 use crate::mission::{CutoffRule, GuidanceOptions, Mission, Start};
 use serde::Serialize;

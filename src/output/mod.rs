@@ -2,10 +2,13 @@
 //! written to a temporary sibling and renamed into place, so a reader never sees a
 //! half-written file.
 
+pub mod campaign_row;
 pub mod flight;
 pub mod outcome;
+pub mod plot;
 pub mod profile;
 pub mod summary;
+pub mod sweep;
 
 use crate::error::Error;
 use std::path::Path;

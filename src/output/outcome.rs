@@ -5,7 +5,7 @@
 use super::summary::{Insertion, InsertionErrors};
 use crate::fly::CutoffReason;
 use crate::mission::{InsertionTolerance, OrbitElement, Target, TargetKind};
-use crate::planet::Planet;
+use crate::model::planet::Planet;
 use serde::Serialize;
 
 /// One error against its bound.

@@ -1,8 +1,9 @@
 //! `summary.json`: the plan (or flight) in numbers (SI units; angles in degrees).
 
-use crate::elements;
 use crate::mission::{Target, TargetKind};
-use crate::planet::Planet;
+use crate::model::elements;
+use crate::model::planet::Planet;
+use crate::solver::SolveReport;
 use nalgebra::Vector3;
 use serde::Serialize;
 
@@ -14,6 +15,18 @@ pub struct SolverStats {
     pub iterations: usize,
     pub residual_norm: f64,
     pub wall_ms: f64,
+}
+
+impl From<&SolveReport> for SolverStats {
+    fn from(r: &SolveReport) -> Self {
+        Self {
+            name: r.solver.to_string(),
+            converged: r.converged(),
+            iterations: r.iterations,
+            residual_norm: r.residual,
+            wall_ms: r.wall_ms,
+        }
+    }
 }
 
 /// Event times (s from lift-off); None where the flight has no such event.
@@ -74,7 +87,7 @@ impl Insertion {
 
     /// Errors against the target (Eqs. 4.15-4.16: insertion at perigee).
     pub fn errors(&self, target: &Target, planet: &Planet) -> InsertionErrors {
-        let r_star = planet.radius_m + target.insertion_altitude_km * 1e3;
+        let r_star = target.insertion_radius_m(planet);
         let e = target.eccentricity;
         let v_star = (planet.mu_m3_s2 * (1.0 + e) / r_star).sqrt();
         let wrap = |d: f64| (d + 180.0).rem_euclid(360.0) - 180.0;
@@ -130,4 +143,8 @@ pub struct Summary {
     /// Reference radius behind each vacuum arc's linear-gravity Schuler frequency (m).
     pub gravity_reference_radius_m: Vec<f64>,
     pub truth_check: Option<TruthCheck>,
+    /// Wall time of the whole plan (ms): every solve (the throttle and junction fixed
+    /// points, AMS, FD or FPI, the continuations) and the truth check; the `solvers[]`
+    /// entries count each solver's own share.
+    pub total_wall_ms: f64,
 }

@@ -23,24 +23,25 @@
 //! times `aero_scale`, C_A also times `axial_scale`, C_N and C_Y also times
 //! `normal_scale`; the density also times the altitude profile `density_factor` (its slope
 //! by the product rule). alpha, 1_n and the side force follow the mission's
-//! `model.aero_frame` ([`crate::frames`], "aero").
+//! `model.aero_frame` ([`crate::model::frames`], "aero").
 //!
-//! Integration: [`crate::integrate::Dopri5`] with `truth.rel_tol` / `truth.abs_tol`
+//! Integration: [`crate::numerics::integrate::Dopri5`] with `truth.rel_tol` / `truth.abs_tol`
 //! (mission defaults 1e-10 / 1e-12) on the state (r/R0, V/sqrt(R0 g0), m/m_start), time in
 //! seconds; burnout located to [`EVENT_TOL_S`] on the dense output.
 
 mod error;
 mod model;
+pub mod observables;
 mod sim;
 mod state;
 mod steering;
 mod system;
 
 pub use error::TruthError;
-pub use model::{guidance_y_axis, Flow, TruthModel, TruthSettings};
+pub use model::{Flow, TruthModel, TruthSettings};
 pub use sim::{start_state, EVENT_TOL_S};
 pub use state::{EventKind, Phase, Sample, Trajectory, TruthEvent, TruthState};
 pub use steering::{Command, Steering, SteeringTable};
 
 #[cfg(test)]
-mod frame_tests;
+mod tests;
