@@ -7,8 +7,8 @@
 //! Flights per second per core = 1 / the time per iteration. Run with
 //! `cargo bench --bench montecarlo`; README quotes the medians.
 
-use ascent::mission::load_mission;
 use ascent::app::montecarlo::run::fly_run;
+use ascent::mission::load_mission;
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode};
 use std::path::PathBuf;
 
@@ -18,8 +18,14 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.sampling_mode(SamplingMode::Flat);
     for (name, file) in [
-        ("run_vacuum_ch6_m1_dispersed", "examples/slurm/ch6-m1-dispersed.toml"),
-        ("run_liftoff_ch6_m6_dispersed_fd", "missions/ch6-m6-dispersed.toml"),
+        (
+            "run_vacuum_ch6_m1_dispersed",
+            "examples/slurm/ch6-m1-dispersed.toml",
+        ),
+        (
+            "run_liftoff_ch6_m6_dispersed_fd",
+            "missions/ch6-m6-dispersed.toml",
+        ),
     ] {
         let m = load_mission(&root.join(file), &[]).expect("shipped mission loads");
         let mut run = 0u64;

@@ -5,8 +5,8 @@
 mod common;
 
 use ascent::app::montecarlo::campaign::read_rows;
-use ascent::output::campaign_row::{RunOutcome, RunRow};
 use ascent::app::montecarlo::run::fly_run;
+use ascent::output::campaign_row::{RunOutcome, RunRow};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -58,7 +58,10 @@ fn assert_same_as_fly(row: &RunRow, fly: &ascent::output::flight::FlightSummary,
 #[test]
 fn zero_sigma_runs_equal_the_nominal_flight() {
     let mut vac: Vec<&str> = ZERO.to_vec();
-    let cov = format!("dispersions.start.covariance=[{}]", ["[0,0,0,0,0,0]"; 6].join(","));
+    let cov = format!(
+        "dispersions.start.covariance=[{}]",
+        ["[0,0,0,0,0,0]"; 6].join(",")
+    );
     vac.push(&cov);
     let nominal = common::mission("ch6-m1", &[]);
     let fly = ascent::app::fly::fly(&nominal).unwrap().summary;
@@ -90,8 +93,19 @@ const COV: &str = "dispersions.start.covariance=[[100,0,0,0,0,0],[0,100,0,0,0,0]
 
 fn campaign(extra: &[&str], dir: &Path) -> std::process::Output {
     let mut a = vec![
-        "montecarlo", VACUUM, "--runs", "8", "--seed", "11", "-q", "--set", THRUST, "--set", FLOW,
-        "--set", COV,
+        "montecarlo",
+        VACUUM,
+        "--runs",
+        "8",
+        "--seed",
+        "11",
+        "-q",
+        "--set",
+        THRUST,
+        "--set",
+        FLOW,
+        "--set",
+        COV,
     ];
     a.extend_from_slice(extra);
     run_cli(&a, dir)
@@ -109,7 +123,10 @@ fn shards_merge_to_the_unsharded_rows() {
     let st = campaign(&["-j", "2"], &whole);
     assert_eq!(st.status.code(), Some(0), "{st:?}");
     let rows = read_rows(&whole.join("rows.jsonl")).unwrap();
-    assert_eq!(rows.iter().map(|r| r.run).collect::<Vec<_>>(), (0..8).collect::<Vec<_>>());
+    assert_eq!(
+        rows.iter().map(|r| r.run).collect::<Vec<_>>(),
+        (0..8).collect::<Vec<_>>()
+    );
     assert!(rows.iter().all(|r| r.outcome == RunOutcome::OrbitReached));
     // The draws differ between runs (the truth really is dispersed).
     assert!(rows[0].drawn != rows[1].drawn);
@@ -120,8 +137,24 @@ fn shards_merge_to_the_unsharded_rows() {
             // One shard from a Slurm array's variables (ids 10..13).
             let mut c = ascent();
             c.args([
-                "montecarlo", VACUUM, "--runs", "8", "--seed", "11", "-q", "--set", THRUST,
-                "--set", FLOW, "--set", COV, "-j", "1", "--shard", "auto", "-o",
+                "montecarlo",
+                VACUUM,
+                "--runs",
+                "8",
+                "--seed",
+                "11",
+                "-q",
+                "--set",
+                THRUST,
+                "--set",
+                FLOW,
+                "--set",
+                COV,
+                "-j",
+                "1",
+                "--shard",
+                "auto",
+                "-o",
             ])
             .arg(&d)
             .env("SLURM_ARRAY_TASK_ID", "12")
@@ -134,7 +167,11 @@ fn shards_merge_to_the_unsharded_rows() {
         };
         assert_eq!(st.status.code(), Some(0), "shard {k}: {st:?}");
         let r = read_rows(&d.join("rows.jsonl")).unwrap();
-        assert_eq!(r.iter().map(|r| r.run).collect::<Vec<_>>(), vec![k, k + 4], "shard {k}");
+        assert_eq!(
+            r.iter().map(|r| r.run).collect::<Vec<_>>(),
+            vec![k, k + 4],
+            "shard {k}"
+        );
         shards.push(d);
     }
     let merged = tmpdir("merged");
@@ -177,11 +214,30 @@ fn shards_merge_to_the_unsharded_rows() {
         .unwrap();
     assert_eq!(st.status.code(), Some(0), "{st:?}");
     let err = String::from_utf8_lossy(&st.stderr);
-    assert!(err.contains("2 run(s) recorded in more than one shard") && err.contains("0, 4"), "{err}");
+    assert!(
+        err.contains("2 run(s) recorded in more than one shard") && err.contains("0, 4"),
+        "{err}"
+    );
     // Another seed: refused.
     let other = tmpdir("other-seed");
     let st = run_cli(
-        &["montecarlo", VACUUM, "--runs", "8", "--seed", "12", "-q", "--set", THRUST, "--set", FLOW, "--set", COV, "--shard", "3/4"],
+        &[
+            "montecarlo",
+            VACUUM,
+            "--runs",
+            "8",
+            "--seed",
+            "12",
+            "-q",
+            "--set",
+            THRUST,
+            "--set",
+            FLOW,
+            "--set",
+            COV,
+            "--shard",
+            "3/4",
+        ],
         &other,
     );
     assert_eq!(st.status.code(), Some(0));
@@ -207,10 +263,18 @@ fn resume_continues_an_interrupted_campaign() {
     // Interrupt: keep 3 rows and half of the fourth.
     let text = std::fs::read_to_string(dir.join("rows.jsonl")).unwrap();
     let lines: Vec<&str> = text.lines().collect();
-    let cut = format!("{}\n{}", lines[..3].join("\n"), &lines[3][..lines[3].len() / 2]);
+    let cut = format!(
+        "{}\n{}",
+        lines[..3].join("\n"),
+        &lines[3][..lines[3].len() / 2]
+    );
     std::fs::write(dir.join("rows.jsonl"), cut).unwrap();
     let st = campaign(&["-j", "2"], &dir);
-    assert_eq!(st.status.code(), Some(2), "refused without --resume: {st:?}");
+    assert_eq!(
+        st.status.code(),
+        Some(2),
+        "refused without --resume: {st:?}"
+    );
     let st = campaign(&["-j", "2", "--resume"], &dir);
     assert_eq!(st.status.code(), Some(0), "{st:?}");
     let s: serde_json::Value =
@@ -221,7 +285,19 @@ fn resume_continues_an_interrupted_campaign() {
     // Kept rows keep their wall times: they were not flown again.
     assert_eq!(resumed[0].wall_s, full[0].wall_s);
     // Another seed in the same directory: refused.
-    let st = run_cli(&["montecarlo", VACUUM, "--runs", "8", "--seed", "3", "-q", "--resume"], &dir);
+    let st = run_cli(
+        &[
+            "montecarlo",
+            VACUUM,
+            "--runs",
+            "8",
+            "--seed",
+            "3",
+            "-q",
+            "--resume",
+        ],
+        &dir,
+    );
     assert_eq!(st.status.code(), Some(2), "{st:?}");
 }
 
@@ -232,50 +308,92 @@ fn failed_runs_are_rows() {
     let dir = tmpdir("dry");
     let st = run_cli(
         &[
-            "montecarlo", VACUUM, "--runs", "2", "-q", "--set",
+            "montecarlo",
+            VACUUM,
+            "--runs",
+            "2",
+            "-q",
+            "--set",
             "dispersions.segments.all.thrust={dist=\"uniform\",low=-0.16,high=-0.14}",
         ],
         &dir,
     );
     assert_eq!(st.status.code(), Some(3), "{st:?}");
     let rows = read_rows(&dir.join("rows.jsonl")).unwrap();
-    assert!(rows.iter().all(|r| r.outcome == RunOutcome::Missed), "{rows:?}");
-    assert!(rows.iter().all(|r| r.reason.contains("largest error") && r.delta_r_m.unwrap() < -1e4));
+    assert!(
+        rows.iter().all(|r| r.outcome == RunOutcome::Missed),
+        "{rows:?}"
+    );
+    assert!(rows
+        .iter()
+        .all(|r| r.reason.contains("largest error") && r.delta_r_m.unwrap() < -1e4));
     assert_eq!(rows[0].cutoff.as_deref(), Some("depletion"));
     let s: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["stats"]["missed"], 2);
     assert_eq!(s["stats"]["success_rate"], 0.0);
     let capped = tmpdir("cap");
-    let st = run_cli(&["montecarlo", VACUUM, "--runs", "2", "-q", "--max-seconds", "1e-6"], &capped);
+    let st = run_cli(
+        &[
+            "montecarlo",
+            VACUUM,
+            "--runs",
+            "2",
+            "-q",
+            "--max-seconds",
+            "1e-6",
+        ],
+        &capped,
+    );
     assert_eq!(st.status.code(), Some(3), "{st:?}");
     let rows = read_rows(&capped.join("rows.jsonl")).unwrap();
-    assert!(rows.iter().all(|r| r.outcome == RunOutcome::TimeCap), "{rows:?}");
+    assert!(
+        rows.iter().all(|r| r.outcome == RunOutcome::TimeCap),
+        "{rows:?}"
+    );
 }
 
 #[test]
 fn bad_dispersions_are_bad_input() {
     for (set, field) in [
-        ("dispersions.segments.stage9.thrust={dist=\"normal\",sigma=0.01}", "dispersions.segments.stage9"),
-        ("dispersions.axial_coefficient={dist=\"normal\",sigma=-1}", "dispersions.axial_coefficient.sigma"),
-        ("dispersions.axial_coefficient={dist=\"uniform\",low=-2,high=0}", "dispersions.axial_coefficient"),
-        ("dispersions.start_mass_kg={dist=\"truncated_normal\",sigma=1,low=0,high=5}", "dispersions.start_mass_kg"),
-        ("dispersions.start.covariance=[[1]]", "dispersions.start.covariance"),
+        (
+            "dispersions.segments.stage9.thrust={dist=\"normal\",sigma=0.01}",
+            "dispersions.segments.stage9",
+        ),
+        (
+            "dispersions.axial_coefficient={dist=\"normal\",sigma=-1}",
+            "dispersions.axial_coefficient.sigma",
+        ),
+        (
+            "dispersions.axial_coefficient={dist=\"uniform\",low=-2,high=0}",
+            "dispersions.axial_coefficient",
+        ),
+        (
+            "dispersions.start_mass_kg={dist=\"truncated_normal\",sigma=1,low=0,high=5}",
+            "dispersions.start_mass_kg",
+        ),
+        (
+            "dispersions.start.covariance=[[1]]",
+            "dispersions.start.covariance",
+        ),
     ] {
-        let st = ascent().args(["check", VACUUM, "--set", set]).output().unwrap();
+        let st = ascent()
+            .args(["check", VACUUM, "--set", set])
+            .output()
+            .unwrap();
         assert_eq!(st.status.code(), Some(2), "{set}");
         let err = String::from_utf8_lossy(&st.stderr);
         assert!(err.contains(field), "{set}: {err}");
     }
     // A start covariance on a lift-off mission.
     let m6 = concat!(env!("CARGO_MANIFEST_DIR"), "/missions/ch6-m6.toml");
-    let st = ascent()
-        .args(["check", m6, "--set", COV])
-        .output()
-        .unwrap();
+    let st = ascent().args(["check", m6, "--set", COV]).output().unwrap();
     assert_eq!(st.status.code(), Some(2));
     let st = run_cli(&["montecarlo", VACUUM, "--runs", "0"], &tmpdir("zero"));
     assert_eq!(st.status.code(), Some(2));
-    let st = run_cli(&["montecarlo", VACUUM, "--runs", "2", "--shard", "4/4"], &tmpdir("badshard"));
+    let st = run_cli(
+        &["montecarlo", VACUUM, "--runs", "2", "--shard", "4/4"],
+        &tmpdir("badshard"),
+    );
     assert_eq!(st.status.code(), Some(2));
 }

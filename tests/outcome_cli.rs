@@ -99,13 +99,20 @@ fn a_tighter_tolerance_turns_the_same_flight_into_a_miss() {
 #[test]
 fn a_bad_tolerance_is_bad_input() {
     let st = ascent()
-        .args(["check", "--set", "guidance.insertion_tolerance.speed_mps=-1"])
+        .args([
+            "check",
+            "--set",
+            "guidance.insertion_tolerance.speed_mps=-1",
+        ])
         .arg(mission("ch6-m1.toml"))
         .output()
         .unwrap();
     assert_eq!(st.status.code(), Some(2));
     let err = String::from_utf8_lossy(&st.stderr);
-    assert!(err.contains("guidance.insertion_tolerance.speed_mps"), "{err}");
+    assert!(
+        err.contains("guidance.insertion_tolerance.speed_mps"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -119,8 +126,15 @@ fn the_plan_truth_check_records_and_warns_but_exits_0() {
         .output()
         .unwrap();
     assert_eq!(st.status.code(), Some(0));
-    assert!(st.stderr.is_empty(), "{}", String::from_utf8_lossy(&st.stderr));
-    assert_eq!(json(&out.join("summary.json"))["truth_check"]["within_tolerance"], true);
+    assert!(
+        st.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    assert_eq!(
+        json(&out.join("summary.json"))["truth_check"]["within_tolerance"],
+        true
+    );
     // The open-loop check leaves the insertion ~0.7 km low: outside a 100 m tolerance.
     let st = ascent()
         .arg("plan")
@@ -132,7 +146,10 @@ fn the_plan_truth_check_records_and_warns_but_exits_0() {
     assert_eq!(st.status.code(), Some(0));
     let err = String::from_utf8_lossy(&st.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
-    assert!(err.starts_with("warning:") && err.contains("delta_r_m"), "{err}");
+    assert!(
+        err.starts_with("warning:") && err.contains("delta_r_m"),
+        "{err}"
+    );
     let s = json(&out.join("summary.json"));
     assert_eq!(s["truth_check"]["within_tolerance"], false);
     assert_eq!(s["truth_check"]["largest_error"]["name"], "delta_r_m");

@@ -49,7 +49,10 @@ fn a_slurm_job_array_merges_to_the_single_process_rows() {
     assert_eq!(strip(&merged), strip(&one));
     for k in 0..4 {
         let shard = read_rows(&out.join(format!("shard-{k}/rows.jsonl"))).unwrap();
-        assert_eq!(shard.iter().map(|r| r.run).collect::<Vec<_>>(), vec![k, k + 4]);
+        assert_eq!(
+            shard.iter().map(|r| r.run).collect::<Vec<_>>(),
+            vec![k, k + 4]
+        );
     }
     let _ = std::fs::remove_dir_all(&out);
 }

@@ -1,11 +1,11 @@
 //! `ascent montecarlo MISSION --runs N [--seed S] [-j N] [--shard K/N|auto] [--resume]
 //! [--max-seconds S] [--set K=V]... -o DIR [--quiet]` and `ascent merge DIR... -o OUT`.
 
-use crate::error::{Error, InputError};
-use crate::mission::load_mission;
 use crate::app::montecarlo::campaign::{run_campaign, CampaignOptions, CampaignSummary};
 use crate::app::montecarlo::merge::merge;
 use crate::app::montecarlo::shard::{self, Shard};
+use crate::error::{Error, InputError};
+use crate::mission::load_mission;
 use clap::Args;
 use std::path::PathBuf;
 use std::time::Duration;

@@ -171,8 +171,17 @@ fn relative(field: &str, raw: &Option<RawDistribution>) -> Checked<Option<Distri
     Ok(d)
 }
 
-fn profile_grid(field: &str, step: Option<f64>, top: Option<f64>, default_top: f64) -> Checked<(f64, f64)> {
-    let step = positive(&join(field, "step_m"), step.unwrap_or(DEFAULT_PROFILE_STEP_M), "m")?;
+fn profile_grid(
+    field: &str,
+    step: Option<f64>,
+    top: Option<f64>,
+    default_top: f64,
+) -> Checked<(f64, f64)> {
+    let step = positive(
+        &join(field, "step_m"),
+        step.unwrap_or(DEFAULT_PROFILE_STEP_M),
+        "m",
+    )?;
     let top = positive(&join(field, "top_m"), top.unwrap_or(default_top), "m")?;
     if top / step > MAX_PROFILE_POINTS {
         return Err(issue(
@@ -226,14 +235,18 @@ pub(crate) fn validate_dispersions(
             let (step_m, top_m) = profile_grid(f, d.step_m, d.top_m, DEFAULT_DENSITY_TOP_M)?;
             let sigma = non_negative(&join(f, "sigma"), d.sigma, "")?;
             if sigma >= 0.5 {
-                return Err(issue(join(f, "sigma"), format!("expected a value in [0, 0.5), got {sigma}")));
+                return Err(issue(
+                    join(f, "sigma"),
+                    format!("expected a value in [0, 0.5), got {sigma}"),
+                ));
             }
             Some(DensityDispersion {
                 bias: relative(&join(f, "bias"), &d.bias)?,
                 sigma,
                 correlation_length_m: positive(
                     &join(f, "correlation_length_m"),
-                    d.correlation_length_m.unwrap_or(DEFAULT_CORRELATION_LENGTH_M),
+                    d.correlation_length_m
+                        .unwrap_or(DEFAULT_CORRELATION_LENGTH_M),
                     "m",
                 )?,
                 step_m,
@@ -264,7 +277,8 @@ pub(crate) fn validate_dispersions(
                 )?,
                 correlation_length_m: positive(
                     &join(f, "correlation_length_m"),
-                    w.correlation_length_m.unwrap_or(DEFAULT_CORRELATION_LENGTH_M),
+                    w.correlation_length_m
+                        .unwrap_or(DEFAULT_CORRELATION_LENGTH_M),
                     "m",
                 )?,
                 step_m,
@@ -326,7 +340,8 @@ fn start_covariance(field: &str, rows: &[Vec<f64>]) -> Checked<StartDispersion> 
         ));
     }
     let sqrt = eig.eigenvalues.map(|l| l.max(0.0).sqrt());
-    let square_root = &eig.eigenvectors * Matrix6::from_diagonal(&sqrt) * eig.eigenvectors.transpose();
+    let square_root =
+        &eig.eigenvectors * Matrix6::from_diagonal(&sqrt) * eig.eigenvectors.transpose();
     Ok(StartDispersion {
         covariance: c,
         square_root,

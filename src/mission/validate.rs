@@ -79,16 +79,38 @@ fn validate_tolerance(
     default: &InsertionTolerance,
 ) -> Checked<InsertionTolerance> {
     let r = raw.clone().unwrap_or_default();
-    let p = |key: &str, v: Option<f64>, d: f64, unit: &str| positive(&join(prefix, key), v.unwrap_or(d), unit);
+    let p = |key: &str, v: Option<f64>, d: f64, unit: &str| {
+        positive(&join(prefix, key), v.unwrap_or(d), unit)
+    };
     Ok(InsertionTolerance {
         radius_m: p("radius_m", r.radius_m, default.radius_m, "m")?,
         speed_mps: p("speed_mps", r.speed_mps, default.speed_mps, "m/s")?,
-        flight_path_deg: p("flight_path_deg", r.flight_path_deg, default.flight_path_deg, "deg")?,
-        inclination_deg: p("inclination_deg", r.inclination_deg, default.inclination_deg, "deg")?,
+        flight_path_deg: p(
+            "flight_path_deg",
+            r.flight_path_deg,
+            default.flight_path_deg,
+            "deg",
+        )?,
+        inclination_deg: p(
+            "inclination_deg",
+            r.inclination_deg,
+            default.inclination_deg,
+            "deg",
+        )?,
         eccentricity: p("eccentricity", r.eccentricity, default.eccentricity, "")?,
         raan_deg: p("raan_deg", r.raan_deg, default.raan_deg, "deg")?,
-        semi_major_axis_m: p("semi_major_axis_m", r.semi_major_axis_m, default.semi_major_axis_m, "m")?,
-        arg_perigee_deg: p("arg_perigee_deg", r.arg_perigee_deg, default.arg_perigee_deg, "deg")?,
+        semi_major_axis_m: p(
+            "semi_major_axis_m",
+            r.semi_major_axis_m,
+            default.semi_major_axis_m,
+            "m",
+        )?,
+        arg_perigee_deg: p(
+            "arg_perigee_deg",
+            r.arg_perigee_deg,
+            default.arg_perigee_deg,
+            "deg",
+        )?,
     })
 }
 

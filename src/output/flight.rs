@@ -2,10 +2,10 @@
 
 use super::outcome::{insertion_checks, largest, FlightOutcome};
 use super::summary::{Events, Insertion, InsertionErrors, Peaks};
-use crate::truth::TruthState;
-use crate::model::vehicle::Vehicle;
 use crate::fly::{CutoffReason, CycleStats, Flight, FlightEvent, FlightEventKind};
 use crate::mission::{CutoffRule, GuidanceOptions, Mission, Start};
+use crate::model::vehicle::Vehicle;
+use crate::truth::TruthState;
 use serde::Serialize;
 
 /// Insertion minus target as Table 6.12 lists them.
@@ -93,8 +93,13 @@ impl FlightSummary {
         let insertion = Insertion::from_rv(&f.position_m, &f.velocity_mps, &mission.planet);
         let raw_errors = insertion.errors(&mission.target, &mission.planet);
         let tolerance = mission.guidance.insertion_tolerance;
-        let checks =
-            insertion_checks(&insertion, &raw_errors, &mission.target, &mission.planet, &tolerance);
+        let checks = insertion_checks(
+            &insertion,
+            &raw_errors,
+            &mission.target,
+            &mission.planet,
+            &tolerance,
+        );
         let cycle_stats = CycleStats::from_records(&flight.cycles, flight.endgame_t_s);
         let outcome = FlightOutcome {
             orbit_reached: checks.iter().all(|c| c.within),

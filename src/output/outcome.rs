@@ -62,7 +62,11 @@ pub fn insertion_checks(
     match target.kind {
         TargetKind::Four | TargetKind::Five => {
             out.push(ToleranceCheck::new("delta_r_m", errors.dr_m, tol.radius_m));
-            out.push(ToleranceCheck::new("delta_v_mps", errors.dv_mps, tol.speed_mps));
+            out.push(ToleranceCheck::new(
+                "delta_v_mps",
+                errors.dv_mps,
+                tol.speed_mps,
+            ));
             out.push(ToleranceCheck::new(
                 "delta_gamma_deg",
                 errors.dgamma_deg,
@@ -104,7 +108,9 @@ pub fn insertion_checks(
                     ),
                     OrbitElement::ArgPerigee => ToleranceCheck::new(
                         "delta_argp_deg",
-                        wrap(insertion.arg_perigee_deg - target.arg_perigee_deg.unwrap_or(f64::NAN)),
+                        wrap(
+                            insertion.arg_perigee_deg - target.arg_perigee_deg.unwrap_or(f64::NAN),
+                        ),
                         tol.arg_perigee_deg,
                     ),
                     OrbitElement::FlightPath => ToleranceCheck::new(

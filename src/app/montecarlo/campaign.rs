@@ -4,12 +4,12 @@
 //! `worst_runs.svg` (docs/campaigns.md).
 
 use super::draw::value_names;
-use crate::output::campaign_row::{csv_header, csv_record, RunRow};
 use super::run::fly_run;
 use super::shard::Shard;
 use super::stats::CampaignStats;
 use crate::error::{Error, InputError};
 use crate::mission::Mission;
+use crate::output::campaign_row::{csv_header, csv_record, RunRow};
 use crate::output::write_atomic;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -178,13 +178,19 @@ impl Appender {
         self.jsonl.write_all(&line).map_err(io(&p))?;
         self.jsonl.flush().map_err(io(&p))?;
         let p = self.dir.join("rows.csv");
-        self.csv.write_all(&csv_line(&csv_record(row))?).map_err(io(&p))?;
+        self.csv
+            .write_all(&csv_line(&csv_record(row))?)
+            .map_err(io(&p))?;
         self.csv.flush().map_err(io(&p))
     }
 }
 
 /// Fly a campaign (its shard) into `dir` and write its statistics.
-pub fn run_campaign(mission: &Mission, opts: &CampaignOptions, dir: &Path) -> Result<CampaignSummary, Error> {
+pub fn run_campaign(
+    mission: &Mission,
+    opts: &CampaignOptions,
+    dir: &Path,
+) -> Result<CampaignSummary, Error> {
     let clock = Instant::now();
     let names = value_names(&mission.dispersions, mission);
     let manifest = Manifest {
@@ -203,7 +209,8 @@ pub fn run_campaign(mission: &Mission, opts: &CampaignOptions, dir: &Path) -> Re
         let old = read_manifest(dir)?;
         if !opts.resume {
             return Err(bad_dir(
-                "already holds a campaign: give --resume to continue it, or another directory".into(),
+                "already holds a campaign: give --resume to continue it, or another directory"
+                    .into(),
             ));
         }
         if old != manifest {

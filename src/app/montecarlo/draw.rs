@@ -22,7 +22,11 @@ pub struct Draw {
 /// the run rows).
 pub fn value_names(d: &Dispersions, mission: &Mission) -> Vec<String> {
     // A draw with any seed gives the names; the values are discarded.
-    draw_truth(mission, d, 0, 0).values.into_iter().map(|(k, _)| k).collect()
+    draw_truth(mission, d, 0, 0)
+        .values
+        .into_iter()
+        .map(|(k, _)| k)
+        .collect()
 }
 
 /// Run `run`'s truth for `mission` with seed `seed`.
@@ -114,8 +118,20 @@ pub fn draw_truth(mission: &Mission, d: &Dispersions, seed: u64, run: u64) -> Dr
         values.push(("wind.speed_mps".into(), speed));
         values.push(("wind.direction_deg".into(), dir));
         let n = (w.top_m / w.step_m).ceil() as usize + 1;
-        let te = gauss_markov(n, w.step_m, w.correlation_length_m, w.turbulence_sigma_mps, &mut rng);
-        let tn = gauss_markov(n, w.step_m, w.correlation_length_m, w.turbulence_sigma_mps, &mut rng);
+        let te = gauss_markov(
+            n,
+            w.step_m,
+            w.correlation_length_m,
+            w.turbulence_sigma_mps,
+            &mut rng,
+        );
+        let tn = gauss_markov(
+            n,
+            w.step_m,
+            w.correlation_length_m,
+            w.turbulence_sigma_mps,
+            &mut rng,
+        );
         let nominal = truth.truth.wind.take();
         let (s, c) = dir.to_radians().sin_cos();
         let mut p = WindProfile {

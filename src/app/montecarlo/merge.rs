@@ -2,11 +2,13 @@
 //! must be of the same campaign (mission hash, seed, run count, version); the merged
 //! rows are the union by run index, sorted, with missing and duplicate indices reported.
 
-use super::campaign::{read_manifest, read_rows, write_rows, write_statistics, CampaignSummary, Manifest};
-use crate::output::campaign_row::RunRow;
+use super::campaign::{
+    read_manifest, read_rows, write_rows, write_statistics, CampaignSummary, Manifest,
+};
 use super::shard::Shard;
 use super::stats::CampaignStats;
 use crate::error::{Error, InputError};
+use crate::output::campaign_row::RunRow;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -15,7 +17,11 @@ use std::time::Instant;
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<CampaignSummary, Error> {
     let clock = Instant::now();
     let Some(first) = dirs.first() else {
-        return Err(Error::Input(InputError::new("merge", "DIR", "expected at least one campaign directory")));
+        return Err(Error::Input(InputError::new(
+            "merge",
+            "DIR",
+            "expected at least one campaign directory",
+        )));
     };
     let base = read_manifest(first)?;
     let mut rows: BTreeMap<u64, RunRow> = BTreeMap::new();
@@ -26,11 +32,19 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<CampaignSummary, Error> {
             Error::Input(InputError::new(
                 d.join("campaign.json").display().to_string(),
                 what,
-                format!("another campaign than {}: {what} {b} there, {a} in {}", first.display(), first.display()),
+                format!(
+                    "another campaign than {}: {what} {b} there, {a} in {}",
+                    first.display(),
+                    first.display()
+                ),
             ))
         };
         if m.mission_hash != base.mission_hash {
-            return Err(differs("mission_hash", base.mission_hash.clone(), m.mission_hash));
+            return Err(differs(
+                "mission_hash",
+                base.mission_hash.clone(),
+                m.mission_hash,
+            ));
         }
         if m.seed != base.seed {
             return Err(differs("seed", base.seed.to_string(), m.seed.to_string()));

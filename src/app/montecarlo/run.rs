@@ -2,9 +2,9 @@
 //! guidance failure, a truth crash, the time cap or a panic inside the solvers.
 
 use super::draw::draw_truth;
-use crate::output::campaign_row::{RunOutcome, RunRow};
 use crate::fly::{fly_truth, replanners, FlyError};
 use crate::mission::Mission;
+use crate::output::campaign_row::{RunOutcome, RunRow};
 use crate::output::flight::FlightSummary;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};

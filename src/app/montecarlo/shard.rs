@@ -40,9 +40,7 @@ pub fn parse(text: &str) -> Result<Shard, Error> {
     };
     let (index, count) = (num(k)?, num(n)?);
     if count == 0 || index >= count {
-        return Err(bad(format!(
-            "expected 0 <= K < N in K/N, got {text:?}"
-        )));
+        return Err(bad(format!("expected 0 <= K < N in K/N, got {text:?}")));
     }
     Ok(Shard { index, count })
 }
@@ -98,7 +96,9 @@ pub fn from_env(lookup: &dyn Fn(&str) -> Option<String>) -> Result<Shard, Error>
     for var in ["JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"] {
         if let Some(index) = num(var)? {
             let count = num(SHARD_COUNT_VAR)?.ok_or_else(|| {
-                bad(format!("{var} is set but {SHARD_COUNT_VAR} (the number of shards) is not"))
+                bad(format!(
+                    "{var} is set but {SHARD_COUNT_VAR} (the number of shards) is not"
+                ))
             })?;
             return checked(index, count, var);
         }
@@ -114,8 +114,10 @@ mod tests {
     use std::collections::HashMap;
 
     fn env(pairs: &[(&str, &str)]) -> impl Fn(&str) -> Option<String> {
-        let m: HashMap<String, String> =
-            pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+        let m: HashMap<String, String> = pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
         move |k| m.get(k).cloned()
     }
 
@@ -123,7 +125,10 @@ mod tests {
     fn k_of_n_parses_and_partitions() {
         let s = parse("1/4").unwrap();
         assert_eq!(s, Shard { index: 1, count: 4 });
-        assert_eq!((0..12).filter(|&i| s.owns(i)).collect::<Vec<_>>(), vec![1, 5, 9]);
+        assert_eq!(
+            (0..12).filter(|&i| s.owns(i)).collect::<Vec<_>>(),
+            vec![1, 5, 9]
+        );
         for bad in ["4/4", "1/0", "x/2", "3", "-1/2"] {
             assert!(matches!(parse(bad), Err(Error::Input(_))), "{bad}");
         }
@@ -153,6 +158,10 @@ mod tests {
         assert_eq!(from_env(&aws).unwrap(), Shard { index: 0, count: 2 });
         assert!(from_env(&env(&[("JOB_COMPLETION_INDEX", "3")])).is_err());
         assert!(from_env(&env(&[])).is_err());
-        assert!(from_env(&env(&[("JOB_COMPLETION_INDEX", "9"), (SHARD_COUNT_VAR, "8")])).is_err());
+        assert!(from_env(&env(&[
+            ("JOB_COMPLETION_INDEX", "9"),
+            (SHARD_COUNT_VAR, "8")
+        ]))
+        .is_err());
     }
 }

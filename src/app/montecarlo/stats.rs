@@ -54,7 +54,11 @@ impl Moments {
         let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
         v.sort_by(f64::total_cmp);
         let n = v.len();
-        let mean = if n > 0 { v.iter().sum::<f64>() / n as f64 } else { f64::NAN };
+        let mean = if n > 0 {
+            v.iter().sum::<f64>() / n as f64
+        } else {
+            f64::NAN
+        };
         let sigma = if n > 1 {
             (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
         } else {
@@ -127,7 +131,11 @@ impl CampaignStats {
             guidance_failure: count(RunOutcome::GuidanceFailure),
             flight_failure: count(RunOutcome::FlightFailure),
             time_cap: count(RunOutcome::TimeCap),
-            success_rate: if n > 0 { ok as f64 / n as f64 } else { f64::NAN },
+            success_rate: if n > 0 {
+                ok as f64 / n as f64
+            } else {
+                f64::NAN
+            },
             success_rate_95: wilson_95(ok as u64, n as u64),
             quantities,
             total_run_wall_s: wall,
@@ -203,7 +211,10 @@ mod tests {
     fn wilson_interval_matches_the_formula_values() {
         // 95 of 100: Wilson interval 0.8883-0.9785 (standard tables).
         let (lo, hi) = wilson_95(95, 100);
-        assert!((lo - 0.8883).abs() < 1e-4 && (hi - 0.9785).abs() < 1e-4, "{lo} {hi}");
+        assert!(
+            (lo - 0.8883).abs() < 1e-4 && (hi - 0.9785).abs() < 1e-4,
+            "{lo} {hi}"
+        );
         // 1000 of 1000: lower bound 0.99617.
         let (lo, hi) = wilson_95(1000, 1000);
         assert!((lo - 0.99617).abs() < 1e-5 && hi == 1.0, "{lo}");
@@ -217,6 +228,9 @@ mod tests {
         assert!((percentile(&v, 0.135) - 0.135).abs() < 1e-12);
         assert!((percentile(&v, 99.865) - 99.865).abs() < 1e-12);
         let m = Moments::of("x", &[3.0, 1.0, f64::NAN, 2.0]);
-        assert_eq!((m.count, m.mean, m.sigma, m.min, m.max), (3, 2.0, 1.0, 1.0, 3.0));
+        assert_eq!(
+            (m.count, m.mean, m.sigma, m.min, m.max),
+            (3, 2.0, 1.0, 1.0, 3.0)
+        );
     }
 }

@@ -20,10 +20,16 @@ type Column = fn(&RunRow) -> Option<f64>;
 const HISTOGRAMS: [(&str, &str, Column); 6] = [
     ("Radius error", "dr (m)", |r| r.delta_r_m),
     ("Speed error", "dV (m/s)", |r| r.delta_v_mps),
-    ("Flight-path angle error", "dgamma (deg)", |r| r.delta_gamma_deg),
+    ("Flight-path angle error", "dgamma (deg)", |r| {
+        r.delta_gamma_deg
+    }),
     ("Inclination error", "di (deg)", |r| r.delta_i_deg),
     ("Eccentricity error", "de", |r| r.delta_e),
-    ("Propellant reserve", "last-stage propellant left (kg)", |r| r.reserve_kg),
+    (
+        "Propellant reserve",
+        "last-stage propellant left (kg)",
+        |r| r.reserve_kg,
+    ),
 ];
 
 /// Histograms of the errors and the reserve (runs flown to cut-off).
@@ -42,7 +48,11 @@ pub fn render_histograms(title: &str, rows: &[RunRow]) -> Result<String, Error> 
                 &[format!("{flown} of {} runs flown to cut-off", rows.len())],
             )?;
             for (&(name, x_label, get), cell) in HISTOGRAMS.iter().zip(body.split_evenly((2, 3))) {
-                let v: Vec<f64> = rows.iter().filter_map(get).filter(|x| x.is_finite()).collect();
+                let v: Vec<f64> = rows
+                    .iter()
+                    .filter_map(get)
+                    .filter(|x| x.is_finite())
+                    .collect();
                 histogram(&cell, name, x_label, &v)?;
             }
             root.present()?;
@@ -80,7 +90,10 @@ fn histogram(area: &Area, title: &str, x_label: &str, v: &[f64]) -> DrawResult<(
         .draw()?;
     chart.draw_series(counts.iter().enumerate().map(|(k, &c)| {
         let a = x0 + k as f64 * width;
-        Rectangle::new([(a, 0.0), (a + width, c as f64)], color(0).mix(0.7).filled())
+        Rectangle::new(
+            [(a, 0.0), (a + width, c as f64)],
+            color(0).mix(0.7).filled(),
+        )
     }))?;
     if v.is_empty() {
         chart.plotting_area().strip_coord_spec().draw(&Text::new(
@@ -96,9 +109,16 @@ fn histogram(area: &Area, title: &str, x_label: &str, v: &[f64]) -> DrawResult<(
 /// orbit (failed runs without a cut-off have no point and are counted in the header).
 fn worst(rows: &[RunRow]) -> Vec<&RunRow> {
     let mut by_reserve: Vec<&RunRow> = rows.iter().filter(|r| r.reserve_kg.is_some()).collect();
-    by_reserve.sort_by(|a, b| a.reserve_kg.partial_cmp(&b.reserve_kg).unwrap_or(std::cmp::Ordering::Equal));
+    by_reserve.sort_by(|a, b| {
+        a.reserve_kg
+            .partial_cmp(&b.reserve_kg)
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
     let mut out: Vec<&RunRow> = by_reserve.into_iter().take(WORST).collect();
-    for r in rows.iter().filter(|r| !r.outcome.success() && r.reserve_kg.is_some()) {
+    for r in rows
+        .iter()
+        .filter(|r| !r.outcome.success() && r.reserve_kg.is_some())
+    {
         if !out.iter().any(|o| o.run == r.run) {
             out.push(r);
         }
@@ -109,8 +129,20 @@ fn worst(rows: &[RunRow]) -> Vec<&RunRow> {
 /// Scatter of dr against dV and of the reserve against peak q, worst runs labelled.
 pub fn render_worst(title: &str, rows: &[RunRow]) -> Result<String, Error> {
     let panels: [(&str, &str, &str, Column, Column); 2] = [
-        ("Insertion errors", "dr (m)", "dV (m/s)", |r| r.delta_r_m, |r| r.delta_v_mps),
-        ("Reserve and peak q", "peak q (Pa)", "reserve (kg)", |r| r.peak_q_pa, |r| r.reserve_kg),
+        (
+            "Insertion errors",
+            "dr (m)",
+            "dV (m/s)",
+            |r| r.delta_r_m,
+            |r| r.delta_v_mps,
+        ),
+        (
+            "Reserve and peak q",
+            "peak q (Pa)",
+            "reserve (kg)",
+            |r| r.peak_q_pa,
+            |r| r.reserve_kg,
+        ),
     ];
     let bad = worst(rows);
     let unflown = rows.iter().filter(|r| r.reserve_kg.is_none()).count();
@@ -155,11 +187,18 @@ pub fn render_worst(title: &str, rows: &[RunRow]) -> Result<String, Error> {
                     .label_style(("sans-serif", 11))
                     .light_line_style(RGBColor(235, 235, 235))
                     .draw()?;
-                chart.draw_series(pts.iter().map(|&p| Circle::new(p, 2, color(0).mix(0.6).filled())))?;
+                chart.draw_series(
+                    pts.iter()
+                        .map(|&p| Circle::new(p, 2, color(0).mix(0.6).filled())),
+                )?;
                 for r in &bad {
                     if let (Some(a), Some(b)) = (fx(r), fy(r)) {
                         if a.is_finite() && b.is_finite() {
-                            chart.draw_series(std::iter::once(Circle::new((a, b), 4, color(1).filled())))?;
+                            chart.draw_series(std::iter::once(Circle::new(
+                                (a, b),
+                                4,
+                                color(1).filled(),
+                            )))?;
                             chart.draw_series(std::iter::once(Text::new(
                                 format!("{}", r.run),
                                 (a, b),
