@@ -9,6 +9,7 @@ pub mod plot;
 pub mod profile;
 pub mod summary;
 pub mod sweep;
+pub mod tolerance;
 
 use crate::error::Error;
 use std::path::Path;

@@ -8,45 +8,7 @@ use crate::mission::{InsertionTolerance, OrbitElement, Target, TargetKind};
 use crate::model::planet::Planet;
 use serde::Serialize;
 
-/// One error against its bound.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ToleranceCheck {
-    /// The error's name as in summary.json's `errors` (`delta_r_m`, ...).
-    pub name: &'static str,
-    pub error: f64,
-    pub tolerance: f64,
-    /// |error| <= tolerance (false for a non-finite error).
-    pub within: bool,
-}
-
-impl ToleranceCheck {
-    fn new(name: &'static str, error: f64, tolerance: f64) -> Self {
-        Self {
-            name,
-            error,
-            tolerance,
-            within: error.abs() <= tolerance,
-        }
-    }
-
-    /// |error| / tolerance (infinite for a non-finite error).
-    pub fn ratio(&self) -> f64 {
-        let r = self.error.abs() / self.tolerance;
-        if r.is_nan() {
-            f64::INFINITY
-        } else {
-            r
-        }
-    }
-
-    /// "delta_r_m = -1.335e5 (tolerance 10)".
-    pub fn describe(&self) -> String {
-        format!(
-            "{} = {:.4e} (tolerance {})",
-            self.name, self.error, self.tolerance
-        )
-    }
-}
+pub use super::tolerance::ToleranceCheck;
 
 /// The errors the target constrains, each against its tolerance. Kinds `four` and `five`:
 /// the Table 6.12 errors (dr, dV, dgamma, di, de, and dOmega where the node is fixed);

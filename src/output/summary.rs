@@ -118,7 +118,7 @@ pub struct TruthCheck {
     pub within_tolerance: bool,
     pub tolerance: crate::mission::InsertionTolerance,
     /// The error with the largest |error| / tolerance.
-    pub largest_error: Option<super::outcome::ToleranceCheck>,
+    pub largest_error: Option<super::tolerance::ToleranceCheck>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
