@@ -1,7 +1,8 @@
 //! Top-level error type and the exit codes of the `ascent` binary.
 //!
 //! Exit codes: the table `EXIT_STATUSES` of the command line (0 success; 1 a solver did not converge or
-//! another run-time failure; 2 bad input; 3 the orbit was not reached).
+//! another run-time failure; 2 bad input; 3 the orbit was not reached: a `fly` outside its
+//! insertion tolerances, a `montecarlo` campaign with any run that did not reach it).
 
 use thiserror::Error;
 
@@ -44,6 +45,10 @@ pub enum Error {
     Output(String),
     #[error("{0}")]
     Other(String),
+    /// The flight (or campaign) ran, its outputs are written, and the orbit was not
+    /// reached (exit 3).
+    #[error("{0}")]
+    OrbitMissed(String),
 }
 
 impl Error {
@@ -57,6 +62,7 @@ impl Error {
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Input(_) => 2,
+            Error::OrbitMissed(_) => 3,
             _ => 1,
         }
     }

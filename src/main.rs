@@ -1,7 +1,9 @@
 //! `ascent` binary: parse the command line, dispatch, map errors to exit codes
 //! (see [`ascent::error::Error::exit_code`]: 2 bad input, 1 failure).
 
-use ascent::cli::{check, completions, export, fly, plan, plot, robustness, sweep, Cli, Command};
+use ascent::cli::{
+    check, completions, export, fly, montecarlo, plan, plot, robustness, sweep, Cli, Command,
+};
 use clap::Parser;
 
 fn main() {
@@ -17,6 +19,8 @@ fn main() {
         Command::Completions(args) => completions::run_completions(args),
         Command::Man(args) => completions::run_man(args),
         Command::Schema(args) => completions::run_schema(args),
+        Command::Montecarlo(args) => montecarlo::run(args),
+        Command::Merge(args) => montecarlo::run_merge(args),
     };
     if let Err(e) = result {
         if e.is_broken_pipe() {

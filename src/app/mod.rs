@@ -4,6 +4,7 @@
 pub mod export;
 pub mod fly;
 pub mod isolate;
+pub mod montecarlo;
 pub mod plan;
 pub mod progress;
 pub mod robustness;

@@ -4,6 +4,7 @@
 
 use crate::error::Error;
 use crate::mission::Mission;
+use crate::output::outcome::{insertion_checks, largest};
 use crate::output::summary::{Insertion, JunctionDifference, TruthCheck};
 use crate::truth::{
     start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings, TruthState,
@@ -116,6 +117,14 @@ pub fn truth_check(
     } else {
         (None, None)
     };
+    let tolerance = mission.truth.check_tolerance;
+    let checks = insertion_checks(
+        &insertion,
+        &errors,
+        &mission.target,
+        &mission.planet,
+        &tolerance,
+    );
     Ok(TruthCheck {
         final_mass_kg: f.mass_kg,
         final_s: f.t_s,
@@ -123,5 +132,8 @@ pub fn truth_check(
         errors,
         at_tau1,
         vacuum_only,
+        within_tolerance: checks.iter().all(|c| c.within),
+        tolerance,
+        largest_error: largest(&checks).cloned(),
     })
 }

@@ -6,6 +6,7 @@ pub mod check;
 pub mod completions;
 pub mod export;
 pub mod fly;
+pub mod montecarlo;
 pub mod plan;
 pub mod plot;
 pub mod robustness;
@@ -31,7 +32,7 @@ pub const EXIT_STATUSES: &[(i32, &str)] = &[
     ),
     (
         3,
-        "the orbit was not reached: a `fly` whose insertion is outside the target tolerances",
+        "the orbit was not reached: a `fly` whose insertion is outside the target tolerances, or a `montecarlo` campaign with any run that did not reach it (its outputs are written)",
     ),
 ];
 
@@ -85,4 +86,9 @@ pub enum Command {
     Man(completions::ManArgs),
     /// Print the JSON Schema of summary.json of plan or fly.
     Schema(completions::SchemaArgs),
+    /// Fly a dispersion campaign (Monte Carlo) of closed-loop flights, in parallel or as
+    /// one shard of a job array; rows, statistics and plots in a directory.
+    Montecarlo(montecarlo::MonteCarloArgs),
+    /// Merge the shard directories of one campaign into its rows and statistics.
+    Merge(montecarlo::MergeArgs),
 }

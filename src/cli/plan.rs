@@ -87,6 +87,13 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
             line += &format!(", dargp {d:.5} deg");
         }
         println!("{line}");
+        if !t.within_tolerance {
+            eprintln!(
+                "warning: {}: the open-loop truth check misses [truth.check_tolerance]: largest error {} (the plan is written; closed-loop flight re-plans this away)",
+                s.mission,
+                t.largest_error.as_ref().map_or("none".to_string(), |c| c.describe())
+            );
+        }
     }
     println!(
         "wrote {}/summary.json and {}/profile.csv",

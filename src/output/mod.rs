@@ -2,14 +2,17 @@
 //! written to a temporary sibling and renamed into place, so a reader never sees a
 //! half-written file.
 
+pub mod campaign_row;
 pub mod dir;
 pub mod flight;
 pub mod oem;
+pub mod outcome;
 pub mod plot;
 pub mod profile;
 pub mod schema;
 pub mod summary;
 pub mod sweep;
+pub mod tolerance;
 
 use crate::error::Error;
 use std::path::Path;

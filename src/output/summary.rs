@@ -135,6 +135,11 @@ pub struct TruthCheck {
     /// From lift-off: the insertion errors of the vacuum part flown alone from the planned
     /// x(tau_1) (the vacuum part's share).
     pub vacuum_only: Option<InsertionErrors>,
+    /// Every error the target constrains within `[truth.check_tolerance]`.
+    pub within_tolerance: bool,
+    pub tolerance: crate::mission::InsertionTolerance,
+    /// The error with the largest |error| / tolerance.
+    pub largest_error: Option<super::tolerance::ToleranceCheck>,
 }
 
 /// Truth minus plan at tau_1.
