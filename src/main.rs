@@ -19,6 +19,9 @@ fn main() {
         Command::Schema(args) => completions::run_schema(args),
     };
     if let Err(e) = result {
+        if e.is_broken_pipe() {
+            return;
+        }
         eprintln!("error: {e}");
         std::process::exit(e.exit_code());
     }

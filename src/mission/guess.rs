@@ -1,8 +1,9 @@
 //! The junction guess of the lift-off plan (`[guess]`, `robustness.guesses`): the state at
 //! tau_1 the first junction iteration (Sec. 5.1) starts from, checked against the site.
 
-use super::checks::{closed, issue, join, positive, Checked};
+use super::checks::{above_upto, closed, issue, join, num, Checked};
 use super::derived::inclination_reachable;
+use super::plausible::MAX_GUESS_SPEED_MPS;
 use super::raw::RawGuess;
 use super::{JunctionGuess, Start};
 use crate::model::planet::LaunchSite;
@@ -28,19 +29,31 @@ pub(super) fn validate_guess(
     if !(r1_km.is_finite() && r1_km > 0.0 && r1_km <= 1000.0) {
         return Err(issue(
             join(prefix, "r1_km"),
-            format!("expected a junction altitude in (0, 1000] km, got {r1_km}"),
+            format!(
+                "expected a junction altitude in (0, 1000] km, got {}",
+                num(r1_km)
+            ),
         ));
     }
     let gamma1_deg = raw.gamma1_deg;
     if !(gamma1_deg.is_finite() && gamma1_deg.abs() < 90.0) {
         return Err(issue(
             join(prefix, "gamma1_deg"),
-            format!("expected a flight-path angle in (-90, 90) deg, got {gamma1_deg}"),
+            format!(
+                "expected a flight-path angle in (-90, 90) deg, got {}",
+                num(gamma1_deg)
+            ),
         ));
     }
     Ok(JunctionGuess {
         r1_km,
-        v1_mps: positive(&join(prefix, "v1_mps"), raw.v1_mps, "m/s")?,
+        v1_mps: above_upto(
+            &join(prefix, "v1_mps"),
+            raw.v1_mps,
+            0.0,
+            MAX_GUESS_SPEED_MPS,
+            "m/s",
+        )?,
         gamma1_deg,
         inclination_deg: reachable_inclination(
             &join(prefix, "inclination_deg"),

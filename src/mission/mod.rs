@@ -9,6 +9,7 @@ mod guess;
 mod input_error;
 pub mod load;
 pub mod overrides;
+pub mod plausible;
 pub mod raw;
 mod robustness;
 pub mod validate;

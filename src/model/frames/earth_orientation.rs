@@ -19,7 +19,7 @@
 //! - B, the frame bias GCRF -> J2000 (IERS Conventions 2003, Ch. 5:
 //!   xi_0 = -16.617 mas, eta_0 = -6.8192 mas, d alpha_0 = -14.6 mas): [`frame_bias`].
 //!
-//! Accuracy (`tests/frames_erfa.rs` against ERFA's values in `tests/data/frames_erfa.csv`,
+//! Accuracy (`tests/val_frames_erfa.rs` against ERFA's values in `tests/data/frames_erfa.csv`,
 //! written by `tests/val_frames.py`, 11 epochs 1995-2049): the chain reproduces ERFA's
 //! IAU 1976/1980 chain within 0.7 mas (2 cm at 7000 km; the series truncation bounds it
 //! by 2 mas); the IAU 1976/1980 model itself departs from the IAU 2006/2000A GCRS by its

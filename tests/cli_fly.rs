@@ -2,25 +2,8 @@
 //! contract (docs/output-format.md), `--quiet`, and the exit status without a plan.
 
 mod common;
-
+use common::cli::{ascent, shipped as mission, tmpdir};
 use std::path::PathBuf;
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-fly-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
 
 fn fly(tag: &str, name: &str, extra: &[&str]) -> (PathBuf, std::process::Output) {
     let out = tmpdir(tag);
@@ -157,7 +140,7 @@ fn bad_guidance_input_exits_2() {
     let cases = [
         (
             "guidance.endgame_s=-1",
-            "guidance.endgame_s: expected a finite value >= 0 s, got -1",
+            "guidance.endgame_s: expected a value in [0, 60] s, got -1",
         ),
         (
             "guidance.junction_tolerance=0",

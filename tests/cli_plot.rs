@@ -1,25 +1,10 @@
 //! `ascent plot` and `ascent sweep --plot` end to end through the binary: the SVG parses,
 //! carries the panel titles, the legend and the notes; bad input exits 2 naming the file.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-plot-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+mod common;
+use common::cli::{ascent, shipped as mission, tmpdir_created as tmpdir};
+use std::path::Path;
+use std::process::Output;
 
 fn ok(out: Output) -> Output {
     assert!(
@@ -234,7 +219,8 @@ fn sweep_plot_draws_three_panels_and_keeps_stdout_for_results() {
 fn sweep_plot_notes_failed_cases() {
     let d = tmpdir("sweepfail");
     let svg = d.join("sweep.svg");
-    ok(ascent()
+    // Every case fails: the sweep exits 1 after writing its rows and the plot.
+    let o = ascent()
         .arg("sweep")
         .arg(mission("ch6-m1.toml"))
         .args([
@@ -244,7 +230,8 @@ fn sweep_plot_notes_failed_cases() {
         .args(["--set", "vacuum.max_iterations=2", "--quiet", "--plot"])
         .arg(&svg)
         .output()
-        .unwrap());
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
     let texts = svg_texts(&svg);
     assert!(
         texts.iter().any(|t| t == "2 failed case(s) left out"),

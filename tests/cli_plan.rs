@@ -1,25 +1,7 @@
 //! `ascent plan` and `ascent sweep` end to end through the binary.
 
 mod common;
-
-use std::path::PathBuf;
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use common::cli::{ascent, shipped as mission, tmpdir};
 
 #[test]
 fn plan_writes_summary_and_profile() {
@@ -154,7 +136,8 @@ fn sweep_writes_one_row_per_case_and_failures_are_rows() {
         .args(["--over", "vacuum.max_iterations=1:2:1", "--format", "jsonl"])
         .output()
         .unwrap();
-    assert!(st.status.success());
+    // Not every case converged: exit 1, every row still written.
+    assert_eq!(st.status.code(), Some(1));
     let text = String::from_utf8_lossy(&st.stdout);
     let rows: Vec<serde_json::Value> = text
         .lines()

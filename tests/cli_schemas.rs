@@ -1,5 +1,5 @@
 //! The JSON Schemas of summary.json (docs/schemas/) are those the Rust types generate
-//! (`UPDATE_SCHEMAS=1 cargo test --release --test schemas` rewrites them), and the
+//! (`UPDATE_SCHEMAS=1 cargo test --release --test cli_schemas` rewrites them), and the
 //! summaries `plan` and `fly` write validate against them.
 
 mod common;
@@ -21,7 +21,7 @@ fn shipped_schemas_are_generated_from_the_types() {
         let shipped = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
             shipped == fresh,
-            "{} is stale: regenerate with `UPDATE_SCHEMAS=1 cargo test --release --test schemas`",
+            "{} is stale: regenerate with `UPDATE_SCHEMAS=1 cargo test --release --test cli_schemas`",
             path.display()
         );
     }
