@@ -51,6 +51,9 @@ pub const FPI_REDUCTION: f64 = 0.1;
 /// tight unless it already was. The first solve (no jump known) is tight. Newton's
 /// quadratic convergence makes the saving about one iteration in four.
 pub const FD_REDUCTION: f64 = 1e-2;
+/// A warm-started junction iteration (in flight, a throttle update) solves tight once its
+/// jump is below this many tolerances (see `plan_leg`).
+pub const TIGHT_AHEAD: f64 = 10.0;
 
 /// How finely one junction iteration solves the FPI (or FD) problem ([`FPI_REDUCTION`],
 /// [`FD_REDUCTION`]).
@@ -199,6 +202,9 @@ pub struct AscentPlan {
     /// The costate jump |p_endo(tau_1) - p_vac(tau_1)| (zero up to the atmospheric
     /// boundary condition) and state jump at the last iteration.
     pub state_jump: f64,
+    /// The junction iteration's last Anderson secant pairs (its final iterate included):
+    /// the next in-flight re-plan starts its junction iteration from them.
+    pub junction_secants: Vec<crate::junction::accel::SecantPair>,
 }
 
 impl AscentPlan {
@@ -551,7 +557,17 @@ fn plan_leg(
     let mut endo_work = SolveReport::new(solver_name);
     let mut vac_work = SolveReport::new("ams");
     let mut first_profile_costate_pending = warm.is_none();
-    let mut accel = crate::junction::accel::Anderson::new(opts.anderson_depth, opts.relaxation);
+    // A warm start solved nearly the same junction map (the cycle before in flight, the
+    // last throttle update from lift-off): its secant pairs make the first step a
+    // quasi-Newton step (dropped if a step makes the jump grow).
+    let mut accel = match warm {
+        Some(w) => crate::junction::accel::Anderson::seeded(
+            opts.anderson_depth,
+            opts.relaxation,
+            &w.junction_secants,
+        ),
+        None => crate::junction::accel::Anderson::new(opts.anderson_depth, opts.relaxation),
+    };
     let (mut tight, mut last_jump) = (false, None);
     let mut jumps = Vec::new();
     // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
@@ -636,6 +652,9 @@ fn plan_leg(
         endo_work.absorb(&endo_report);
         let (x1_new, _) = split(nodes.last().expect("nodes"));
         let jump = (x1_new - x1).norm();
+        if last_jump.is_some_and(|j| jump > j) {
+            accel.drop_prior();
+        }
         diagnostics().iteration("junction", k, jump);
         diagnostics().event(
             "junction",
@@ -651,7 +670,15 @@ fn plan_leg(
                 EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(opts.endo_floor),
                 EndoSolver::Fpi => res <= fpi_options(mission).outer_tol.max(opts.endo_floor),
             };
-        tight |= jump <= opts.tolerance;
+        // Warm-started, the secant-accelerated junction gains more than a factor
+        // TIGHT_AHEAD per iteration near the end: a jump within that factor of the
+        // tolerance makes the next solve the tight one (else an inexact solve that meets
+        // the tolerance would be repeated tight).
+        let tight_below = match warm {
+            Some(_) => TIGHT_AHEAD * opts.tolerance,
+            None => opts.tolerance,
+        };
+        tight |= jump <= tight_below;
         last_jump = Some(jump);
         jumps.push(jump);
         if jump <= opts.tolerance && precise {
@@ -672,6 +699,7 @@ fn plan_leg(
                 vacuum_work: vac_work,
                 junction_work,
                 state_jump: jump,
+                junction_secants: accel.secant_pairs(&x1, &x1_new),
             });
         }
         // Eq. 5.1, Anderson-accelerated (depth 0: the plain relaxation).

@@ -64,8 +64,8 @@ pub(crate) fn validate_mission(
     };
     let robustness =
         super::robustness::validate_robustness(&raw.robustness, &site, &start, &vehicle)?;
-    let epoch = validate_epoch(raw)?;
     let vacuum = validate_vacuum(&raw.vacuum, &planet)?;
+    let epoch = validate_epoch(raw)?;
     Ok(Mission {
         name: raw.name.clone(),
         file: file.to_path_buf(),
