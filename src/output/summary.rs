@@ -1,6 +1,6 @@
 //! `summary.json`: the plan (or flight) in numbers (SI units; angles in degrees).
 
-use crate::mission::{Target, TargetKind};
+use crate::mission::{OrbitElement, Target, TargetKind};
 use crate::model::elements;
 use crate::model::planet::Planet;
 use crate::solver::SolveReport;
@@ -54,16 +54,24 @@ pub struct Insertion {
     pub apogee_altitude_km: f64,
 }
 
-/// Insertion minus target, as Table 6.12 gives them.
+/// Insertion minus target, as Table 6.12 gives them, for the conditions the target
+/// constrains.
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct InsertionErrors {
-    pub dr_m: f64,
-    pub dv_mps: f64,
-    pub dgamma_deg: f64,
+    /// |r| - r*, |V| - V* and the flight-path angle against the perigee insertion
+    /// (Eqs. 4.15-4.16); None for a kind `elements` target without `"fpa"`, which leaves
+    /// the insertion point free along the orbit.
+    pub dr_m: Option<f64>,
+    pub dv_mps: Option<f64>,
+    pub dgamma_deg: Option<f64>,
     pub di_deg: f64,
     pub de: f64,
     /// Only for targets that fix the node.
     pub draan_deg: Option<f64>,
+    /// a - a* (m): kind `elements` targets listing `"a"`.
+    pub da_m: Option<f64>,
+    /// omega - omega* (deg): kind `elements` targets listing `"argp"`.
+    pub dargp_deg: Option<f64>,
 }
 
 impl Insertion {
@@ -91,10 +99,17 @@ impl Insertion {
         let e = target.eccentricity;
         let v_star = (planet.mu_m3_s2 * (1.0 + e) / r_star).sqrt();
         let wrap = |d: f64| (d + 180.0).rem_euclid(360.0) - 180.0;
+        let elements = target.kind == TargetKind::Elements;
+        let has = |el: OrbitElement| elements && target.elements.contains(&el);
+        let at_perigee = !elements || has(OrbitElement::FlightPath);
         InsertionErrors {
-            dr_m: self.radius_m - r_star,
-            dv_mps: self.speed_mps - v_star,
-            dgamma_deg: self.fpa_deg,
+            dr_m: at_perigee.then_some(self.radius_m - r_star),
+            dv_mps: at_perigee.then_some(self.speed_mps - v_star),
+            dgamma_deg: at_perigee.then_some(self.fpa_deg),
+            da_m: has(OrbitElement::SemiMajorAxis)
+                .then(|| 1e3 * self.semi_major_axis_km - r_star / (1.0 - e)),
+            dargp_deg: has(OrbitElement::ArgPerigee)
+                .then(|| wrap(self.arg_perigee_deg - target.arg_perigee_deg.unwrap_or(0.0))),
             di_deg: self.inclination_deg - target.inclination_deg,
             de: self.eccentricity - e,
             draan_deg: match target.kind {
@@ -114,6 +129,26 @@ pub struct TruthCheck {
     pub final_s: f64,
     pub insertion: Insertion,
     pub errors: InsertionErrors,
+    /// From lift-off: the truth at tau_1 minus the planned x(tau_1) (the atmospheric
+    /// part's share of the errors).
+    pub at_tau1: Option<JunctionDifference>,
+    /// From lift-off: the insertion errors of the vacuum part flown alone from the planned
+    /// x(tau_1) (the vacuum part's share).
+    pub vacuum_only: Option<InsertionErrors>,
+}
+
+/// Truth minus plan at tau_1.
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
+pub struct JunctionDifference {
+    /// |r_truth - r_plan| (m).
+    pub dposition_m: f64,
+    /// |V_truth - V_plan| (m/s).
+    pub dvelocity_mps: f64,
+    /// |r_truth| - |r_plan| (m).
+    pub dradius_m: f64,
+    /// |V_truth| - |V_plan| (m/s).
+    pub dspeed_mps: f64,
+    pub dmass_kg: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
@@ -164,8 +199,9 @@ pub struct Summary {
     pub insertion: Insertion,
     pub errors: InsertionErrors,
     pub peaks: Peaks,
-    /// Reference radius behind each vacuum arc's linear-gravity Schuler frequency (m).
-    pub gravity_reference_radius_m: Vec<f64>,
+    /// Reference radius behind the linear-gravity Schuler frequency of each sub-arc of
+    /// each vacuum arc (m).
+    pub gravity_reference_radius_m: Vec<Vec<f64>>,
     pub truth_check: Option<TruthCheck>,
     /// Wall time of the whole plan (ms): every solve (the throttle and junction fixed
     /// points, AMS, FD or FPI, the continuations) and the truth check; the `solvers[]`
