@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Dev check of src/frames/earth_orientation.rs against ERFA (pyerfa, the library under
-astropy): writes tests/data/frames_erfa.csv, which tests/frames_erfa.rs reads.
+astropy): writes tests/data/frames_erfa.csv, which tests/val_frames_erfa.rs reads.
 
 For each epoch and Earth-fixed state (ITRF with no polar motion, m and m/s) the CSV holds
 - the EME2000 state by ERFA's IAU 1976/1980 chain (pmat76, nut80 with all 106 terms,
