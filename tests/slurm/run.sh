@@ -2,7 +2,7 @@
 # Bring up a one-node Slurm on localhost (munged, slurmctld, slurmd, all under a temp
 # directory, on ports of their own), submit a 4-task array of a small campaign plus its
 # merge job (examples/slurm/submit.sh), wait for them (bounded), and stop the daemons it
-# started. Run by tests/slurm.rs (ASCENT_SLURM_TEST=1, set by .ci/run).
+# started. Run by tests/cli_slurm.rs (ASCENT_SLURM_TEST=1, set by .ci/run).
 #   tests/slurm/run.sh ASCENT_BINARY OUT_DIR RUNS SEED
 # Exits 0 when the merge job wrote OUT_DIR/merged/rows.jsonl; the caller compares rows.
 set -euo pipefail
