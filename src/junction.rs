@@ -199,12 +199,19 @@ impl AscentPlan {
     /// The atmospheric solution interpolated linearly in time between the nodes at `tau`
     /// (clamped to [tau0, tau_1]).
     pub fn node_at(&self, tau: f64) -> Y {
-        let bc = &self.boundary;
-        let s = ((tau - bc.tau0) / bc.h()).clamp(0.0, bc.n as f64);
-        let j = (s.floor() as usize).min(bc.n - 1);
-        let w = s - j as f64;
+        let (j, w) = self.boundary.locate(tau);
         self.nodes[j] * (1.0 - w) + self.nodes[j + 1] * w
     }
+}
+
+/// The staging times inside the atmospheric phase (every atmospheric segment's burnout
+/// but the last, which is tau_1): the nodes the grid must hold ([`Boundary::new`]).
+pub fn staging_events(model: &EndoModel) -> Vec<f64> {
+    let spans = model.history().spans();
+    spans[..spans.len().saturating_sub(1)]
+        .iter()
+        .map(|s| s.tau_end)
+        .collect()
 }
 
 fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
@@ -220,11 +227,17 @@ fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
     }
 }
 
-/// `plan`'s nodes interpolated linearly in time at the n + 1 nodes of [tau0, tau1]
+/// `plan`'s nodes interpolated linearly in time at the n + 1 nodes of `bc`
 /// (clamped to its own grid where the new one reaches beyond it).
-fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y> {
-    (0..=n)
-        .map(|i| plan.node_at(tau0 + (tau1 - tau0) * i as f64 / n as f64))
+fn resample_in_time(plan: &AscentPlan, bc: &Boundary) -> Vec<Y> {
+    (0..=bc.n)
+        .map(|i| {
+            plan.node_at(if bc.is_uniform() {
+                bc.tau0 + (bc.tau1 - bc.tau0) * i as f64 / bc.n as f64
+            } else {
+                bc.tau(i)
+            })
+        })
         .collect()
 }
 
@@ -232,11 +245,18 @@ fn resample_in_time(plan: &AscentPlan, tau0: f64, tau1: f64, n: usize) -> Vec<Y>
 /// the same vehicle from lift-off), each taken where `plan` had burned the same propellant
 /// ([`ThrustHistory::time_at_same_burn`]), interpolated linearly in time: a throttle change
 /// stretches the trajectory where it acts, not uniformly.
-fn resample_by_burn(plan: &AscentPlan, history: &ThrustHistory, n: usize) -> Vec<Y> {
+fn resample_by_burn(plan: &AscentPlan, history: &ThrustHistory, bc: &Boundary) -> Vec<Y> {
     let old = plan.model.history();
     let tau1 = history.tau1();
-    (0..=n)
-        .map(|i| plan.node_at(old.time_at_same_burn(history, tau1 * i as f64 / n as f64)))
+    (0..=bc.n)
+        .map(|i| {
+            let tau = if bc.is_uniform() {
+                tau1 * i as f64 / bc.n as f64
+            } else {
+                tau1 * bc.fraction(i)
+            };
+            plan.node_at(old.time_at_same_burn(history, tau))
+        })
         .collect()
 }
 
@@ -247,7 +267,7 @@ fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
     let w = r_pad.powf(-1.5);
     (0..=bc.n)
         .map(|i| {
-            let s = i as f64 / bc.n as f64;
+            let s = bc.fraction(i);
             let x = guess.state_at_fraction(s);
             let p = costate::propagate(w, &bc.p1, bc.tau1 * (s - 1.0));
             join(&x, &p)
@@ -497,17 +517,18 @@ fn plan_leg(
         EndoSolver::Fd => "fd",
         EndoSolver::Fpi => "fpi",
     };
+    let grid = Boundary::new(tau0, tau1, n, x0, Half::zeros(), &staging_events(&model));
     // First x(tau_1) and profile.
     let (mut x1, mut profile, mut vac): (Half, Option<Vec<Y>>, Option<VacuumPlan>) = match warm {
         Some(w) => {
             let prof = match start {
                 Some(_) => {
-                    let mut p = resample_in_time(w, tau0, tau1, n);
+                    let mut p = resample_in_time(w, &grid);
                     let (_, p0) = split(&p[0]);
                     p[0] = join(&x0, &p0);
                     p
                 }
-                None => resample_by_burn(w, model.history(), n),
+                None => resample_by_burn(w, model.history(), &grid),
             };
             (
                 split(prof.last().expect("nodes")).0,
@@ -528,14 +549,7 @@ fn plan_leg(
             let sol = liftoff::solve(mission, &g).map_err(JunctionError::Guess)?;
             let x = sol.state_at_fraction(1.0);
             // Keep the guess for the first profile.
-            let bc = Boundary {
-                tau0: 0.0,
-                tau1,
-                n,
-                x0,
-                p1: Half::zeros(),
-            };
-            let prof: Vec<Y> = initial_profile(&sol, &bc);
+            let prof: Vec<Y> = initial_profile(&sol, &grid);
             (x, Some(prof), None)
         }
     };
@@ -590,19 +604,13 @@ fn plan_leg(
         vac_work.wall_ms += plan.report.wall_ms;
         let (_, p1) = plan.setup.problem.arc_start(&plan.z, 0);
         // Step 3: the atmospheric TPBVP with x(tau0) = x0, p(tau_1) = p1.
-        let bc = Boundary {
-            tau0,
-            tau1,
-            n,
-            x0,
-            p1,
-        };
+        let bc = Boundary::new(tau0, tau1, n, x0, p1, &staging_events(&model));
         let mut guess = profile.take().expect("profile");
         if first_profile_costate_pending {
             let w = x0.fixed_rows::<3>(0).norm().powf(-1.5);
             for (i, y) in guess.iter_mut().enumerate() {
                 let (x, _) = split(y);
-                let t = tau1 * (i as f64 / n as f64 - 1.0);
+                let t = tau1 * (bc.fraction(i) - 1.0);
                 *y = join(&x, &costate::propagate(w, &p1, t));
             }
             first_profile_costate_pending = false;

@@ -55,13 +55,10 @@ pub fn continue_in_mesh(
             bc.n
         ));
     }
-    let coarse = Boundary {
-        n: coarse_n,
-        ..bc.clone()
-    };
-    let (nodes, its, _, ms) = solve(model, &coarse, &regrid(guess, coarse_n))
+    let coarse = bc.with_n(coarse_n);
+    let (nodes, its, _, ms) = solve(model, &coarse, &regrid_onto(guess, bc, &coarse))
         .map_err(|e| format!("on the coarse grid of {coarse_n} intervals: {e}"))?;
-    let (fine, its_fine, res, ms_fine) = solve(model, bc, &regrid(&nodes, bc.n)).map_err(|e| {
+    let (fine, its_fine, res, ms_fine) = solve(model, bc, &regrid_onto(&nodes, &coarse, bc)).map_err(|e| {
         format!(
             "on the grid of {} intervals from the coarse solution: {e}",
             bc.n
@@ -83,6 +80,20 @@ pub fn regrid(nodes: &[Y], n: usize) -> Vec<Y> {
             } else {
                 nodes[j] * (1.0 - w) + nodes[j + 1] * w
             }
+        })
+        .collect()
+}
+
+/// Resample a nodal profile on the grid of `from` onto the grid of `to` (same span):
+/// [`regrid`] by node index when both are uniform, else linear in time.
+pub fn regrid_onto(nodes: &[Y], from: &Boundary, to: &Boundary) -> Vec<Y> {
+    if from.is_uniform() && to.is_uniform() {
+        return regrid(nodes, to.n);
+    }
+    (0..=to.n)
+        .map(|i| {
+            let (j, w) = from.locate(to.tau(i));
+            nodes[j] * (1.0 - w) + nodes[j + 1] * w
         })
         .collect()
 }

@@ -255,6 +255,14 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
             "initial guess (Sec. 7.3): r1 {} km, v1 {} m/s, gamma1 {} deg, i {} deg",
             g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
         )?,
+        None if m.start == crate::mission::Start::Liftoff => {
+            let g = crate::vacuum::liftoff::default_guess(m);
+            writeln!(
+                s,
+                "initial guess: default, from a pitch-program flight of the vehicle: r1 {:.1} km, v1 {:.1} m/s, gamma1 {:.2} deg, i {} deg",
+                g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
+            )?
+        }
         None => writeln!(s, "initial guess: default")?,
     }
     let tr = &m.truth;

@@ -159,7 +159,6 @@ fn residual<R: Rhs + ?Sized>(
     e: &mut [Y],
     memo: &mut [Memo],
 ) -> Result<(f64, f64), usize> {
-    let h = bc.h();
     let n = bc.n;
     let (x_first, _) = split(&y[0]);
     let (_, p_last) = split(&y[n]);
@@ -169,7 +168,7 @@ fn residual<R: Rhs + ?Sized>(
         let mid = (y[i] + y[i - 1]) * 0.5;
         let (f, m) = rhs.rhs_memo(grid::tau_mid(bc, i), &mid);
         memo[i - 1] = m;
-        e[i] = y[i] - y[i - 1] - f * h;
+        e[i] = y[i] - y[i - 1] - f * bc.step(i);
         if !e[i].iter().all(|v| v.is_finite()) {
             return Err(i);
         }
@@ -191,7 +190,7 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     opts.validate()?;
     grid::check(bc, guess)?;
     let rhs = Counted::new(rhs);
-    let (n, h) = (bc.n, bc.h());
+    let n = bc.n;
     let mut y = guess.to_vec();
     let mut trial = y.clone();
     let mut e = vec![Y::zeros(); n + 2];
@@ -224,7 +223,8 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             ws.start(&r0);
             for i in 1..=n {
                 let mid = (y[i] + y[i - 1]) * 0.5;
-                let jh = rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &memo[i - 1]) * (0.5 * h);
+                let jh = rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &memo[i - 1])
+                    * (0.5 * bc.step(i));
                 ws.push(&(-eye - jh), &(eye - jh), &(-e[i]))
                     .map_err(singular)?;
             }
@@ -315,13 +315,7 @@ mod tests {
     #[test]
     fn fd_gives_up_after_consecutive_stalled_iterations() {
         let h = 0.5;
-        let bc = Boundary {
-            tau0: 0.0,
-            tau1: h,
-            n: 1,
-            x0: Half::zeros(),
-            p1: Half::zeros(),
-        };
+        let bc = Boundary::new(0.0, h, 1, Half::zeros(), Half::zeros(), &[]);
         let guess = vec![Y::zeros(), join(&Half::repeat(1e4), &Half::zeros())];
         let rhs = Overshoot { h };
         let (y, report) = solve_fd(&rhs, &bc, &guess, &FdOptions::default()).unwrap();

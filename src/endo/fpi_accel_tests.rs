@@ -46,13 +46,7 @@ impl Rhs for Bent {
 }
 
 fn bent_bc() -> Boundary {
-    Boundary {
-        tau0: 0.0,
-        tau1: 1.0,
-        n: 40,
-        x0: Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]),
-        p1: Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]),
-    }
+    Boundary::new(0.0, 1.0, 40, Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]), Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]), &[])
 }
 
 /// The analytic Jacobian of [`Bent`] against central differences (the shared helper's

@@ -1,5 +1,5 @@
-//! What both atmospheric solvers share: the uniform grid of Sec. 5.2.1 (tau_i = i h,
-//! tau_{i-1/2} = tau_i - h/2), the checks of a [`Boundary`] and of an initial profile, and
+//! What both atmospheric solvers share: the grid of Sec. 5.2.1 (tau_i = i h,
+//! tau_{i-1/2} = tau_i - h/2, or nodes on the staging events: [`Boundary`]), the checks of a [`Boundary`] and of an initial profile, and
 //! evaluation counting.
 
 use super::bvp::{Boundary, Jac, Memo, Rhs, Y};
@@ -73,7 +73,7 @@ pub fn check(bc: &Boundary, guess: &[Y]) -> Result<(), SetupError> {
 
 /// The midpoint tau_{i-1/2} = (i - 1/2) h of interval i = 1..N (Eq. 5.5).
 pub fn tau_mid(bc: &Boundary, i: usize) -> f64 {
-    bc.tau0 + (i as f64 - 0.5) * bc.h()
+    bc.tau_mid(i)
 }
 
 /// The flat profile y_i = (x0, p1) at every node: a start for either solver when nothing
@@ -124,13 +124,7 @@ mod tests {
     use crate::endo::bvp::Half;
 
     fn bc(n: usize) -> Boundary {
-        Boundary {
-            tau0: 0.0,
-            tau1: 0.2,
-            n,
-            x0: Half::repeat(1.0),
-            p1: Half::repeat(2.0),
-        }
+        Boundary::new(0.0, 0.2, n, Half::repeat(1.0), Half::repeat(2.0), &[])
     }
 
     #[test]

@@ -390,11 +390,11 @@ pub(crate) fn state_sweep<R: Rhs + ?Sized>(
     cache: &mut [Option<Mat6>],
     mut k: Option<&mut [usize]>,
 ) -> Result<SweepCount, NodeFailure> {
-    let h = bc.h();
     let mut count = SweepCount::default();
     x[0] = bc.x0;
     for i in 1..=bc.n {
         let (tau, xa, pm) = (tau_mid(bc, i), x[i - 1], (p[i] + p[i - 1]) * 0.5);
+        let h = bc.step(i);
         let g = |z: &Half, need: bool| zeta(rhs, tau, h, &xa, &pm, z, need);
         let z0 = if warm { x[i] } else { xa };
         let (z, its) = iterate(g, z0, xa, s, &mut cache[i], &mut count).map_err(
@@ -427,11 +427,11 @@ pub(crate) fn costate_sweep<R: Rhs + ?Sized>(
     cache: &mut [Option<Mat6>],
     mut k: Option<&mut [usize]>,
 ) -> Result<SweepCount, NodeFailure> {
-    let h = bc.h();
     let mut count = SweepCount::default();
     p[bc.n] = bc.p1;
     for i in (1..=bc.n).rev() {
         let (tau, pb, xm) = (tau_mid(bc, i), p[i], (x[i] + x[i - 1]) * 0.5);
+        let h = bc.step(i);
         let g = |z: &Half, need: bool| eta(rhs, tau, h, &xm, &pb, z, need);
         let z0 = if warm { p[i - 1] } else { pb };
         let (z, its) = iterate(g, z0, pb, s, &mut cache[i - 1], &mut count).map_err(

@@ -11,6 +11,7 @@ pub mod raw;
 mod robustness;
 pub mod validate;
 pub mod vehicle_file;
+mod vehicle_parts;
 
 pub use derived::{inclination_reachable, launch_azimuth_deg};
 pub use load::{load_guesses, load_mission, load_vehicle};

@@ -15,12 +15,65 @@ use std::fmt;
 #[serde(deny_unknown_fields)]
 pub struct RawVehicle {
     pub name: String,
-    pub liftoff_mass_kg: f64,
+    /// Required with `[[segments]]`; derived (and rejected) with `[[parts]]`.
+    pub liftoff_mass_kg: Option<f64>,
     pub reference_area_m2: f64,
     #[serde(default)]
     pub limits: RawLimits,
-    pub segments: Vec<RawSegment>,
+    /// Exactly one of `segments` and `parts`.
+    pub segments: Option<Vec<RawSegment>>,
+    pub parts: Option<Vec<RawPart>>,
     pub aero: RawAero,
+}
+
+/// One `[[parts]]` entry: a booster set, a stage, a payload or a fairing.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPart {
+    pub name: String,
+    /// Identical units that burn and drop together (default 1).
+    pub count: Option<u32>,
+    /// Per unit.
+    pub dry_mass_kg: f64,
+    /// Per unit (default 0).
+    pub propellant_kg: Option<f64>,
+    /// Full-throttle burn time; sets the mass flow instead of the engines' isp_s or
+    /// mass_flow_kg_s.
+    pub burn_time_s: Option<f64>,
+    /// Per unit.
+    pub engines: Option<Vec<RawEngine>>,
+    pub ignite: Option<RawEvent>,
+    pub drop: Option<RawEvent>,
+    pub burn: Option<RawBurn>,
+    pub atmospheric: Option<bool>,
+}
+
+/// One `[[parts.engines]]` entry.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawEngine {
+    pub count: Option<u32>,
+    pub vacuum_thrust_n: f64,
+    pub isp_s: Option<f64>,
+    pub mass_flow_kg_s: Option<f64>,
+    pub back_pressure: Option<RawBackPressure>,
+}
+
+/// `ignite` / `drop`: a word (`"liftoff"`, `"burnout"`, `"never"`) or a table
+/// (`{ time_s = ... }`, `{ after = "part" }`: at that part's burnout).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum RawEvent {
+    Word(String),
+    At(RawEventAt),
+}
+
+/// The table form of [`RawEvent`].
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawEventAt {
+    pub time_s: Option<f64>,
+    pub after: Option<String>,
 }
 
 /// `[limits]`: throttle settings and path-constraint limits.

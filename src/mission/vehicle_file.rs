@@ -23,17 +23,69 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
     if raw.name.trim().is_empty() {
         return Err(issue("name", "expected a non-empty vehicle name"));
     }
-    let liftoff_mass_kg = positive("liftoff_mass_kg", raw.liftoff_mass_kg, "kg")?;
     let reference_area_m2 = positive("reference_area_m2", raw.reference_area_m2, "m^2")?;
     let limits = validate_limits(&raw.limits)?;
-    if raw.segments.is_empty() {
+    let (liftoff_mass_kg, segments) = match (&raw.segments, &raw.parts) {
+        (Some(raw_segments), None) => {
+            let m = raw.liftoff_mass_kg.ok_or_else(|| {
+                issue(
+                    "liftoff_mass_kg",
+                    "a vehicle described by [[segments]] needs liftoff_mass_kg (kg)",
+                )
+            })?;
+            (positive("liftoff_mass_kg", m, "kg")?, validate_segments(raw_segments)?)
+        }
+        (None, Some(parts)) => {
+            if raw.liftoff_mass_kg.is_some() {
+                return Err(issue(
+                    "liftoff_mass_kg",
+                    "with [[parts]] the lift-off mass is the sum of the parts; leave liftoff_mass_kg out",
+                ));
+            }
+            super::vehicle_parts::segments_from_parts(parts)?
+        }
+        (Some(_), Some(_)) => {
+            return Err(issue(
+                "parts",
+                "give the vehicle as [[segments]] or as [[parts]], not both",
+            ))
+        }
+        (None, None) => {
+            return Err(issue(
+                "segments",
+                "expected [[segments]] (thrust segments) or [[parts]] (stages, boosters, payload)",
+            ))
+        }
+    };
+    check_segment_order(
+        &segments,
+        if raw.parts.is_some() { "parts" } else { "" },
+    )?;
+    let aero = validate_aero(&raw.aero)?;
+    let vehicle = Vehicle {
+        name: raw.name.clone(),
+        liftoff_mass_kg,
+        reference_area_m2,
+        segments,
+        aero,
+        limits,
+    };
+    if let Err(message) = mass_budget(&vehicle) {
+        return Err(issue("liftoff_mass_kg", message));
+    }
+    Ok(vehicle)
+}
+
+/// Check the `[[segments]]` entries.
+fn validate_segments(raw: &[RawSegment]) -> Checked<Vec<ThrustSegment>> {
+    if raw.is_empty() {
         return Err(issue(
             "segments",
             "expected at least one [[segments]] entry",
         ));
     }
-    let mut segments = Vec::with_capacity(raw.segments.len());
-    for (k, s) in raw.segments.iter().enumerate() {
+    let mut segments = Vec::with_capacity(raw.len());
+    for (k, s) in raw.iter().enumerate() {
         let seg = validate_segment(&format!("segments[{k}]"), s)?;
         if let Some(j) = segments
             .iter()
@@ -49,20 +101,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
         }
         segments.push(seg);
     }
-    check_segment_order(&segments)?;
-    let aero = validate_aero(&raw.aero)?;
-    let vehicle = Vehicle {
-        name: raw.name.clone(),
-        liftoff_mass_kg,
-        reference_area_m2,
-        segments,
-        aero,
-        limits,
-    };
-    if let Err(message) = mass_budget(&vehicle) {
-        return Err(issue("liftoff_mass_kg", message));
-    }
-    Ok(vehicle)
+    Ok(segments)
 }
 
 /// The lift-off mass must exceed all propellant and jettison mass, so that the vehicle
@@ -174,11 +213,19 @@ fn validate_segment(p: &str, s: &RawSegment) -> Checked<ThrustSegment> {
 
 /// Atmospheric segments first, then at least one vacuum segment; only the last segment
 /// may be `free` (its length is the optimiser's, Sec. 5.3).
-fn check_segment_order(segments: &[ThrustSegment]) -> Checked<()> {
+fn check_segment_order(segments: &[ThrustSegment], parts: &str) -> Checked<()> {
+    // With [[parts]] the segments are derived: name the part list and the segment.
+    let at = |k: usize, key: &str| {
+        if parts.is_empty() {
+            format!("segments[{k}].{key}")
+        } else {
+            format!("parts (derived segment {k}, {})", segments[k].name)
+        }
+    };
     let first_vacuum = segments.iter().position(|s| !s.atmospheric);
     let Some(first_vacuum) = first_vacuum else {
         return Err(issue(
-            format!("segments[{}].atmospheric", segments.len() - 1),
+            at(segments.len() - 1, "atmospheric"),
             "expected at least one segment with atmospheric = false (the vacuum portion after tau_1)",
         ));
     };
@@ -188,7 +235,7 @@ fn check_segment_order(segments: &[ThrustSegment]) -> Checked<()> {
         .position(|s| s.atmospheric)
     {
         return Err(issue(
-            format!("segments[{}].atmospheric", first_vacuum + k),
+            at(first_vacuum + k, "atmospheric"),
             "atmospheric segments must all come before the first vacuum segment",
         ));
     }
@@ -198,7 +245,7 @@ fn check_segment_order(segments: &[ThrustSegment]) -> Checked<()> {
         .position(|s| s.burn == BurnLength::Free)
     {
         return Err(issue(
-            format!("segments[{k}].burn"),
+            at(k, "burn"),
             "only the last segment may have burn = \"free\"; expected \"depletion\"",
         ));
     }

@@ -1,5 +1,6 @@
 //! Sampling the atmospheric part of a plan: the nodal solution of Eq. 5.5 interpolated
-//! linearly in time to every second (and tau_1), the body axis from the optimality
+//! linearly in time to every second (and tau_1 and every staging time inside the
+//! atmospheric phase), the body axis from the optimality
 //! condition (Eq. 3.32) at each sample.
 
 use crate::endo::bvp::split;
@@ -22,10 +23,22 @@ pub fn sample(
     let (t0_s, t1_s) = (sc.time_s(tau0), sc.time_s(tau1));
     let first = (t0_s / step_s).floor() as usize;
     let count = (t1_s / step_s).ceil() as usize;
-    let mut rows = Vec::with_capacity(count + 1 - first);
-    let mut steer = Vec::with_capacity(count + 1 - first);
-    for k in first..=count {
-        let t_s = (k as f64 * step_s).clamp(t0_s, t1_s);
+    let mut times: Vec<f64> = (first..=count)
+        .map(|k| (k as f64 * step_s).clamp(t0_s, t1_s))
+        .collect();
+    // A row at every staging inside the atmospheric phase (the grid has a node there).
+    let events = crate::junction::staging_events(&plan.model);
+    times.extend(
+        events
+            .iter()
+            .map(|&tau| sc.time_s(tau))
+            .filter(|&t| t > t0_s && t < t1_s),
+    );
+    times.sort_by(f64::total_cmp);
+    times.dedup_by(|b, a| *b - *a <= 1e-9);
+    let mut rows = Vec::with_capacity(times.len());
+    let mut steer = Vec::with_capacity(times.len());
+    for t_s in times {
         let tau = sc.time_nd(t_s);
         let y = plan.node_at(tau);
         let (x, _) = split(&y);

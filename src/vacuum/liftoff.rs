@@ -21,16 +21,11 @@ use nalgebra::{DVector, Vector3};
 /// points far above the horizontal.
 pub const LIFTOFF_ELEVATION_LADDER_DEG: [f64; 5] = [60.0, 45.0, 75.0, 30.0, 85.0];
 
-/// The default (r_1, v_1, gamma_1, i) when a mission gives no `[guess]`: 55 km, 2300 m/s,
-/// 20 deg (the middle of the dissertation's guesses, Tables 7.2-7.4) and the target's
+/// The default (r_1, v_1, gamma_1, i) when a mission gives no `[guess]`: derived from the
+/// vehicle by a quick pitch-program flight ([`super::pitch_program`]), the target's
 /// inclination.
 pub fn default_guess(mission: &Mission) -> JunctionGuess {
-    JunctionGuess {
-        r1_km: 55.0,
-        v1_mps: 2300.0,
-        gamma1_deg: 20.0,
-        inclination_deg: mission.target.inclination_deg,
-    }
+    super::pitch_program::derived_guess(mission)
 }
 
 /// The plane the lift-off guess starts in (step 1 of [`guess`]): one of the two planes

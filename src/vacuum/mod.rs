@@ -24,6 +24,7 @@ pub mod elements_target;
 pub mod guess;
 pub mod liftoff;
 pub mod newton;
+pub mod pitch_program;
 pub mod plan;
 pub mod profile;
 pub mod quadrature;

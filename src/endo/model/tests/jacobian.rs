@@ -578,13 +578,7 @@ fn fd_parity_in(frame: AeroFrame, tilt: f64, iterations: usize) {
         }
     }
     let p1: Half = yk.fixed_rows::<6>(6).into_owned();
-    let bc = Boundary {
-        tau0: 0.0,
-        tau1,
-        n,
-        x0,
-        p1,
-    };
+    let bc = Boundary::new(0.0, tau1, n, x0, p1, &[]);
     let guess: Vec<Y> = traj
         .iter()
         .map(|y| join(&y.fixed_rows::<6>(0).into_owned(), &p1))
