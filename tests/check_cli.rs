@@ -4,9 +4,9 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-const MISSIONS: [&str; 11] = [
+const MISSIONS: [&str; 12] = [
     "ch6-m1", "ch6-m2", "ch6-m3", "ch6-m4", "ch6-m5", "ch6-m6", "ch6-m7", "ch6-m8", "ch7-m1",
-    "ch7-m2", "ch7-m3",
+    "ch7-m2", "ch7-m3", "delta3",
 ];
 
 fn mission(name: &str) -> PathBuf {
@@ -43,7 +43,7 @@ fn help_lists_check() {
 }
 
 #[test]
-fn check_accepts_all_eleven_missions() {
+fn check_accepts_all_twelve_missions() {
     for name in MISSIONS {
         let path = mission(name);
         let o = ascent(&["check", path.to_str().unwrap()]);
@@ -53,11 +53,12 @@ fn check_accepts_all_eleven_missions() {
             text.starts_with(&format!("mission \"{name}\"")),
             "{name}: {text}"
         );
-        assert!(text.contains("vehicle \"generic\""), "{name}");
+        let vehicle = if name == "delta3" { "Delta III" } else { "generic" };
+        assert!(text.contains(&format!("vehicle \"{vehicle}\"")), "{name}");
         assert!(text.contains("launch azimuth"), "{name}");
         assert!(stderr(&o).is_empty(), "{name}: {}", stderr(&o));
     }
-    // Exactly these eleven missions are shipped.
+    // Exactly these twelve missions are shipped.
     let mut shipped: Vec<String> =
         std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("missions"))
             .unwrap()

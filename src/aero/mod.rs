@@ -6,10 +6,12 @@
 //! vehicle file.
 
 mod rational;
+pub mod table;
 #[cfg(test)]
 pub(crate) mod tests;
 
 pub use rational::{DENOMINATOR_SAMPLES, MAX_POWER};
+pub use table::{MachSpline, TableAero};
 use serde::Serialize;
 
 /// A rational fit in Mach number, as in Eqs. 8.43-8.48:
@@ -46,6 +48,8 @@ pub enum AeroModel {
     Rational(RationalAero),
     /// Drag only: force q*S*C_D against the relative velocity, no lift.
     DragOnly { cd: f64 },
+    /// Axial and normal coefficients from a Mach x alpha table ([`table`]).
+    Table(TableAero),
 }
 
 /// Axial and normal force coefficients with their partial derivatives in Mach number
@@ -191,6 +195,7 @@ impl AeroModel {
     pub fn forces(&self, mach: f64, alpha_rad: f64) -> (f64, f64, f64) {
         match self {
             AeroModel::Rational(r) => r.forces(mach, alpha_rad),
+            AeroModel::Table(t) => t.forces(mach, alpha_rad),
             &AeroModel::DragOnly { cd } => {
                 let (s, c) = alpha_rad.sin_cos();
                 (cd * c, cd * s, cd)
@@ -207,6 +212,7 @@ impl AeroModel {
     pub fn coefficients(&self, mach: f64, alpha_rad: f64) -> AeroCoefficients {
         match self {
             AeroModel::Rational(r) => r.coefficients(mach, alpha_rad),
+            AeroModel::Table(t) => t.coefficients(mach, alpha_rad),
             &AeroModel::DragOnly { cd } => {
                 let (s, c) = alpha_rad.sin_cos();
                 AeroCoefficients {
@@ -229,6 +235,7 @@ impl AeroModel {
     pub fn validate(&self) -> Result<(), String> {
         match self {
             AeroModel::Rational(r) => r.validate(),
+            AeroModel::Table(_) => Ok(()),
             &AeroModel::DragOnly { cd } => {
                 if cd.is_finite() && cd >= 0.0 {
                     Ok(())

@@ -135,6 +135,12 @@ fn write_vehicle(s: &mut String, v: &Vehicle) -> std::fmt::Result {
             r.mach_clamp
         )?,
         AeroModel::DragOnly { cd } => writeln!(s, "  aero: drag only, cd {cd}")?,
+        AeroModel::Table(t) => writeln!(
+            s,
+            "  aero: table {} ({} Mach numbers, quadratics in alpha, natural cubic splines in Mach)",
+            t.source,
+            t.fits[0].knots().len()
+        )?,
     }
     let l = &v.limits;
     write!(s, "  throttle: nominal {}, minimum {}", l.nominal, l.min)?;

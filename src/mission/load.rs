@@ -44,7 +44,9 @@ pub fn load_mission(path: &Path, overrides: &[String]) -> Result<Mission, InputE
     let vehicle_text = read(&vehicle_path, Some(&doc))?;
     let vehicle_doc = Doc::parse(&vehicle_path, &vehicle_text, &vehicle_set)?;
     let raw_vehicle: RawVehicle = vehicle_doc.deserialize()?;
-    let vehicle = validate_vehicle(&raw_vehicle).map_err(|i| vehicle_doc.error(i))?;
+    let vehicle_dir = vehicle_path.parent().unwrap_or(Path::new(""));
+    let vehicle =
+        validate_vehicle(&raw_vehicle, vehicle_dir).map_err(|i| vehicle_doc.error(i))?;
     validate_mission(&raw, vehicle, path).map_err(|i| doc.error(i))
 }
 
@@ -57,7 +59,7 @@ pub fn load_vehicle(path: &Path, overrides: &[String]) -> Result<Vehicle, InputE
     let text = read(path, None)?;
     let doc = Doc::parse(path, &text, &parsed)?;
     let raw: RawVehicle = doc.deserialize()?;
-    validate_vehicle(&raw).map_err(|i| doc.error(i))
+    validate_vehicle(&raw, path.parent().unwrap_or(Path::new(""))).map_err(|i| doc.error(i))
 }
 
 /// Read the `[[robustness.guesses]]` of another file (`ascent robustness --guesses FILE`;

@@ -125,6 +125,7 @@ pub struct RawBackPressure {
 pub enum RawAeroModel {
     Rational,
     DragOnly,
+    Table,
 }
 
 /// `[aero]`: the keys of both models; the validation pass checks which belong.
@@ -140,6 +141,8 @@ pub struct RawAero {
     pub cn1: Option<RawFit>,
     pub cn2: Option<RawFit>,
     pub cd: Option<f64>,
+    /// `model = "table"`: the CSV file, relative to the vehicle file.
+    pub table_csv: Option<String>,
 }
 
 /// `[aero.ca0]` etc.: one rational fit in Mach number (Eqs. 8.43-8.48).

@@ -19,7 +19,8 @@ const DENOMINATOR_SAMPLES: usize = 10_001;
 const MAX_POWER: u32 = 20;
 
 /// Check a raw vehicle and build the domain type.
-pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
+/// `dir` is the vehicle file's directory (an aerodynamic table's CSV path is relative to it).
+pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Checked<Vehicle> {
     if raw.name.trim().is_empty() {
         return Err(issue("name", "expected a non-empty vehicle name"));
     }
@@ -61,7 +62,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
         &segments,
         if raw.parts.is_some() { "parts" } else { "" },
     )?;
-    let aero = validate_aero(&raw.aero)?;
+    let aero = validate_aero(&raw.aero, dir)?;
     let vehicle = Vehicle {
         name: raw.name.clone(),
         liftoff_mass_kg,
@@ -252,7 +253,7 @@ fn check_segment_order(segments: &[ThrustSegment], parts: &str) -> Checked<()> {
     Ok(())
 }
 
-fn validate_aero(raw: &RawAero) -> Checked<AeroModel> {
+fn validate_aero(raw: &RawAero, dir: &std::path::Path) -> Checked<AeroModel> {
     let fits = [
         ("ca0", &raw.ca0),
         ("ca1", &raw.ca1),
@@ -261,7 +262,45 @@ fn validate_aero(raw: &RawAero) -> Checked<AeroModel> {
         ("cn1", &raw.cn1),
         ("cn2", &raw.cn2),
     ];
+    if raw.model != RawAeroModel::Table {
+        if raw.table_csv.is_some() {
+            return Err(issue(
+                "aero.table_csv",
+                "table_csv belongs to model = \"table\"",
+            ));
+        }
+    }
     match raw.model {
+        RawAeroModel::Table => {
+            if raw.cd.is_some() || raw.mach_clamp.is_some() {
+                return Err(issue(
+                    if raw.cd.is_some() { "aero.cd" } else { "aero.mach_clamp" },
+                    "model = \"table\" takes its coefficients from table_csv only",
+                ));
+            }
+            if let Some((name, _)) = fits.iter().find(|(_, f)| f.is_some()) {
+                return Err(issue(
+                    format!("aero.{name}"),
+                    "rational fits belong to model = \"rational\", not \"table\"",
+                ));
+            }
+            let file = raw.table_csv.as_ref().ok_or_else(|| {
+                issue(
+                    "aero.table_csv",
+                    "model = \"table\" needs table_csv (a CSV file, relative to the vehicle file)",
+                )
+            })?;
+            let path = dir.join(file);
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                issue(
+                    "aero.table_csv",
+                    format!("cannot read {}: {e}", path.display()),
+                )
+            })?;
+            let t = crate::aero::TableAero::from_csv(&text, file)
+                .map_err(|e| issue("aero.table_csv", format!("{}: {e}", path.display())))?;
+            Ok(AeroModel::Table(t))
+        }
         RawAeroModel::DragOnly => {
             if raw.mach_clamp.is_some() {
                 return Err(issue(

@@ -60,10 +60,11 @@ impl MachFits {
     /// The fits of `aero` at `mach` (clamped to [0, `mach_clamp`], slopes 0 outside it,
     /// as [`crate::aero::RationalAero::coefficients`]); none for a model without fits.
     pub fn new(aero: &AeroModel, mach: f64) -> Option<Self> {
-        let AeroModel::Rational(r) = aero else {
-            return None;
+        let [ca, cn] = match aero {
+            AeroModel::Rational(r) => r.fits_at(mach),
+            AeroModel::Table(t) => t.fits_at(mach),
+            AeroModel::DragOnly { .. } => return None,
         };
-        let [ca, cn] = r.fits_at(mach);
         Some(Self { ca, cn })
     }
 
@@ -238,7 +239,7 @@ impl<'a> AlphaSlice<'a> {
 
     pub fn new(aero: &'a AeroModel, mach: f64) -> Self {
         match aero {
-            AeroModel::Rational(_) => {
+            AeroModel::Rational(_) | AeroModel::Table(_) => {
                 let c = aero.coefficients(mach, 0.0);
                 Self::Quadratic {
                     ca: [c.ca, c.ca_alpha, 0.5 * c.ca_alpha2],

@@ -153,6 +153,15 @@ impl Coefficients {
                 let pow = |k: u32| table.pow(k);
                 Self::Rational(fits.map(|f| fit(f, m, inside, &pow)))
             }
+            AeroModel::Table(t) => {
+                // The splines' (value, slope, curvature); slopes 0 outside the grid.
+                let inside = if t.inside(mach) { 1.0 } else { 0.0 };
+                Self::Rational(t.taylor_at(mach).map(|(value, slope, curvature)| Taylor {
+                    value,
+                    slope: slope * inside,
+                    curvature: curvature * inside,
+                }))
+            }
             &AeroModel::DragOnly { cd } => Self::DragOnly(cd),
         }
     }
