@@ -4,9 +4,9 @@
 //! gives against the fits'.
 
 mod common;
-use ascent::aero::AeroModel;
+use ascent::model::aero::AeroModel;
 use ascent::mission::load_vehicle;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 use std::path::PathBuf;
 
 fn path(rel: &str) -> PathBuf {

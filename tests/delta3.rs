@@ -5,7 +5,7 @@
 //! comparison value here only.
 
 mod common;
-use ascent::run::plan::plan;
+use ascent::app::plan::plan;
 
 /// The published optimum: final mass (kg) and final time (s).
 const PUBLISHED_MASS_KG: f64 = 7529.712;

@@ -5,6 +5,8 @@
 
 mod checks;
 pub mod derived;
+mod guess;
+mod input_error;
 pub mod load;
 pub mod overrides;
 pub mod raw;
@@ -13,13 +15,14 @@ pub mod validate;
 pub mod vehicle_file;
 mod vehicle_parts;
 
-pub use derived::{inclination_reachable, launch_azimuth_deg};
+pub use derived::{guidance_y_axis, inclination_reachable, launch_azimuth_deg};
+pub use input_error::InputError;
 pub use load::{load_guesses, load_mission, load_vehicle};
 
-use crate::atmosphere::Atmosphere;
-use crate::frames::AeroFrame;
-use crate::planet::{LaunchSite, Planet};
-use crate::vehicle::Vehicle;
+use crate::model::atmosphere::Atmosphere;
+use crate::model::frames::AeroFrame;
+use crate::model::planet::{LaunchSite, Planet};
+use crate::model::vehicle::Vehicle;
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::path::PathBuf;
@@ -138,7 +141,18 @@ pub enum EndoSolver {
     Fd,
 }
 
-/// FPI algorithm (Sec. 5.2.2).
+impl EndoSolver {
+    /// The name in mission files, `--set endo.solver=...` and every output: `fd` or `fpi`.
+    pub fn name(self) -> &'static str {
+        match self {
+            EndoSolver::Fd => "fd",
+            EndoSolver::Fpi => "fpi",
+        }
+    }
+}
+
+/// FPI algorithm (Sec. 5.2.2): which loop is outer (the solver's
+/// [`crate::endo::fpi::Algorithm`] is this type).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FpiAlgorithm {
@@ -148,7 +162,9 @@ pub enum FpiAlgorithm {
     F2,
 }
 
-/// A relaxation of Sec. 5.2.4 for one of the FPI loops.
+/// A relaxation of Sec. 5.2.4 for one of the FPI loops, as a mission file chooses it (the
+/// solver's [`crate::endo::relax::Relaxation`] carries the parameters, e.g. the c of
+/// Direct Proportion, that [`crate::junction::fpi_options`] fills in).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum RelaxationChoice {
@@ -186,7 +202,7 @@ pub struct EndoOptions {
     /// Anderson depth accelerating Eq. 5.1 (0 = plain).
     pub junction_anderson_depth: usize,
     /// Where an atmospheric solve fails, retry it by continuation in the aerodynamic
-    /// forces from 0 to 1 ([`crate::junction_homotopy`]).
+    /// forces from 0 to 1 ([`crate::junction::homotopy`]).
     pub aero_continuation: bool,
     /// Vertical rise (s) after lift-off: the body axis is the pad's vertical, fixed in
     /// ECI, before guidance steers (MODEL.md open point). Default 10 s; 0 gives the
@@ -321,7 +337,7 @@ pub struct Mission {
     /// Closed-loop guidance (`[guidance]`, `ascent fly`).
     pub guidance: GuidanceOptions,
     /// Convention for alpha and 1_n (`[model] aero_frame`), used by the planner and the
-    /// truth model alike; see [`crate::frames`] ("aero").
+    /// truth model alike; see [`crate::model::frames`] ("aero").
     pub aero_frame: AeroFrame,
     /// The atmosphere the planner's atmospheric model uses (`[model] planner_atmosphere`):
     /// [`Atmosphere::smoothed`] of `atmosphere` by default ("smooth"), or `atmosphere`

@@ -15,8 +15,8 @@
 
 use super::checks::{issue, join, non_negative, positive, table, Checked};
 use super::raw::{RawBurn, RawEvent, RawPart};
-use crate::units::G_STD_MPS2;
-use crate::vehicle::{BackPressure, BurnLength, ThrustSegment};
+use crate::model::units::G_STD_MPS2;
+use crate::model::vehicle::{BackPressure, BurnLength, ThrustSegment};
 
 /// Two event times closer than this (s) are one event.
 const SAME_TIME_S: f64 = 1e-6;
