@@ -4,9 +4,9 @@
 //! gives against the fits'.
 
 mod common;
-use ascent::model::aero::AeroModel;
-use ascent::mission::load_vehicle;
 use ascent::app::plan::plan;
+use ascent::mission::load_vehicle;
+use ascent::model::aero::AeroModel;
 use std::path::PathBuf;
 
 fn path(rel: &str) -> PathBuf {
@@ -16,7 +16,9 @@ fn path(rel: &str) -> PathBuf {
 /// Mach 0 to 10 by 0.02 (the fits are clamped at 10: the table's constant extension
 /// past its last Mach number is the same rule), alpha -10 to 10 deg by 5 deg.
 fn sample_csv() -> String {
-    let fits = load_vehicle(&path("missions/vehicles/generic.toml"), &[]).unwrap().aero;
+    let fits = load_vehicle(&path("missions/vehicles/generic.toml"), &[])
+        .unwrap()
+        .aero;
     let mut s = String::from(
         "# The generic vehicle's Appendix B fits (Eqs. 8.43-8.48, Tables 8.1-8.6) sampled on a\n\
          # Mach x alpha grid by tests/aero_table.rs (ASCENT_WRITE_AERO_TABLE=1 rewrites it).\n\
@@ -40,13 +42,20 @@ fn the_shipped_table_is_the_sample_of_the_fits() {
         std::fs::write(&file, &want).unwrap();
     }
     let have = std::fs::read_to_string(&file).unwrap();
-    assert!(have == want, "missions/vehicles/generic-aero.csv is not the sample of the fits");
+    assert!(
+        have == want,
+        "missions/vehicles/generic-aero.csv is not the sample of the fits"
+    );
 }
 
 #[test]
 fn table_coefficients_follow_the_fits_and_their_derivatives_central_differences() {
-    let fits = load_vehicle(&path("missions/vehicles/generic.toml"), &[]).unwrap().aero;
-    let table = load_vehicle(&path("missions/vehicles/generic-table.toml"), &[]).unwrap().aero;
+    let fits = load_vehicle(&path("missions/vehicles/generic.toml"), &[])
+        .unwrap()
+        .aero;
+    let table = load_vehicle(&path("missions/vehicles/generic-table.toml"), &[])
+        .unwrap()
+        .aero;
     assert!(matches!(table, AeroModel::Table(_)));
     let (mut worst_value, mut worst_slope) = (0.0_f64, 0.0_f64);
     for i in 0..400 {
@@ -54,7 +63,9 @@ fn table_coefficients_follow_the_fits_and_their_derivatives_central_differences(
         for alpha_deg in [-7.0, -1.0, 0.0, 3.0, 8.0_f64] {
             let a = alpha_deg.to_radians();
             let (t, f) = (table.coefficients(mach, a), fits.coefficients(mach, a));
-            worst_value = worst_value.max((t.ca - f.ca).abs()).max((t.cn - f.cn).abs());
+            worst_value = worst_value
+                .max((t.ca - f.ca).abs())
+                .max((t.cn - f.cn).abs());
             worst_slope = worst_slope.max((t.cn_mach - f.cn_mach).abs());
             // Analytic partials of the table against central differences of the table.
             let (hm, ha) = (1e-6, 1e-6);
@@ -71,9 +82,21 @@ fn table_coefficients_follow_the_fits_and_their_derivatives_central_differences(
             close(t.cn_mach, (p.cn - q.cn) / (2.0 * hm), "dCN/dMa");
             close(t.ca_alpha, (r.ca - s.ca) / (2.0 * ha), "dCA/dalpha");
             close(t.cn_alpha, (r.cn - s.cn) / (2.0 * ha), "dCN/dalpha");
-            close(t.ca_alpha2, (r.ca_alpha - s.ca_alpha) / (2.0 * ha), "d2CA/dalpha2");
-            close(t.cn_mach_alpha, (p.cn_alpha - q.cn_alpha) / (2.0 * hm), "d2CN/dMa dalpha");
-            close(t.ca_mach_alpha, (p.ca_alpha - q.ca_alpha) / (2.0 * hm), "d2CA/dMa dalpha");
+            close(
+                t.ca_alpha2,
+                (r.ca_alpha - s.ca_alpha) / (2.0 * ha),
+                "d2CA/dalpha2",
+            );
+            close(
+                t.cn_mach_alpha,
+                (p.cn_alpha - q.cn_alpha) / (2.0 * hm),
+                "d2CN/dMa dalpha",
+            );
+            close(
+                t.ca_mach_alpha,
+                (p.ca_alpha - q.ca_alpha) / (2.0 * hm),
+                "d2CA/dMa dalpha",
+            );
         }
     }
     // Measured: values within 1.6e-4 (worst at Ma 0.93-0.98, alpha -7 deg, where the fits
@@ -91,11 +114,23 @@ fn table_plans_agree_with_the_fits() {
     // Mission 3 at 185.2 km, q-limit off, FD: the generic vehicle with the fits and with
     // the table sampled from them.
     let set = ["endo.solver=fd", "endo.q_limit=false"];
-    let fits = plan(&common::mission("ch6-m3", &set)).expect("fits plan").summary;
+    let fits = plan(&common::mission("ch6-m3", &set))
+        .expect("fits plan")
+        .summary;
     let mut with_table: Vec<&str> = set.to_vec();
     with_table.push("vehicle.aero={ model = \"table\", table_csv = \"generic-aero.csv\" }");
-    let table = plan(&common::mission("ch6-m3", &with_table)).expect("table plan").summary;
+    let table = plan(&common::mission("ch6-m3", &with_table))
+        .expect("table plan")
+        .summary;
     let rel = (table.final_mass_kg - fits.final_mass_kg).abs() / fits.final_mass_kg;
-    println!("fits {} kg, table {} kg, {:.2e}", fits.final_mass_kg, table.final_mass_kg, rel);
-    assert!(rel < 1e-4, "fits {} kg, table {} kg", fits.final_mass_kg, table.final_mass_kg);
+    println!(
+        "fits {} kg, table {} kg, {:.2e}",
+        fits.final_mass_kg, table.final_mass_kg, rel
+    );
+    assert!(
+        rel < 1e-4,
+        "fits {} kg, table {} kg",
+        fits.final_mass_kg,
+        table.final_mass_kg
+    );
 }

@@ -53,7 +53,11 @@ fn check_accepts_all_twelve_missions() {
             text.starts_with(&format!("mission \"{name}\"")),
             "{name}: {text}"
         );
-        let vehicle = if name == "delta3" { "Delta III" } else { "generic" };
+        let vehicle = if name == "delta3" {
+            "Delta III"
+        } else {
+            "generic"
+        };
         assert!(text.contains(&format!("vehicle \"{vehicle}\"")), "{name}");
         assert!(text.contains("launch azimuth"), "{name}");
         assert!(stderr(&o).is_empty(), "{name}: {}", stderr(&o));

@@ -15,15 +15,34 @@ const PUBLISHED_TF_S: f64 = 924.139;
 fn the_parts_give_the_benchmark_vehicle() {
     let m = common::mission("delta3", &[]);
     let v = &m.vehicle;
-    assert!((v.liftoff_mass_kg - 301_454.0).abs() < 1e-6, "{}", v.liftoff_mass_kg);
+    assert!(
+        (v.liftoff_mass_kg - 301_454.0).abs() < 1e-6,
+        "{}",
+        v.liftoff_mass_kg
+    );
     let names: Vec<&str> = v.segments.iter().map(|s| s.name.as_str()).collect();
-    assert_eq!(names, ["boosters6+stage1", "boosters3+stage1", "stage1", "stage2"]);
-    let burn: Vec<f64> = v.segments.iter().map(|s| s.full_throttle_burn_s()).collect();
+    assert_eq!(
+        names,
+        ["boosters6+stage1", "boosters3+stage1", "stage1", "stage2"]
+    );
+    let burn: Vec<f64> = v
+        .segments
+        .iter()
+        .map(|s| s.full_throttle_burn_s())
+        .collect();
     for (b, want) in burn.iter().zip([75.2, 75.2, 110.6, 700.0]) {
         assert!((b - want).abs() < 1e-9, "{burn:?}");
     }
     let thrust: Vec<f64> = v.segments.iter().map(|s| s.vacuum_thrust_n).collect();
-    assert_eq!(thrust, [6.0 * 628_500.0 + 1_083_100.0, 3.0 * 628_500.0 + 1_083_100.0, 1_083_100.0, 110_094.0]);
+    assert_eq!(
+        thrust,
+        [
+            6.0 * 628_500.0 + 1_083_100.0,
+            3.0 * 628_500.0 + 1_083_100.0,
+            1_083_100.0,
+            110_094.0
+        ]
+    );
     let jettison: Vec<f64> = v.segments.iter().map(|s| s.jettison_kg).collect();
     assert_eq!(jettison, [6.0 * 2280.0, 3.0 * 2280.0, 8830.0, 0.0]);
     assert!(m.guess.is_none(), "planned from the default guess");
@@ -52,7 +71,10 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
         assert!((s.events.tau1_s.unwrap() - 261.0).abs() < 1e-9);
         // The planned insertion is on the target orbit (a, e, i, RAAN, argp).
         let ins = &s.insertion;
-        assert!((ins.semi_major_axis_km - 24_361.140).abs() < 1e-3, "{ins:?}");
+        assert!(
+            (ins.semi_major_axis_km - 24_361.140).abs() < 1e-3,
+            "{ins:?}"
+        );
         assert!((ins.eccentricity - 0.7308).abs() < 1e-7, "{ins:?}");
         assert!((ins.inclination_deg - 28.5).abs() < 1e-6, "{ins:?}");
         assert!((ins.arg_perigee_deg - 130.5).abs() < 1e-5, "{ins:?}");
@@ -77,7 +99,13 @@ fn the_final_mass_converges_with_the_node_count() {
     };
     let (m100, m200, m400) = (mass(100), mass(200), mass(400));
     let spread = m100.max(m200).max(m400) - m100.min(m200).min(m400);
-    assert!(spread < 0.5, "100: {m100} kg, 200: {m200} kg, 400: {m400} kg");
+    assert!(
+        spread < 0.5,
+        "100: {m100} kg, 200: {m200} kg, 400: {m400} kg"
+    );
     // Second order: the 200 -> 400 change is about a quarter of the 100 -> 200 one.
-    assert!((m400 - m200).abs() < 0.5 * (m200 - m100).abs(), "{m100} {m200} {m400}");
+    assert!(
+        (m400 - m200).abs() < 0.5 * (m200 - m100).abs(),
+        "{m100} {m200} {m400}"
+    );
 }

@@ -202,9 +202,7 @@ fn event_grid(tau0: f64, tau1: f64, n: usize, events: &[f64]) -> Option<Arc<[f64
     let mut total: usize = count.iter().sum();
     while total < n {
         let j = (0..pieces)
-            .max_by(|&a, &b| {
-                (ideal[a] - count[a] as f64).total_cmp(&(ideal[b] - count[b] as f64))
-            })
+            .max_by(|&a, &b| (ideal[a] - count[a] as f64).total_cmp(&(ideal[b] - count[b] as f64)))
             .expect("pieces");
         count[j] += 1;
         total += 1;
@@ -212,9 +210,7 @@ fn event_grid(tau0: f64, tau1: f64, n: usize, events: &[f64]) -> Option<Arc<[f64
     while total > n {
         let j = (0..pieces)
             .filter(|&j| count[j] > 1)
-            .max_by(|&a, &b| {
-                (count[a] as f64 - ideal[a]).total_cmp(&(count[b] as f64 - ideal[b]))
-            })
+            .max_by(|&a, &b| (count[a] as f64 - ideal[a]).total_cmp(&(count[b] as f64 - ideal[b])))
             .expect("a piece with more than one interval");
         count[j] -= 1;
         total -= 1;

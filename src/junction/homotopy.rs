@@ -63,9 +63,11 @@ pub fn continue_in_mesh(
             }
         })?;
     let (fine, fine_report) =
-        solve(model, bc, &regrid_onto(&nodes, &coarse, bc)).map_err(|source| ContinuationError::Fine {
-            intervals: bc.n,
-            source,
+        solve(model, bc, &regrid_onto(&nodes, &coarse, bc)).map_err(|source| {
+            ContinuationError::Fine {
+                intervals: bc.n,
+                source,
+            }
         })?;
     report.absorb(&fine_report);
     Ok((fine, report))

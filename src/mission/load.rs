@@ -45,8 +45,7 @@ pub fn load_mission(path: &Path, overrides: &[String]) -> Result<Mission, InputE
     let vehicle_doc = Doc::parse(&vehicle_path, &vehicle_text, &vehicle_set)?;
     let raw_vehicle: RawVehicle = vehicle_doc.deserialize()?;
     let vehicle_dir = vehicle_path.parent().unwrap_or(Path::new(""));
-    let vehicle =
-        validate_vehicle(&raw_vehicle, vehicle_dir).map_err(|i| vehicle_doc.error(i))?;
+    let vehicle = validate_vehicle(&raw_vehicle, vehicle_dir).map_err(|i| vehicle_doc.error(i))?;
     validate_mission(&raw, vehicle, path).map_err(|i| doc.error(i))
 }
 

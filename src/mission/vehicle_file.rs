@@ -34,7 +34,10 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Check
                     "a vehicle described by [[segments]] needs liftoff_mass_kg (kg)",
                 )
             })?;
-            (positive("liftoff_mass_kg", m, "kg")?, validate_segments(raw_segments)?)
+            (
+                positive("liftoff_mass_kg", m, "kg")?,
+                validate_segments(raw_segments)?,
+            )
         }
         (None, Some(parts)) => {
             if raw.liftoff_mass_kg.is_some() {
@@ -58,10 +61,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Check
             ))
         }
     };
-    check_segment_order(
-        &segments,
-        if raw.parts.is_some() { "parts" } else { "" },
-    )?;
+    check_segment_order(&segments, if raw.parts.is_some() { "parts" } else { "" })?;
     let aero = validate_aero(&raw.aero, dir)?;
     let vehicle = Vehicle {
         name: raw.name.clone(),
@@ -274,7 +274,11 @@ fn validate_aero(raw: &RawAero, dir: &std::path::Path) -> Checked<AeroModel> {
         RawAeroModel::Table => {
             if raw.cd.is_some() || raw.mach_clamp.is_some() {
                 return Err(issue(
-                    if raw.cd.is_some() { "aero.cd" } else { "aero.mach_clamp" },
+                    if raw.cd.is_some() {
+                        "aero.cd"
+                    } else {
+                        "aero.mach_clamp"
+                    },
                     "model = \"table\" takes its coefficients from table_csv only",
                 ));
             }

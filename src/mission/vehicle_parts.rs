@@ -117,15 +117,21 @@ fn event(path: &str, raw: &Option<RawEvent>, names: &[&str], own: usize) -> Chec
 }
 
 fn check_part(path: &str, p: &RawPart, names: &[&str]) -> Checked<Part> {
-    let own = names.iter().position(|n| *n == p.name).unwrap_or(usize::MAX);
+    let own = names
+        .iter()
+        .position(|n| *n == p.name)
+        .unwrap_or(usize::MAX);
     let count = match p.count {
         Some(0) => return Err(issue(join(path, "count"), "expected a count >= 1, got 0")),
         Some(c) => c as f64,
         None => 1.0,
     };
     let dry = non_negative(&join(path, "dry_mass_kg"), p.dry_mass_kg, "kg")? * count;
-    let prop = non_negative(&join(path, "propellant_kg"), p.propellant_kg.unwrap_or(0.0), "kg")?
-        * count;
+    let prop = non_negative(
+        &join(path, "propellant_kg"),
+        p.propellant_kg.unwrap_or(0.0),
+        "kg",
+    )? * count;
     let ignite = event(&join(path, "ignite"), &p.ignite, names, own)?;
     let drop = event(&join(path, "drop"), &p.drop, names, own)?;
     if prop == 0.0 {
@@ -216,7 +222,13 @@ fn check_part(path: &str, p: &RawPart, names: &[&str]) -> Checked<Part> {
         }
         if let Some(b) = &e.back_pressure {
             let bpp = join(&ep, "back_pressure");
-            table(&bpp, "altitude_m", &b.altitude_m, 2, &[("delta_thrust_n", &b.delta_thrust_n)])?;
+            table(
+                &bpp,
+                "altitude_m",
+                &b.altitude_m,
+                2,
+                &[("delta_thrust_n", &b.delta_thrust_n)],
+            )?;
             let scaled: Vec<f64> = b.delta_thrust_n.iter().map(|d| d * n).collect();
             bp = Some(add_back_pressure(&bpp, bp, &b.altitude_m, &scaled)?);
         }
@@ -224,16 +236,15 @@ fn check_part(path: &str, p: &RawPart, names: &[&str]) -> Checked<Part> {
     if let Some(tb) = p.burn_time_s {
         flow = prop / positive(&join(path, "burn_time_s"), tb, "s")?;
     }
-    let ignite = match ignite {
-        None | Some(When::Liftoff) => When::Liftoff,
-        Some(w @ (When::Time(_) | When::After(_))) => w,
-        Some(_) => {
-            return Err(issue(
+    let ignite =
+        match ignite {
+            None | Some(When::Liftoff) => When::Liftoff,
+            Some(w @ (When::Time(_) | When::After(_))) => w,
+            Some(_) => return Err(issue(
                 join(path, "ignite"),
                 "a part ignites at \"liftoff\", at { time_s = ... } or { after = \"part name\" }",
-            ))
-        }
-    };
+            )),
+        };
     let free = matches!(p.burn, Some(RawBurn::Free));
     let atmospheric = p.atmospheric.ok_or_else(|| {
         issue(
@@ -310,7 +321,10 @@ impl Timeline {
                 if !parts[j].burns() {
                     return Err(issue(
                         format!("parts[{k}].ignite.after"),
-                        format!("part \"{}\" has no propellant, so no burnout", parts[j].name),
+                        format!(
+                            "part \"{}\" has no propellant, so no burnout",
+                            parts[j].name
+                        ),
                     ));
                 }
             }
@@ -334,7 +348,12 @@ impl Timeline {
     }
 
     fn drop_s(&self, parts: &[Part], k: usize) -> Option<f64> {
-        let end = self.burnout_s.iter().copied().filter(|t| !t.is_nan()).fold(0.0, f64::max);
+        let end = self
+            .burnout_s
+            .iter()
+            .copied()
+            .filter(|t| !t.is_nan())
+            .fold(0.0, f64::max);
         if parts[k].drop_default && (self.burnout_s[k] - end).abs() <= SAME_TIME_S {
             return None;
         }

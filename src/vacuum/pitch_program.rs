@@ -86,7 +86,12 @@ fn fly(mission: &Mission, kick_rad: f64) -> Option<(f64, f64, f64)> {
         while t < end - 1e-12 {
             let h = STEP_S.min(end - t);
             let add = |a: &[f64; 4], k: &[f64; 4], s: f64| {
-                [a[0] + s * k[0], a[1] + s * k[1], a[2] + s * k[2], a[3] + s * k[3]]
+                [
+                    a[0] + s * k[0],
+                    a[1] + s * k[1],
+                    a[2] + s * k[2],
+                    a[3] + s * k[3],
+                ]
             };
             let k1 = rhs(t, &y, thrust, flow);
             let k2 = rhs(t + 0.5 * h, &add(&y, &k1, 0.5 * h), thrust, flow);

@@ -47,7 +47,14 @@ impl Rhs for Bent {
 }
 
 fn bent_bc() -> Boundary {
-    Boundary::new(0.0, 1.0, 40, Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]), Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]), &[])
+    Boundary::new(
+        0.0,
+        1.0,
+        40,
+        Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]),
+        Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]),
+        &[],
+    )
 }
 
 /// The analytic Jacobian of [`Bent`] against central differences (the shared helper's

@@ -141,7 +141,14 @@ impl Burn {
     /// Boundary data on [0, tau1] with `n` intervals: x0 and p1 = p(tau1).
     pub fn boundary(&self, tau1: f64, n: usize) -> Boundary {
         let (pr, pv) = self.costate(tau1);
-        Boundary::new(0.0, tau1, n, stack(&self.r0, &self.v0), stack(&pr, &pv), &[])
+        Boundary::new(
+            0.0,
+            tau1,
+            n,
+            stack(&self.r0, &self.v0),
+            stack(&pr, &pv),
+            &[],
+        )
     }
 
     /// The exact y at the N + 1 nodes of `bc`: analytic p, x by RK4 with `steps` steps per
@@ -243,7 +250,14 @@ mod tests {
     #[test]
     fn reference_solutions_solve_their_problems() {
         let lin = Linear::mild();
-        let bc = Boundary::new(0.0, 1.0, 1, Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]), Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]), &[]);
+        let bc = Boundary::new(
+            0.0,
+            1.0,
+            1,
+            Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]),
+            Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]),
+            &[],
+        );
         let t = 0.37;
         let dy = (lin.exact(&bc, t + 1e-5) - lin.exact(&bc, t - 1e-5)) / 2e-5;
         assert!((dy - lin.rhs(t, &lin.exact(&bc, t))).amax() < 1e-7);

@@ -40,7 +40,14 @@ fn tight_fpi(algorithm: Algorithm) -> FpiOptions {
 }
 
 fn linear_bc(n: usize) -> Boundary {
-    Boundary::new(0.0, 1.0, n, Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]), Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]), &[])
+    Boundary::new(
+        0.0,
+        1.0,
+        n,
+        Half::from([1.0, -0.5, 0.2, 0.8, -1.0, 0.3]),
+        Half::from([0.1, 0.4, -0.3, 0.2, 0.5, -0.6]),
+        &[],
+    )
 }
 
 /// Max nodal error of a solution against an exact profile.

@@ -11,8 +11,8 @@ pub mod table;
 pub(crate) mod tests;
 
 pub use rational::{DENOMINATOR_SAMPLES, MAX_POWER};
-pub use table::{MachSpline, TableAero};
 use serde::Serialize;
+pub use table::{MachSpline, TableAero};
 
 /// A rational fit in Mach number, as in Eqs. 8.43-8.48:
 /// `sum(num[k] * Ma^num_powers[k]) / sum(den[k] * Ma^den_powers[k])`.

@@ -37,7 +37,11 @@ impl MachSpline {
             ));
         }
         if let Some(i) = (1..n).find(|&i| !(x[i] > x[i - 1])) {
-            return Err(format!("Mach numbers must be strictly increasing; {} after {}", x[i], x[i - 1]));
+            return Err(format!(
+                "Mach numbers must be strictly increasing; {} after {}",
+                x[i],
+                x[i - 1]
+            ));
         }
         // Tridiagonal system for the interior second derivatives (Thomas algorithm).
         let mut m = vec![0.0; n];
@@ -51,7 +55,11 @@ impl MachSpline {
                 let b = (h0 + h1) / 3.0;
                 let cc = h1 / 6.0;
                 let r = (y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0;
-                let (cp, dp) = if j == 0 { (0.0, 0.0) } else { (c[j - 1], d[j - 1]) };
+                let (cp, dp) = if j == 0 {
+                    (0.0, 0.0)
+                } else {
+                    (c[j - 1], d[j - 1])
+                };
                 let den = b - a * cp;
                 c[j] = cc / den;
                 d[j] = (r - a * dp) / den;

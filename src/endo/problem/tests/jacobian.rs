@@ -188,7 +188,8 @@ fn jacobian_matches_central_differences_at_random_states() {
     // the 200 (5541 m, 1131 m/s) misses the bound by a relative 1.3e-5 in entry (10, 5),
     // not yet explained.
     let table = crate::mission::load_vehicle(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/vehicles/generic-table.toml"),
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("missions/vehicles/generic-table.toml"),
         &[],
     )
     .expect("table vehicle loads")
