@@ -262,13 +262,11 @@ fn validate_aero(raw: &RawAero, dir: &std::path::Path) -> Checked<AeroModel> {
         ("cn1", &raw.cn1),
         ("cn2", &raw.cn2),
     ];
-    if raw.model != RawAeroModel::Table {
-        if raw.table_csv.is_some() {
-            return Err(issue(
-                "aero.table_csv",
-                "table_csv belongs to model = \"table\"",
-            ));
-        }
+    if raw.model != RawAeroModel::Table && raw.table_csv.is_some() {
+        return Err(issue(
+            "aero.table_csv",
+            "table_csv belongs to model = \"table\"",
+        ));
     }
     match raw.model {
         RawAeroModel::Table => {

@@ -36,7 +36,9 @@ impl MachSpline {
                 y.len()
             ));
         }
-        if let Some(i) = (1..n).find(|&i| !(x[i] > x[i - 1])) {
+        if let Some(i) =
+            (1..n).find(|&i| x[i].partial_cmp(&x[i - 1]) != Some(std::cmp::Ordering::Greater))
+        {
             return Err(format!(
                 "Mach numbers must be strictly increasing; {} after {}",
                 x[i],
