@@ -38,11 +38,14 @@ pub fn sample(
     times.dedup_by(|b, a| *b - *a <= 1e-9);
     let mut rows = Vec::with_capacity(times.len());
     let mut steer = Vec::with_capacity(times.len());
+    // Each sample's optimal-axis search starts from the last sample's body axis.
+    let mut seed: Option<Vector3<f64>> = None;
     for t_s in times {
         let tau = sc.time_nd(t_s);
         let y = plan.node_at(tau);
         let (x, _) = split(&y);
-        let a = plan.model.aero_state(tau, &y);
+        let a = plan.model.aero_state_near(tau, &y, seed.as_ref());
+        seed = Some(a.body_axis);
         let r = sc.pos_m(&Vector3::new(x[0], x[1], x[2]));
         let v = sc.vel_mps(&Vector3::new(x[3], x[4], x[5]));
         let thrust_n = a.thrust_g0 * a.mass_kg * sc.accel_mps2;

@@ -1,24 +1,9 @@
 //! `ascent fly` end to end through the binary: the three output files and their
 //! contract (docs/output-format.md), `--quiet`, and the exit status without a plan.
 
+mod common;
+use common::cli::{ascent, shipped as mission, tmpdir};
 use std::path::PathBuf;
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-fly-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
 
 fn fly(tag: &str, name: &str, extra: &[&str]) -> (PathBuf, std::process::Output) {
     let out = tmpdir(tag);
@@ -48,6 +33,7 @@ fn fly_writes_summary_cycles_and_profile() {
     assert!(st.stderr.is_empty(), "nothing on stderr on success");
     let stdout = String::from_utf8_lossy(&st.stdout);
     assert!(stdout.contains("ch6-m1: cut-off at"), "{stdout}");
+    common::assert_summary_valid(&out.join("summary.json"), "fly");
     let s = json(&out.join("summary.json"));
     let errors = &s["errors"];
     for key in [
@@ -80,13 +66,16 @@ fn fly_writes_summary_cycles_and_profile() {
     let mut lines = cycles.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "cycle,time_s,phase,solver,iterations,residual,solve_ms,converged,t_go_s"
+        "cycle,time_s,phase,solver,iterations,residual,solve_ms,converged,endo_iterations,ams_iterations,t_go_s"
     );
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
     assert_eq!(rows.len() as u64, s["cycles"]["count"].as_u64().unwrap());
     for (k, r) in rows.iter().enumerate() {
-        assert_eq!(r.len(), 9);
+        assert_eq!(r.len(), 11);
         assert_eq!(r[0].parse::<usize>().unwrap(), k);
+        // A vacuum cycle: no atmospheric iterations, its AMS iterations are its own.
+        assert_eq!(r[8], "0");
+        assert_eq!(r[9], r[4]);
         let t: f64 = r[1].parse().unwrap();
         assert!((t - 156.39 - k as f64).abs() < 1e-9, "row {k}: t {t}");
         assert_eq!(r[7], "true");
@@ -126,6 +115,7 @@ fn a_node_target_reports_omega_and_quiet_prints_nothing() {
         String::from_utf8_lossy(&st.stderr)
     );
     assert!(st.stdout.is_empty() && st.stderr.is_empty());
+    common::assert_summary_valid(&out.join("summary.json"), "fly");
     let s = json(&out.join("summary.json"));
     assert!(s["errors"]["delta_omega_deg"].as_f64().unwrap().abs() < 1e-3);
     assert_eq!(s["guidance"]["cycle_s"], 4.0);

@@ -1,23 +1,7 @@
 //! `ascent plan` and `ascent sweep` end to end through the binary.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod common;
+use common::cli::{ascent, shipped as mission, tmpdir};
 
 #[test]
 fn plan_writes_summary_and_profile() {
@@ -34,6 +18,7 @@ fn plan_writes_summary_and_profile() {
         "{}",
         String::from_utf8_lossy(&st.stderr)
     );
+    common::assert_summary_valid(&out.join("summary.json"), "plan");
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["converged"], true);
@@ -98,6 +83,7 @@ fn mission_3_plans_from_liftoff_with_fd() {
         "{}",
         String::from_utf8_lossy(&st.stderr)
     );
+    common::assert_summary_valid(&out.join("summary.json"), "plan");
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let tc = &s["truth_check"]["errors"];
