@@ -158,6 +158,12 @@ fn write_vehicle(s: &mut String, v: &Vehicle) -> std::fmt::Result {
             r.mach_clamp
         )?,
         AeroModel::DragOnly { cd } => writeln!(s, "  aero: drag only, cd {cd}")?,
+        AeroModel::Table(t) => writeln!(
+            s,
+            "  aero: table {} ({} Mach numbers, quadratics in alpha, natural cubic splines in Mach)",
+            t.source,
+            t.fits[0].knots().len()
+        )?,
     }
     let l = &v.limits;
     write!(s, "  throttle: nominal {}, minimum {}", l.nominal, l.min)?;
@@ -286,7 +292,14 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
                 "initial guess (Sec. 7.3): r1 {} km, v1 {} m/s, gamma1 {} deg, i {} deg",
                 g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
             )?,
-            None => writeln!(s, "initial guess: default")?,
+            None => {
+                let g = crate::vacuum::liftoff::default_guess(m);
+                writeln!(
+                    s,
+                    "initial guess: default, from a pitch-program flight of the vehicle: r1 {:.1} km, v1 {:.1} m/s, gamma1 {:.2} deg, i {} deg",
+                    g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
+                )?
+            }
         }
     }
     let tr = &m.truth;

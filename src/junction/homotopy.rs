@@ -54,21 +54,20 @@ pub fn continue_in_mesh(
     if coarse_n < 2 {
         return Err(ContinuationError::TooFewIntervals { intervals: bc.n });
     }
-    let coarse = Boundary {
-        n: coarse_n,
-        ..bc.clone()
-    };
+    let coarse = bc.with_n(coarse_n);
     let (nodes, mut report) =
-        solve(model, &coarse, &regrid(guess, coarse_n)).map_err(|source| {
+        solve(model, &coarse, &regrid_onto(guess, bc, &coarse)).map_err(|source| {
             ContinuationError::Coarse {
                 intervals: coarse_n,
                 source,
             }
         })?;
     let (fine, fine_report) =
-        solve(model, bc, &regrid(&nodes, bc.n)).map_err(|source| ContinuationError::Fine {
-            intervals: bc.n,
-            source,
+        solve(model, bc, &regrid_onto(&nodes, &coarse, bc)).map_err(|source| {
+            ContinuationError::Fine {
+                intervals: bc.n,
+                source,
+            }
         })?;
     report.absorb(&fine_report);
     Ok((fine, report))
@@ -87,6 +86,20 @@ pub fn regrid(nodes: &[Y], n: usize) -> Vec<Y> {
             } else {
                 nodes[j] * (1.0 - w) + nodes[j + 1] * w
             }
+        })
+        .collect()
+}
+
+/// Resample a nodal profile on the grid of `from` onto the grid of `to` (same span):
+/// [`regrid`] by node index when both are uniform, else linear in time.
+pub fn regrid_onto(nodes: &[Y], from: &Boundary, to: &Boundary) -> Vec<Y> {
+    if from.is_uniform() && to.is_uniform() {
+        return regrid(nodes, to.n);
+    }
+    (0..=to.n)
+        .map(|i| {
+            let (j, w) = from.locate(to.tau(i));
+            nodes[j] * (1.0 - w) + nodes[j + 1] * w
         })
         .collect()
 }

@@ -1,5 +1,6 @@
 //! Sampling the atmospheric part of a plan: the nodal solution of Eq. 5.5 interpolated
-//! linearly in time to every second (and tau_1), the body axis from the optimality
+//! linearly in time to every second (and tau_1 and every staging time inside the
+//! atmospheric phase), the body axis from the optimality
 //! condition (Eq. 3.32) at each sample.
 
 use super::AscentPlan;
@@ -23,16 +24,30 @@ pub fn sample(
     let first = (t0_s / step_s).floor() as usize;
     // A multiple of step_s within SAME_INSTANT_S of tau_1 is tau_1 (one row, not two).
     let count = ((t1_s - SAME_INSTANT_S) / step_s).ceil() as usize;
-    let mut rows = Vec::with_capacity(count + 1 - first);
-    let mut steer = Vec::with_capacity(count + 1 - first);
+    let mut times: Vec<f64> = (first..=count)
+        .map(|k| {
+            if k == count {
+                t1_s
+            } else {
+                (k as f64 * step_s).max(t0_s)
+            }
+        })
+        .collect();
+    // A row at every staging inside the atmospheric phase (the grid has a node there).
+    let events = crate::junction::staging_events(&plan.model);
+    times.extend(
+        events
+            .iter()
+            .map(|&tau| sc.time_s(tau))
+            .filter(|&t| t > t0_s && t < t1_s),
+    );
+    times.sort_by(f64::total_cmp);
+    times.dedup_by(|b, a| *b - *a <= SAME_INSTANT_S);
+    let mut rows = Vec::with_capacity(times.len());
+    let mut steer = Vec::with_capacity(times.len());
     // Each sample's optimal-axis search starts from the last sample's body axis.
     let mut seed: Option<Vector3<f64>> = None;
-    for k in first..=count {
-        let t_s = if k == count {
-            t1_s
-        } else {
-            (k as f64 * step_s).max(t0_s)
-        };
+    for t_s in times {
         let tau = sc.time_nd(t_s);
         let y = plan.node_at(tau);
         let (x, _) = split(&y);

@@ -16,6 +16,7 @@ pub mod raw;
 mod robustness;
 pub mod validate;
 pub mod vehicle_file;
+mod vehicle_parts;
 
 pub use derived::{guidance_y_axis, inclination_reachable, launch_azimuth_deg};
 pub use input_error::InputError;

@@ -20,17 +20,11 @@ const DENOMINATOR_SAMPLES: usize = 10_001;
 const MAX_POWER: u32 = 20;
 
 /// Check a raw vehicle and build the domain type.
-pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
+/// `dir` is the vehicle file's directory (an aerodynamic table's CSV path is relative to it).
+pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Checked<Vehicle> {
     if raw.name.trim().is_empty() {
         return Err(issue("name", "expected a non-empty vehicle name"));
     }
-    let liftoff_mass_kg = above_upto(
-        "liftoff_mass_kg",
-        raw.liftoff_mass_kg,
-        0.0,
-        MAX_MASS_KG,
-        "kg",
-    )?;
     let reference_area_m2 = above_upto(
         "reference_area_m2",
         raw.reference_area_m2,
@@ -39,14 +33,67 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
         "m^2",
     )?;
     let limits = validate_limits(&raw.limits)?;
-    if raw.segments.is_empty() {
+    let (liftoff_mass_kg, segments) = match (&raw.segments, &raw.parts) {
+        (Some(raw_segments), None) => {
+            let m = raw.liftoff_mass_kg.ok_or_else(|| {
+                issue(
+                    "liftoff_mass_kg",
+                    "a vehicle described by [[segments]] needs liftoff_mass_kg (kg)",
+                )
+            })?;
+            (
+                above_upto("liftoff_mass_kg", m, 0.0, MAX_MASS_KG, "kg")?,
+                validate_segments(raw_segments)?,
+            )
+        }
+        (None, Some(parts)) => {
+            if raw.liftoff_mass_kg.is_some() {
+                return Err(issue(
+                    "liftoff_mass_kg",
+                    "with [[parts]] the lift-off mass is the sum of the parts; leave liftoff_mass_kg out",
+                ));
+            }
+            super::vehicle_parts::segments_from_parts(parts)?
+        }
+        (Some(_), Some(_)) => {
+            return Err(issue(
+                "parts",
+                "give the vehicle as [[segments]] or as [[parts]], not both",
+            ))
+        }
+        (None, None) => {
+            return Err(issue(
+                "segments",
+                "expected [[segments]] (thrust segments) or [[parts]] (stages, boosters, payload)",
+            ))
+        }
+    };
+    check_segment_order(&segments, if raw.parts.is_some() { "parts" } else { "" })?;
+    let aero = validate_aero(&raw.aero, dir)?;
+    let vehicle = Vehicle {
+        name: raw.name.clone(),
+        liftoff_mass_kg,
+        reference_area_m2,
+        segments,
+        aero,
+        limits,
+    };
+    if let Err(message) = mass_budget(&vehicle) {
+        return Err(issue("liftoff_mass_kg", message));
+    }
+    Ok(vehicle)
+}
+
+/// Check the `[[segments]]` entries.
+fn validate_segments(raw: &[RawSegment]) -> Checked<Vec<ThrustSegment>> {
+    if raw.is_empty() {
         return Err(issue(
             "segments",
             "expected at least one [[segments]] entry",
         ));
     }
-    let mut segments = Vec::with_capacity(raw.segments.len());
-    for (k, s) in raw.segments.iter().enumerate() {
+    let mut segments = Vec::with_capacity(raw.len());
+    for (k, s) in raw.iter().enumerate() {
         let seg = validate_segment(&format!("segments[{k}]"), s)?;
         if let Some(j) = segments
             .iter()
@@ -62,20 +109,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle) -> Checked<Vehicle> {
         }
         segments.push(seg);
     }
-    check_segment_order(&segments)?;
-    let aero = validate_aero(&raw.aero)?;
-    let vehicle = Vehicle {
-        name: raw.name.clone(),
-        liftoff_mass_kg,
-        reference_area_m2,
-        segments,
-        aero,
-        limits,
-    };
-    if let Err(message) = mass_budget(&vehicle) {
-        return Err(issue("liftoff_mass_kg", message));
-    }
-    Ok(vehicle)
+    Ok(segments)
 }
 
 /// The lift-off mass must exceed all propellant and jettison mass, so that the vehicle
@@ -236,11 +270,19 @@ fn validate_segment(p: &str, s: &RawSegment) -> Checked<ThrustSegment> {
 
 /// Atmospheric segments first, then at least one vacuum segment; only the last segment
 /// may be `free` (its length is the optimiser's, Sec. 5.3).
-fn check_segment_order(segments: &[ThrustSegment]) -> Checked<()> {
+fn check_segment_order(segments: &[ThrustSegment], parts: &str) -> Checked<()> {
+    // With [[parts]] the segments are derived: name the part list and the segment.
+    let at = |k: usize, key: &str| {
+        if parts.is_empty() {
+            format!("segments[{k}].{key}")
+        } else {
+            format!("parts (derived segment {k}, {})", segments[k].name)
+        }
+    };
     let first_vacuum = segments.iter().position(|s| !s.atmospheric);
     let Some(first_vacuum) = first_vacuum else {
         return Err(issue(
-            format!("segments[{}].atmospheric", segments.len() - 1),
+            at(segments.len() - 1, "atmospheric"),
             "expected at least one segment with atmospheric = false (the vacuum portion after tau_1)",
         ));
     };
@@ -250,7 +292,7 @@ fn check_segment_order(segments: &[ThrustSegment]) -> Checked<()> {
         .position(|s| s.atmospheric)
     {
         return Err(issue(
-            format!("segments[{}].atmospheric", first_vacuum + k),
+            at(first_vacuum + k, "atmospheric"),
             "atmospheric segments must all come before the first vacuum segment",
         ));
     }
@@ -260,14 +302,14 @@ fn check_segment_order(segments: &[ThrustSegment]) -> Checked<()> {
         .position(|s| s.burn == BurnLength::Free)
     {
         return Err(issue(
-            format!("segments[{k}].burn"),
+            at(k, "burn"),
             "only the last segment may have burn = \"free\"; expected \"depletion\"",
         ));
     }
     Ok(())
 }
 
-fn validate_aero(raw: &RawAero) -> Checked<AeroModel> {
+fn validate_aero(raw: &RawAero, dir: &std::path::Path) -> Checked<AeroModel> {
     let fits = [
         ("ca0", &raw.ca0),
         ("ca1", &raw.ca1),
@@ -276,7 +318,47 @@ fn validate_aero(raw: &RawAero) -> Checked<AeroModel> {
         ("cn1", &raw.cn1),
         ("cn2", &raw.cn2),
     ];
+    if raw.model != RawAeroModel::Table && raw.table_csv.is_some() {
+        return Err(issue(
+            "aero.table_csv",
+            "table_csv belongs to model = \"table\"",
+        ));
+    }
     match raw.model {
+        RawAeroModel::Table => {
+            if raw.cd.is_some() || raw.mach_clamp.is_some() {
+                return Err(issue(
+                    if raw.cd.is_some() {
+                        "aero.cd"
+                    } else {
+                        "aero.mach_clamp"
+                    },
+                    "model = \"table\" takes its coefficients from table_csv only",
+                ));
+            }
+            if let Some((name, _)) = fits.iter().find(|(_, f)| f.is_some()) {
+                return Err(issue(
+                    format!("aero.{name}"),
+                    "rational fits belong to model = \"rational\", not \"table\"",
+                ));
+            }
+            let file = raw.table_csv.as_ref().ok_or_else(|| {
+                issue(
+                    "aero.table_csv",
+                    "model = \"table\" needs table_csv (a CSV file, relative to the vehicle file)",
+                )
+            })?;
+            let path = dir.join(file);
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                issue(
+                    "aero.table_csv",
+                    format!("cannot read {}: {e}", path.display()),
+                )
+            })?;
+            let t = crate::model::aero::TableAero::from_csv(&text, file)
+                .map_err(|e| issue("aero.table_csv", format!("{}: {e}", path.display())))?;
+            Ok(AeroModel::Table(t))
+        }
         RawAeroModel::DragOnly => {
             if raw.mach_clamp.is_some() {
                 return Err(issue(

@@ -25,6 +25,7 @@ pub mod gravity;
 pub mod guess;
 pub mod liftoff;
 pub mod newton;
+pub mod pitch_program;
 pub mod plan;
 pub mod profile;
 pub mod quadrature;
