@@ -6,9 +6,20 @@ use common::cli::{run as ascent, shipped as mission};
 use std::path::Path;
 use std::process::Output;
 
-const MISSIONS: [&str; 12] = [
-    "ch6-m1", "ch6-m2", "ch6-m3", "ch6-m4", "ch6-m5", "ch6-m6", "ch6-m7", "ch6-m8", "ch7-m1",
-    "ch7-m2", "ch7-m3", "delta3",
+const MISSIONS: [&str; 13] = [
+    "ch6-m1",
+    "ch6-m2",
+    "ch6-m3",
+    "ch6-m4",
+    "ch6-m5",
+    "ch6-m6",
+    "ch6-m6-dispersed",
+    "ch6-m7",
+    "ch6-m8",
+    "ch7-m1",
+    "ch7-m2",
+    "ch7-m3",
+    "delta3",
 ];
 
 fn stdout(o: &Output) -> String {
@@ -32,7 +43,7 @@ fn help_lists_check() {
 }
 
 #[test]
-fn check_accepts_all_twelve_missions() {
+fn check_accepts_every_shipped_mission() {
     for name in MISSIONS {
         let path = mission(name);
         let o = ascent(&["check", path.to_str().unwrap()]);
@@ -51,7 +62,7 @@ fn check_accepts_all_twelve_missions() {
         assert!(text.contains("launch azimuth"), "{name}");
         assert!(stderr(&o).is_empty(), "{name}: {}", stderr(&o));
     }
-    // Exactly these twelve missions are shipped.
+    // Exactly these missions are shipped.
     let mut shipped: Vec<String> =
         std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("missions"))
             .unwrap()

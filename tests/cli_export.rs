@@ -81,7 +81,7 @@ fn export_and_check(dir: &Path, frames: &[&str]) {
 
 #[test]
 fn oem_of_a_plan_is_read_back_in_every_frame() {
-    // Delta III is not among the shipped missions on this branch: Mission 3's plan.
+    // Mission 3 from lift-off (FD), every frame; Delta III below.
     let dir = tmp("plan");
     let m = common::mission_path("ch6-m3");
     ok(&[
@@ -203,4 +203,29 @@ fn a_bad_mission_epoch_is_bad_input() {
         "--set",
         "epoch_utc=2026-06-01T12:00:00Z",
     ]);
+}
+
+#[test]
+fn oem_of_the_delta_iii_plan_is_read_back() {
+    // The benchmark of missions/delta3.toml: boosters and stage 1 drop inside the
+    // atmosphere, so the OEM has a segment per staging (the acceleration jumps there).
+    let dir = tmp("delta3");
+    let m = common::mission_path("delta3");
+    ok(&[
+        "plan",
+        m.to_str().unwrap(),
+        "--set",
+        EPOCH,
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
+    common::assert_summary_valid(&dir.join("summary.json"), "plan");
+    export_and_check(&dir, &["GCRF", "EME2000", "ECEF"]);
+    let oem = std::fs::read_to_string(dir.join("GCRF.oem")).unwrap();
+    assert!(
+        oem.matches("META_START").count() >= 3,
+        "one segment per arc between the stagings:\n{}",
+        &oem[..oem.len().min(2000)]
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -503,6 +503,6 @@ fn plan_labels_each_solvers_statistics_and_explains_the_truth_check() {
     );
     assert!(first.contains("junction "), "{first}");
     let truth = text.lines().nth(1).unwrap();
-    assert!(truth.contains("linear-gravity error"), "{truth}");
+    assert!(truth.contains("the planner's model error"), "{truth}");
     let _ = std::fs::remove_dir_all(&d);
 }

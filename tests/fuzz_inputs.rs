@@ -215,7 +215,25 @@ fn toml_files(dir: &Path) -> Vec<PathBuf> {
 /// null where a number belongs is the sign; the optional fields that may be null are
 /// listed).
 fn non_finite(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
-    const MAY_BE_NULL: &[&str] = &["draan_deg", "meco_s", "oms_s", "tau1_s", "raan_deg"];
+    const MAY_BE_NULL: &[&str] = &[
+        "draan_deg",
+        "meco_s",
+        "oms_s",
+        "tau1_s",
+        "raan_deg",
+        // Errors of what the target does not constrain (docs/output-format.md).
+        "dr_m",
+        "dv_mps",
+        "dgamma_deg",
+        "da_m",
+        "dargp_deg",
+        // No lift-off epoch; a plan from a given state has no tau_1 breakdown.
+        "epoch_utc",
+        "ut1_minus_utc_s",
+        "at_tau1",
+        "vacuum_only",
+        "largest_error",
+    ];
     match v {
         serde_json::Value::Null => {
             let key = path.rsplit('.').next().unwrap_or("");

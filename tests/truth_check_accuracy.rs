@@ -89,11 +89,17 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
                     "{at:?}"
                 );
                 let v = t.vacuum_only.as_ref().expect("lift-off: vacuum part alone");
-                // The vacuum part's insertion; its a error is read from dr and dV here
-                // (no shipped lift-off mission targets elements).
-                assert_ne!(m.target.kind, TargetKind::Elements, "{tag}");
-                let (dr, dv) = (v.dr_m.expect("four/five"), v.dv_mps.expect("four/five"));
-                assert!(dr.abs() < 50.0 && dv.abs() < 0.05, "{tag}: {v:?}");
+                // The vacuum part's insertion errors: dr and dV for four/five targets, da
+                // (and dV where the flight-path angle is constrained) for elements.
+                let dr = if m.target.kind == TargetKind::Elements {
+                    v.da_m.expect("a is constrained")
+                } else {
+                    v.dr_m.expect("four/five")
+                };
+                assert!(dr.abs() < 50.0, "{tag}: radius/a error {dr:.2} m ({v:?})");
+                if let Some(dv) = speed_error(&m, v) {
+                    assert!(dv.abs() < 0.05, "{tag}: speed error {dv:.4} m/s ({v:?})");
+                }
             }
         }
     }

@@ -39,7 +39,7 @@ pub struct RunFrame {
     pub mission: String,
     pub earth_rotation_rad_s: f64,
     pub epoch: Option<LiftoffEpoch>,
-    /// `events.tau1_s`, `meco_s`, `oms_s`, `final_s` that are numbers.
+    /// `events.tau1_s`, `meco_s`, `oms_s`, `final_s` that are numbers, and `events.staging_s[]`.
     pub events: Vec<f64>,
 }
 
@@ -104,7 +104,7 @@ pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
             ))
         }
     };
-    let events = ["tau1_s", "meco_s", "oms_s", "final_s"]
+    let mut events: Vec<f64> = ["tau1_s", "meco_s", "oms_s", "final_s"]
         .iter()
         .filter_map(|k| {
             v.get("events")
@@ -112,6 +112,14 @@ pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
                 .and_then(|t| t.as_f64())
         })
         .collect();
+    // The stagings inside the atmosphere (a plan from lift-off; absent in older files).
+    if let Some(list) = v
+        .get("events")
+        .and_then(|e| e.get("staging_s"))
+        .and_then(|l| l.as_array())
+    {
+        events.extend(list.iter().filter_map(|t| t.as_f64()));
+    }
     Ok(RunFrame {
         mission,
         earth_rotation_rad_s,

@@ -83,6 +83,11 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
     rows.extend(vrows);
     steering.extend(vsteer);
     let mut summary = summarize(mission, &ap.vacuum, &rows);
+    let sc = ap.model.scales();
+    summary.events.staging_s = crate::junction::staging_events(&ap.model)
+        .iter()
+        .map(|&tau| sc.time_s(tau))
+        .collect();
     // A returned plan converged: each solver's last solve did (their reports sum the work of
     // every junction iteration, whose intermediate solves may stop early by design).
     let converged = |r: &crate::solver::SolveReport| SolverStats {
@@ -147,6 +152,7 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
             meco_s: meco,
             oms_s: coast_idx.map(|k| ends[k]),
             final_s: ends[n - 1],
+            staging_s: Vec::new(),
         },
         coast_s: coast_idx.map_or(0.0, |k| durs[k]),
         stage3_burn_s: durs[n - 1],

@@ -157,6 +157,7 @@ impl FlightSummary {
                 meco_s,
                 oms_s,
                 final_s,
+                staging_s: Vec::new(),
             },
             coast_s: match (coast_start, oms_s) {
                 (Some(a), Some(b)) => b - a,

@@ -36,6 +36,9 @@ pub struct Events {
     pub meco_s: Option<f64>,
     pub oms_s: Option<f64>,
     pub final_s: f64,
+    /// Stagings inside the atmospheric portion (boosters, a first stage burning out before
+    /// tau_1), s from lift-off; empty when there are none.
+    pub staging_s: Vec<f64>,
 }
 
 /// An insertion state as orbital elements.
