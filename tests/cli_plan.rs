@@ -160,3 +160,26 @@ fn sweep_rejects_a_bad_range_with_status_2() {
         .unwrap();
     assert_eq!(st.status.code(), Some(2));
 }
+
+/// A closed standard output (`ascent plan ... | head -0`) ends the run quietly with exit 0,
+/// the files written, as `cat` or `rg` do; `println!` used to panic there.
+#[test]
+fn plan_into_a_closed_pipe_ends_quietly() {
+    let out = tmpdir("closed-pipe");
+    let mut child = ascent()
+        .arg("plan")
+        .arg(mission("ch6-m1.toml"))
+        .arg("-o")
+        .arg(&out)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader goes away before anything is written
+    let done = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&done.stderr);
+    assert_eq!(done.status.code(), Some(0), "{err}");
+    assert!(!err.contains("panicked") && err.is_empty(), "{err}");
+    assert!(out.join("summary.json").is_file());
+    let _ = std::fs::remove_dir_all(&out);
+}

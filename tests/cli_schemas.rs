@@ -71,3 +71,46 @@ fn plan_and_fly_summaries_validate() {
     common::assert_summary_valid(&fly.join("summary.json"), "fly");
     let _ = std::fs::remove_dir_all(&base);
 }
+
+/// The plan summary of every shipped mission, and the summary of a flight that misses
+/// its orbit (exit 3, files written), validate against the shipped schemas.
+#[test]
+fn every_shipped_missions_plan_and_a_missed_flight_validate() {
+    let base = std::env::temp_dir().join(format!("ascent-test-schemas-all-{}", std::process::id()));
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("missions");
+    let mut missions: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    missions.sort();
+    assert!(missions.len() >= 12, "{missions:?}");
+    for m in &missions {
+        let name = m.file_stem().unwrap().to_string_lossy().to_string();
+        let out = base.join(&name);
+        run(&["plan", m.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        common::assert_summary_valid(&out.join("summary.json"), "plan");
+    }
+    let missed = base.join("missed");
+    let m1 = common::mission_path("ch6-m1");
+    let o = Command::new(env!("CARGO_BIN_EXE_ascent"))
+        .args([
+            "fly",
+            m1.to_str().unwrap(),
+            "--set",
+            "truth.thrust_scale=0.85",
+            "-q",
+            "-o",
+            missed.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    common::assert_summary_valid(&missed.join("summary.json"), "fly");
+    let _ = std::fs::remove_dir_all(&base);
+}

@@ -1,5 +1,6 @@
 //! `ascent fly MISSION [-o DIR] [--set K=V ...] [--quiet]`.
 
+use super::say;
 use crate::app::fly::{fly_with_progress, write, FLY_FILES};
 use crate::error::Error;
 use crate::mission::load_mission;
@@ -47,7 +48,7 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
     }
     let s = &out.summary;
     let (e, c) = (&s.errors, &s.cycles);
-    println!(
+    say!(
         "{}: cut-off at {:.3} s ({:?}), m(tau_f) {:.3} kg; dr {:.3e} m, dV {:.3e} m/s, dgamma {:.3e} deg, di {:.3e} deg, de {:.3e}{}",
         s.mission,
         s.cutoff.t_s,
@@ -61,11 +62,14 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
         e.delta_omega_deg
             .map_or(String::new(), |o| format!(", dOmega {o:.3e} deg"))
     );
-    println!(
+    say!(
         "{} cycles, {} failed; solve median {:.3} ms, worst {:.3} ms",
-        c.count, c.failures, c.median_solve_ms, c.worst_solve_ms
+        c.count,
+        c.failures,
+        c.median_solve_ms,
+        c.worst_solve_ms
     );
-    println!(
+    say!(
         "wrote {0}/summary.json, {0}/cycles.csv and {0}/profile.csv",
         dir.display()
     );

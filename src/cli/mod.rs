@@ -14,6 +14,20 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
+/// `println!` for the commands' reports: a write error (standard output closed, as under
+/// `| head`) comes back as an [`crate::error::Error::Io`] that `main` ends quietly on,
+/// instead of the panic of `println!`.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout(), $($arg)*).map_err(|source| crate::error::Error::Io {
+            path: "standard output".into(),
+            source,
+        })?;
+    }};
+}
+pub(crate) use say;
+
 /// Every exit status of `ascent` and its meaning: the one table that README.md,
 /// docs/guide.md and `ascent --help` show (`tests/cli_exit_status.rs` checks that they
 /// agree with it).

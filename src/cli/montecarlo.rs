@@ -1,6 +1,7 @@
 //! `ascent montecarlo MISSION --runs N [--seed S] [-j N] [--shard K/N|auto] [--resume]
 //! [--max-seconds S] [--set K=V]... -o DIR [--quiet]` and `ascent merge DIR... -o OUT`.
 
+use super::say;
 use crate::app::montecarlo::campaign::{run_campaign, CampaignOptions, CampaignSummary};
 use crate::app::montecarlo::merge::merge;
 use crate::app::montecarlo::shard::{self, Shard};
@@ -99,7 +100,7 @@ pub fn run(args: &MonteCarloArgs) -> Result<(), Error> {
         quiet: args.quiet,
     };
     let s = run_campaign(&mission, &opts, &args.out)?;
-    report(&s, &args.out, args.quiet);
+    report(&s, &args.out, args.quiet)?;
     verdict(&s)
 }
 
@@ -112,7 +113,7 @@ pub fn run_merge(args: &MergeArgs) -> Result<(), Error> {
             list(&s.duplicate_runs)
         );
     }
-    report(&s, &args.out, args.quiet);
+    report(&s, &args.out, args.quiet)?;
     if !s.missing_runs.is_empty() {
         return Err(Error::Other(format!(
             "{}: campaign incomplete: {} of {} runs missing: {} (merged output written to {})",
@@ -136,12 +137,12 @@ fn list(v: &[u64]) -> String {
     }
 }
 
-fn report(s: &CampaignSummary, out: &std::path::Path, quiet: bool) {
+fn report(s: &CampaignSummary, out: &std::path::Path, quiet: bool) -> Result<(), Error> {
     if quiet {
-        return;
+        return Ok(());
     }
     let st = &s.stats;
-    println!(
+    say!(
         "{}: {} runs, {} reached the orbit ({:.2} %, 95 % {:.2}-{:.2} %), {} missed, {} guidance failures, {} flight failures, {} time caps; wall {:.1} s",
         s.manifest.mission,
         st.runs,
@@ -155,10 +156,11 @@ fn report(s: &CampaignSummary, out: &std::path::Path, quiet: bool) {
         st.time_cap,
         s.wall_s
     );
-    println!(
+    say!(
         "wrote {0}/rows.jsonl, rows.csv, summary.json, stats.md, stats.csv, histograms.svg, worst_runs.svg",
         out.display()
     );
+    Ok(())
 }
 
 fn verdict(s: &CampaignSummary) -> Result<(), Error> {

@@ -1,5 +1,6 @@
 //! `ascent plan MISSION [-o DIR] [--set K=V ...]`.
 
+use super::say;
 use crate::app::plan::{plan, write, PLAN_FILES};
 use crate::error::Error;
 use crate::mission::load_mission;
@@ -57,7 +58,7 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
     let out = plan(&mission)?;
     write(&out, &dir)?;
     let s = &out.summary;
-    println!(
+    say!(
         "{}: converged ({}); coast {:.2} s, stage-3 burn {:.2} s, tau_f {:.2} s, m(tau_f) {:.3} kg",
         s.mission,
         solver_statistics(&s.solvers, s.total_wall_ms),
@@ -86,7 +87,7 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
         if let Some(d) = e.dargp_deg {
             line += &format!(", dargp {d:.5} deg");
         }
-        println!("{line}");
+        say!("{line}");
         if !t.within_tolerance {
             eprintln!(
                 "warning: {}: the open-loop truth check misses [truth.check_tolerance]: largest error {} (the plan is written; closed-loop flight re-plans this away)",
@@ -95,7 +96,7 @@ pub fn run(args: &PlanArgs) -> Result<(), Error> {
             );
         }
     }
-    println!(
+    say!(
         "wrote {}/summary.json and {}/profile.csv",
         dir.display(),
         dir.display()

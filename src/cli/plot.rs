@@ -1,5 +1,6 @@
 //! `ascent plot DIR [DIR2 ...] [-o FILE.svg] [--mission MISSION]`.
 
+use super::say;
 use crate::error::{Error, InputError};
 use crate::mission::load_mission;
 use crate::model::planet::Planet;
@@ -58,6 +59,6 @@ pub fn run(args: &PlotArgs) -> Result<(), Error> {
     };
     let svg = plot_dirs(&args.dirs, &opts)?;
     write_atomic(&out, svg.as_bytes())?;
-    println!("wrote {}", out.display());
+    say!("wrote {}", out.display());
     Ok(())
 }
