@@ -3,22 +3,12 @@
 //! finished runs; failures are rows; merge refuses another campaign and reports gaps.
 
 mod common;
+use common::cli::{ascent, tmpdir};
 
 use ascent::app::montecarlo::campaign::read_rows;
 use ascent::app::montecarlo::run::fly_run;
 use ascent::output::campaign_row::{RunOutcome, RunRow};
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-mc-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+use std::path::Path;
 
 /// Every kind of dispersion with zero spread.
 const ZERO: &[&str] = &[

@@ -2,24 +2,8 @@
 //! the largest error; summary.json's `outcome` says whether the orbit was reached. The
 //! truth check of `plan` records `within_tolerance` and warns (exit 0) when outside.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn ascent() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_ascent"))
-}
-
-fn mission(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("missions")
-        .join(name)
-}
-
-fn tmpdir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("ascent-test-outcome-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
-}
+mod common;
+use common::cli::{ascent, shipped as mission, tmpdir};
 
 fn json(path: &std::path::Path) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()

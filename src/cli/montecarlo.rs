@@ -141,19 +141,10 @@ fn report(s: &CampaignSummary, out: &std::path::Path, quiet: bool) -> Result<(),
     if quiet {
         return Ok(());
     }
-    let st = &s.stats;
     say!(
-        "{}: {} runs, {} reached the orbit ({:.2} %, 95 % {:.2}-{:.2} %), {} missed, {} guidance failures, {} flight failures, {} time caps; wall {:.1} s",
+        "{}: {}; wall {:.1} s",
         s.manifest.mission,
-        st.runs,
-        st.orbit_reached,
-        100.0 * st.success_rate,
-        100.0 * st.success_rate_95.0,
-        100.0 * st.success_rate_95.1,
-        st.missed,
-        st.guidance_failure,
-        st.flight_failure,
-        st.time_cap,
+        s.stats.success_sentence(),
         s.wall_s
     );
     say!(

@@ -58,7 +58,6 @@ pub(crate) fn finite(field: &str, v: f64) -> Checked<f64> {
 }
 
 /// A finite number > 0.
-#[allow(dead_code)] // used by the tests; the vehicle validation may use it again
 pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Checked<f64> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
@@ -72,7 +71,6 @@ pub(crate) fn positive(field: &str, v: f64, unit: &str) -> Checked<f64> {
 }
 
 /// A finite number >= 0.
-#[allow(dead_code)] // used by the tests; the vehicle validation may use it again
 pub(crate) fn non_negative(field: &str, v: f64, unit: &str) -> Checked<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)

@@ -146,11 +146,11 @@ impl CampaignStats {
         }
     }
 
-    /// The table as Markdown.
-    pub fn markdown(&self, title: &str) -> String {
-        let mut s = format!("# {title}\n\n");
-        s += &format!(
-            "Success: {} of {} runs reached the orbit ({:.2} %, Wilson 95 % interval {:.2}-{:.2} %); missed {}, guidance failure {}, flight failure {}, time cap {}.\n\n",
+    /// "N of M runs reached the orbit (P %, Wilson 95 % interval A-B %); missed ...": the
+    /// campaign's outcome in one sentence, for the table and the command line.
+    pub fn success_sentence(&self) -> String {
+        format!(
+            "{} of {} runs reached the orbit ({:.2} %, Wilson 95 % interval {:.2}-{:.2} %); missed {}, guidance failure {}, flight failure {}, time cap {}",
             self.orbit_reached,
             self.runs,
             100.0 * self.success_rate,
@@ -160,7 +160,13 @@ impl CampaignStats {
             self.guidance_failure,
             self.flight_failure,
             self.time_cap
-        );
+        )
+    }
+
+    /// The table as Markdown.
+    pub fn markdown(&self, title: &str) -> String {
+        let mut s = format!("# {title}\n\n");
+        s += &format!("Success: {}.\n\n", self.success_sentence());
         s += "| quantity | n | mean | sigma | min | 0.135 % | 50 % | 99.865 % | max |\n";
         s += "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
         for m in &self.quantities {
