@@ -533,6 +533,8 @@ fn plan_leg(
     let solver = mission.endo.solver;
     let solver_name = solver.name();
     let grid = Boundary::new(tau0, tau1, n, x0, Half::zeros(), &staging_events(&model));
+    // The solvers' grid: the throttle's impulse over each of its intervals is exact.
+    let model = model.on_grid(&grid);
     // First x(tau_1) and profile.
     let (mut x1, mut profile, mut vac): (Half, Option<Vec<Y>>, Option<VacuumPlan>) = match warm {
         Some(w) => {

@@ -28,6 +28,16 @@ use nalgebra::Vector3;
 /// to 1e-6 instead moves m(tau_f) by 2e-5 kg and tau_1 by 6e-6 s (Missions 3 and 5 at
 /// 185.2 km, against 1e-7) and saves one re-plan on most missions.
 pub const THROTTLE_TOLERANCE: f64 = 1e-6;
+/// Sample interval (s) of the throttle flights. The plan's throttle is piecewise linear
+/// through the samples, so they must follow the transient after the q limit's onset
+/// (q' = (q_max - q) / delta, delta = 1 s: the throttle falls from 1 to 0.7 in ~4 s) and
+/// put the kinks where the limit starts and ends within a fraction of a second. Mission 3
+/// at 185.2 km with FD (100 nodes, mean throttle per interval), open-loop truth check at
+/// tau_1 and at insertion: 1 s: 27 m / 0.30 m/s, dr -261 m; 0.5 s: 6.5 m / 0.082 m/s,
+/// dr -41 m; 0.25 s: 2.7 m / 0.048 m/s, dr 1.1 m, dV 0.032 m/s; 0.1 and 0.05 s the same
+/// within 5 m and 3 mm/s (what is left is the grid's own error: 2.2 m / 0.021 m/s at
+/// 400 nodes).
+pub const THROTTLE_SAMPLE_INTERVAL_S: f64 = 0.25;
 /// Most re-plans with an updated throttle history.
 pub const MAX_THROTTLE_UPDATES: usize = 60;
 /// Largest change of any throttle sample in one update: the history moves towards what
@@ -58,7 +68,8 @@ pub const ENDO_FLOOR_PER_JUNCTION_TOLERANCE: f64 = 1e-3;
 /// Throttle samples (tau_i, eta_i) the laws give when the plan's atmospheric steering is
 /// flown: the truth model with nominal settings (no off-nominal scales, no wind) flies the
 /// plan's body axis from lift-off to the end of the atmospheric segments with the q and
-/// axial laws acting, and the throttle it flies is sampled every second and at the events.
+/// axial laws acting, and the throttle it flies is sampled every
+/// [`THROTTLE_SAMPLE_INTERVAL_S`] and at the events.
 /// (Evaluating the laws at the plan's own nodes instead does not settle: the q law's gain
 /// 1/delta turns a small q error of the plan into a full throttle swing.) The flight's
 /// relative tolerance is `rel_tol` (the mission's `truth.rel_tol`, or
@@ -110,7 +121,10 @@ pub fn throttle_samples_from(
         mission.vehicle.clone(),
         nominal,
         y_g,
-        TruthSettings::default(),
+        TruthSettings {
+            sample_interval_s: THROTTLE_SAMPLE_INTERVAL_S,
+            ..TruthSettings::default()
+        },
     )
     .map_err(fail)?
     .with_aero_frame(mission.aero_frame);

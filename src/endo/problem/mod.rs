@@ -74,7 +74,7 @@ pub use thrust::{SegmentSpan, ThrustHistory};
 
 use self::aero_terms::{AlphaSlice, Forces, Local, MachFits};
 use self::control::{optimal_axis, Plane};
-use crate::endo::bvp::{Half, Jac, Rhs, Y};
+use crate::endo::bvp::{Boundary, Half, Jac, Rhs, Y};
 use crate::mission::guidance_y_axis;
 use crate::mission::Mission;
 use crate::model::aero::AeroModel;
@@ -86,6 +86,7 @@ use nalgebra::Vector3;
 use std::cell::{Cell, RefCell};
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Why the atmospheric model could not be built.
@@ -171,6 +172,9 @@ pub struct EndoModel {
     /// (tau at the end of the vertical rise, the pad's unit vertical in ECI): before it
     /// the body axis is that vertical (`endo.vertical_rise_s`, a project choice, docs/model.md).
     vertical_rise: (f64, Vector3<f64>),
+    /// The node times of the grid the solvers discretise on ([`EndoModel::on_grid`]):
+    /// at the midpoint of one of its intervals the throttle is the interval's mean.
+    grid: Option<Arc<[f64]>>,
     /// Identity of this model's data for [`LOCAL_CACHE`] (a clone keeps it: same data).
     id: u64,
 }
@@ -251,6 +255,7 @@ impl EndoModel {
                 let t = scales.time_nd(mission.endo.vertical_rise_s);
                 ((t / h).round() * h, up)
             },
+            grid: None,
             id: next_model_id(),
         })
     }
@@ -264,6 +269,39 @@ impl EndoModel {
             id: next_model_id(),
             ..self.clone()
         }
+    }
+
+    /// The same model discretised on `bc`'s grid: at the midpoint tau_{i-1/2} of an
+    /// interval of that grid (where the midpoint rule of Eq. 5.5 evaluates f) the thrust
+    /// uses the interval's mean throttle ([`ThrustHistory::mean_throttle`]) instead of
+    /// eta(tau_{i-1/2}), so the discrete trajectory gets the exact impulse of the
+    /// prescribed throttle over every interval. A q-limited throttle (Eqs. 3.39-3.42) has
+    /// kinks where the limit starts and ends and a fast transient after the onset
+    /// (q' = (q_max - q) / delta): evaluated at the midpoint, the 1.56 s intervals of
+    /// Mission 3 at 100 nodes missed its impulse by ~0.4 m/s of x(tau_1), with a sign
+    /// that depends on where the kink falls in its interval (docs/model.md, "Throttle").
+    /// Anywhere else (the nodes, another grid's midpoints) the throttle is eta(tau).
+    pub fn on_grid(&self, bc: &Boundary) -> Self {
+        Self {
+            grid: Some((0..=bc.n).map(|i| bc.tau(i)).collect()),
+            id: next_model_id(),
+            ..self.clone()
+        }
+    }
+
+    /// The throttle the right-hand side uses at `tau`: the mean over the interval of
+    /// [`EndoModel::on_grid`]'s grid whose midpoint `tau` is, else eta(tau).
+    pub fn throttle_at(&self, tau: f64) -> f64 {
+        if let Some(t) = &self.grid {
+            let j = t.partition_point(|&x| x <= tau);
+            if j >= 1 && j < t.len() {
+                let (a, b) = (t[j - 1], t[j]);
+                if (tau - 0.5 * (a + b)).abs() <= 1e-9 * (b - a) {
+                    return self.history.mean_throttle(a, b);
+                }
+            }
+        }
+        self.history.throttle(tau)
     }
 
     /// The factor on the aerodynamic forces ([`EndoModel::with_aero_scale`]).
@@ -324,7 +362,7 @@ impl EndoModel {
         let vr = v - self.omega.cross(r);
         let speed = vr.norm();
         let mass_kg = self.history.mass_kg(tau);
-        let throttle = self.history.throttle(tau);
+        let throttle = self.throttle_at(tau);
         // The atmospheric segments are the vehicle's first ones, so spans[k].segment = k.
         let engine = &self.engines[self.history.segment(tau)];
         let area_per_2m = self.reference_area_m2 / (2.0 * mass_kg);

@@ -213,6 +213,18 @@ impl ThrustHistory {
         e[i] + w * (e[i + 1] - e[i])
     }
 
+    /// The mean throttle over [a, b], (F(b) - F(a)) / (b - a) with F the exact integral of
+    /// the piecewise-linear eta (eta(a) when b = a): what the midpoint rule of Eq. 5.5
+    /// needs at an interval's midpoint for the impulse of the throttle over the interval to
+    /// be exact, kinks included ([`crate::endo::problem::EndoModel::on_grid`]).
+    pub fn mean_throttle(&self, a: f64, b: f64) -> f64 {
+        if b - a > 0.0 {
+            (self.integral(b) - self.integral(a)) / (b - a)
+        } else {
+            self.throttle(a)
+        }
+    }
+
     /// m(tau) in kg: the mass of the segment burning at `tau` (before its jettison at tau_1).
     pub fn mass_kg(&self, tau: f64) -> f64 {
         let s = self.span(tau);
