@@ -57,7 +57,7 @@ const M2_FD: [Pin; 8] = [
 ];
 const M2_FPI: [Pin; 8] = [
     (1, A, 9, 39, 4),
-    (2, A, 11, 42, 5),
+    (2, A, 11, 42, 4),
     (3, A, 11, 46, 4),
     (4, A, 9, 39, 4),
     (5, A, 10, 48, 4),
@@ -91,11 +91,15 @@ const M3_FPI: [Pin; 8] = [
 
 /// m(tau_f) of the optimum (kg), FD and FPI alike, every guess on the ascending pass: a
 /// free node admits a northbound and a southbound launch, and the lift-off guess starts on
-/// the one `target.descending` names (northbound as shipped).
-const M1_KG: [(Pass, f64); 1] = [(A, 39334.5564)];
+/// the one `target.descending` names (northbound as shipped). With the q limit, re-measured
+/// when the planner took each interval's mean throttle and the throttle flights sampled
+/// every 0.25 s (the truth check's atmospheric part from ~37 m to ~2.5 m at tau_1): M1
+/// 39334.5564 -> 39336.5171, M2 39090.6087 -> 39092.5252, M3 39002.3640 -> 39004.3842 kg
+/// (M2 FPI guess 2: 5 -> 4 throttle updates); without it unchanged.
+const M1_KG: [(Pass, f64); 1] = [(A, 39336.5171)];
 const M1_NO_Q_KG: [(Pass, f64); 1] = [(A, 39232.8601)];
-const M2_KG: [(Pass, f64); 1] = [(A, 39090.6087)];
-const M3_KG: [(Pass, f64); 1] = [(A, 39002.3640)];
+const M2_KG: [(Pass, f64); 1] = [(A, 39092.5252)];
+const M3_KG: [(Pass, f64); 1] = [(A, 39004.3842)];
 
 /// Run one mission's matrix with one solver (the cases in parallel, as `ascent
 /// robustness` does) and check every row against `pins`, every m(tau_f) against its

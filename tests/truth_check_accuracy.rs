@@ -51,12 +51,21 @@ fn check_within(tag: &str, m: &Mission, ins: &Insertion, e: &InsertionErrors) {
     }
 }
 
-/// Every shipped mission: from a given state the whole truth check; from lift-off the
-/// vacuum part flown from the planned x(tau_1) (the atmospheric part's own discretisation
-/// error, reported as `at_tau1`, is not the vacuum model's: README, "Truth check").
-/// Measured: vacuum missions dr -0.2 m, dV 3e-4 m/s; the vacuum parts of the lift-off
-/// missions -0.14 to -0.20 m, 2.4e-4 to 3.1e-4 m/s (with one linear-gravity frequency per
-/// arc and no forcing they were -0.16 to -2.2 km and up to 1.6 m/s).
+/// Lift-off missions whose whole truth flight is not yet checked, and why: Delta III (no q
+/// limit) leaves the 100-node atmospheric grid's own second-order error at tau_1, 19 m and
+/// 0.24 m/s (200 nodes: 3.9 m, 0.055 m/s; 400: 0.36 m, 0.012 m/s), and on its orbit (e =
+/// 0.73) 1 mm/s at tau_1 is 29 m of semi-major axis: da 6.1 km (200 nodes 1.5 km, 400
+/// nodes 296 m). Its vacuum part is checked.
+const GRID_LIMITED: [&str; 1] = ["delta3.toml"];
+
+/// Every shipped mission's whole open-loop truth check: from a given state, and from
+/// lift-off the atmospheric part (the q-limited throttle flown by the truth's law) and the
+/// vacuum part together; for the [`GRID_LIMITED`] missions the vacuum part flown alone from
+/// the planned x(tau_1). Measured (FPI as shipped): vacuum missions dr -0.2 m, dV 3e-4 m/s;
+/// the q-limited lift-off missions dr 1.1 to 25.6 m, dV 1e-3 to 0.032 m/s, at tau_1 2.4 to
+/// 2.9 m and 0.035 to 0.057 m/s (with the throttle at the midpoints and sampled every 1 s
+/// they were 137-381 m and up to 0.23 m/s, at tau_1 36-38 m and 0.37-0.40 m/s); the vacuum
+/// parts alone -0.14 to -0.20 m, 2.4e-4 to 3.1e-4 m/s.
 #[test]
 fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
     let mut names: Vec<PathBuf> = std::fs::read_dir(root().join("missions"))
@@ -89,16 +98,20 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
                     "{at:?}"
                 );
                 let v = t.vacuum_only.as_ref().expect("lift-off: vacuum part alone");
-                // The vacuum part's insertion errors: dr and dV for four/five targets, da
-                // (and dV where the flight-path angle is constrained) for elements.
-                let dr = if m.target.kind == TargetKind::Elements {
-                    v.da_m.expect("a is constrained")
+                if GRID_LIMITED.contains(&tag.as_str()) {
+                    // The vacuum part's insertion errors: dr and dV for four/five targets,
+                    // da (and dV where the flight-path angle is constrained) for elements.
+                    let dr = if m.target.kind == TargetKind::Elements {
+                        v.da_m.expect("a is constrained")
+                    } else {
+                        v.dr_m.expect("four/five")
+                    };
+                    assert!(dr.abs() < 50.0, "{tag}: radius/a error {dr:.2} m ({v:?})");
+                    if let Some(dv) = speed_error(&m, v) {
+                        assert!(dv.abs() < 0.05, "{tag}: speed error {dv:.4} m/s ({v:?})");
+                    }
                 } else {
-                    v.dr_m.expect("four/five")
-                };
-                assert!(dr.abs() < 50.0, "{tag}: radius/a error {dr:.2} m ({v:?})");
-                if let Some(dv) = speed_error(&m, v) {
-                    assert!(dv.abs() < 0.05, "{tag}: speed error {dv:.4} m/s ({v:?})");
+                    check_within(&tag, &m, &t.insertion, &t.errors);
                 }
             }
         }
