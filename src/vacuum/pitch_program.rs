@@ -188,3 +188,29 @@ pub fn derived_guess(mission: &Mission) -> JunctionGuess {
         inclination_deg: mission.target.inclination_deg,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mission::load_mission;
+    use std::path::Path;
+
+    /// The kick search lands on the burnout flight-path angle to its tolerance for the
+    /// generic vehicle (Mission 3) and Delta III, and its state is the flight of that kick.
+    #[test]
+    fn kick_search_meets_the_burnout_flight_path_angle() {
+        for name in ["ch6-m3", "delta3"] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("missions/{name}.toml"));
+            let m = load_mission(&path, &[]).expect("shipped mission");
+            let g = derived_guess(&m);
+            let miss = (g.gamma1_deg - BURNOUT_FPA_DEG).to_radians().abs();
+            assert!(
+                miss <= KICK_FPA_TOL_RAD,
+                "{name}: gamma1 {} deg",
+                g.gamma1_deg
+            );
+            assert!(g.r1_km > 20.0 && g.v1_mps > 1000.0, "{name}: {g:?}");
+            assert_eq!(g.inclination_deg, m.target.inclination_deg);
+        }
+    }
+}
