@@ -118,6 +118,8 @@ fn shards_merge_to_the_unsharded_rows() {
         (0..8).collect::<Vec<_>>()
     );
     assert!(rows.iter().all(|r| r.outcome == RunOutcome::OrbitReached));
+    // campaign.json, each row and summary.json validate against docs/schemas/.
+    assert_eq!(common::assert_campaign_valid(&whole), 8);
     // The draws differ between runs (the truth really is dispersed).
     assert!(rows[0].drawn != rows[1].drawn);
     let mut shards = Vec::new();
@@ -178,6 +180,7 @@ fn shards_merge_to_the_unsharded_rows() {
         serde_json::from_slice(&std::fs::read(merged.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["stats"]["orbit_reached"], 8);
     assert_eq!(s["missing_runs"].as_array().unwrap().len(), 0);
+    assert_eq!(common::assert_campaign_valid(&merged), 8);
     for f in ["stats.md", "stats.csv", "histograms.svg", "worst_runs.svg"] {
         assert!(merged.join(f).is_file(), "{f}");
     }
@@ -322,6 +325,7 @@ fn failed_runs_are_rows() {
         serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["stats"]["missed"], 2);
     assert_eq!(s["stats"]["success_rate"], 0.0);
+    assert_eq!(common::assert_campaign_valid(&dir), 2);
     let capped = tmpdir("cap");
     let st = run_cli(
         &[
@@ -341,6 +345,8 @@ fn failed_runs_are_rows() {
         rows.iter().all(|r| r.outcome == RunOutcome::TimeCap),
         "{rows:?}"
     );
+    // Rows of runs that never reached cut-off (no errors, no mass) validate too.
+    assert_eq!(common::assert_campaign_valid(&capped), 2);
 }
 
 #[test]

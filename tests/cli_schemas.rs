@@ -1,19 +1,20 @@
-//! The JSON Schemas of summary.json (docs/schemas/) are those the Rust types generate
+//! The JSON Schemas of the JSON outputs (docs/schemas/) are those the Rust types generate
 //! (`UPDATE_SCHEMAS=1 cargo test --release --test cli_schemas` rewrites them), and the
-//! summaries `plan` and `fly` write validate against them.
+//! summaries `plan` and `fly` write validate against them (the campaign outputs are
+//! validated where tests/cli_montecarlo.rs and tests/cli_slurm.rs write them).
 
 mod common;
 
-use ascent::output::schema::{summary_schema_text, SummaryKind};
+use ascent::app::schema::{output_schema_text, OutputKind};
 use std::path::PathBuf;
 use std::process::Command;
 
 #[test]
 fn shipped_schemas_are_generated_from_the_types() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/schemas");
-    for kind in SummaryKind::ALL {
+    for kind in OutputKind::ALL {
         let path = dir.join(kind.file_name());
-        let fresh = summary_schema_text(kind);
+        let fresh = output_schema_text(kind);
         if std::env::var_os("UPDATE_SCHEMAS").is_some() {
             std::fs::create_dir_all(&dir).unwrap();
             std::fs::write(&path, &fresh).unwrap();
@@ -36,6 +37,12 @@ fn the_schema_rejects_what_the_types_cannot_write() {
     let fly = common::summary_schema("fly");
     let v = jsonschema::validator_for(&fly).unwrap();
     assert!(!v.is_valid(&serde_json::json!({"mission": 3})));
+    let row = common::shipped_schema("campaign-row");
+    let v = jsonschema::validator_for(&row).unwrap();
+    assert!(!v.is_valid(&serde_json::json!({"run": 0, "outcome": "landed"})));
+    let campaign = common::summary_schema("campaign");
+    let v = jsonschema::validator_for(&campaign).unwrap();
+    assert!(!v.is_valid(&serde_json::json!({"seed": -1})));
 }
 
 fn run(args: &[&str]) {

@@ -2,9 +2,10 @@
 //! `tests/slurm/run.sh` installs Slurm and munge when absent, brings up a one-node cluster
 //! on localhost, submits a 4-task job array of a small campaign and its merge job
 //! (`--dependency=afterok`), waits, and stops the daemons; this test then checks that the
-//! merged rows equal a single-process campaign's. It fails (does not skip) when the
+//! merged rows equal a single-process campaign's (and validate against the schemas). It fails (does not skip) when the
 //! variable is set and Slurm cannot be brought up. Without the variable it is skipped.
 
+mod common;
 use ascent::app::montecarlo::campaign::read_rows;
 use ascent::output::campaign_row::RunRow;
 use std::path::PathBuf;
@@ -53,6 +54,9 @@ fn a_slurm_job_array_merges_to_the_single_process_rows() {
             shard.iter().map(|r| r.run).collect::<Vec<_>>(),
             vec![k, k + 4]
         );
+        common::assert_campaign_valid(&out.join(format!("shard-{k}")));
     }
+    // What the Slurm jobs wrote validates against docs/schemas/.
+    assert_eq!(common::assert_campaign_valid(&out.join("merged")), 8);
     let _ = std::fs::remove_dir_all(&out);
 }

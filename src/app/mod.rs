@@ -10,5 +10,6 @@ pub mod progress;
 pub mod robustness;
 pub mod robustness_row;
 pub mod robustness_table;
+pub mod schema;
 pub mod sweep;
 pub mod truth_check;

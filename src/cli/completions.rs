@@ -3,8 +3,8 @@
 //! clap_mangen), and the JSON Schemas of the summaries.
 
 use super::Cli;
+use crate::app::schema::{output_schema_text, OutputKind};
 use crate::error::Error;
-use crate::output::schema::{summary_schema_text, SummaryKind};
 use crate::output::write_atomic;
 use clap::{Args, CommandFactory, ValueEnum};
 use std::path::PathBuf;
@@ -63,14 +63,22 @@ pub fn run_man(args: &ManArgs) -> Result<(), Error> {
     }
 }
 
-/// Which summary.json schema.
+/// Which JSON output's schema.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum SchemaKind {
+    /// summary.json of `ascent plan`.
     Plan,
+    /// summary.json of `ascent fly`.
     Fly,
+    /// summary.json of `ascent montecarlo` and `ascent merge`.
+    Campaign,
+    /// One line of a campaign's rows.jsonl.
+    CampaignRow,
+    /// A campaign's campaign.json.
+    CampaignManifest,
 }
 
-/// Print the JSON Schema of summary.json of `plan` or `fly` (as docs/schemas/ ships it).
+/// Print the JSON Schema of a JSON file `ascent` writes (as docs/schemas/ ships it).
 #[derive(Debug, Args)]
 pub struct SchemaArgs {
     #[arg(value_enum)]
@@ -80,9 +88,12 @@ pub struct SchemaArgs {
 pub fn run_schema(args: &SchemaArgs) -> Result<(), Error> {
     print!(
         "{}",
-        summary_schema_text(match args.kind {
-            SchemaKind::Plan => SummaryKind::Plan,
-            SchemaKind::Fly => SummaryKind::Fly,
+        output_schema_text(match args.kind {
+            SchemaKind::Plan => OutputKind::Plan,
+            SchemaKind::Fly => OutputKind::Fly,
+            SchemaKind::Campaign => OutputKind::Campaign,
+            SchemaKind::CampaignRow => OutputKind::CampaignRow,
+            SchemaKind::CampaignManifest => OutputKind::CampaignManifest,
         })
     );
     Ok(())

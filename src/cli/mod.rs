@@ -98,7 +98,7 @@ pub enum Command {
     Completions(completions::CompletionsArgs),
     /// Print the manual page (roff), or write one page per subcommand with -o DIR.
     Man(completions::ManArgs),
-    /// Print the JSON Schema of summary.json of plan or fly.
+    /// Print the JSON Schema of a JSON output (plan, fly and campaign summaries, campaign rows and manifest).
     Schema(completions::SchemaArgs),
     /// Fly a dispersion campaign (Monte Carlo) of closed-loop flights, in parallel or as
     /// one shard of a job array; rows, statistics and plots in a directory.

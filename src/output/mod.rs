@@ -9,7 +9,6 @@ pub mod oem;
 pub mod outcome;
 pub mod plot;
 pub mod profile;
-pub mod schema;
 pub mod summary;
 pub mod sweep;
 pub mod tolerance;

@@ -46,29 +46,68 @@ pub fn assert_table_6_12_precision(e: &ascent::output::flight::InsertionPrecisio
     );
 }
 
-/// The shipped JSON Schema (docs/schemas/) of a summary.json: `"plan"` or `"fly"`.
-pub fn summary_schema(kind: &str) -> serde_json::Value {
+/// The shipped JSON Schema docs/schemas/NAME.schema.json (NAME e.g. `plan-summary`).
+pub fn shipped_schema(name: &str) -> serde_json::Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("docs/schemas")
-        .join(format!("{kind}-summary.schema.json"));
+        .join(format!("{name}.schema.json"));
     serde_json::from_slice(
         &std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())),
     )
     .unwrap()
 }
 
-/// Assert that the summary.json at `path` validates against the shipped schema of `kind`.
-pub fn assert_summary_valid(path: &std::path::Path, kind: &str) {
-    let instance: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap();
-    let validator = jsonschema::validator_for(&summary_schema(kind)).unwrap();
+/// The shipped JSON Schema of a summary.json: `"plan"`, `"fly"` or `"campaign"`.
+pub fn summary_schema(kind: &str) -> serde_json::Value {
+    shipped_schema(&format!("{kind}-summary"))
+}
+
+/// Assert that `instance` (read from `what`) validates against the shipped schema NAME.
+pub fn assert_valid(instance: &serde_json::Value, name: &str, what: &str) {
+    let validator = jsonschema::validator_for(&shipped_schema(name)).unwrap();
     let errors: Vec<String> = validator
-        .iter_errors(&instance)
+        .iter_errors(instance)
         .map(|e| format!("{} at {}", e, e.instance_path()))
         .collect();
     assert!(
         errors.is_empty(),
-        "{}: not valid against the {kind} schema: {errors:#?}",
-        path.display()
+        "{what}: not valid against the {name} schema: {errors:#?}"
     );
+}
+
+/// Assert that the summary.json at `path` validates against the shipped schema of `kind`.
+pub fn assert_summary_valid(path: &std::path::Path, kind: &str) {
+    let instance: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap();
+    assert_valid(
+        &instance,
+        &format!("{kind}-summary"),
+        &path.display().to_string(),
+    );
+}
+
+/// Assert that a campaign directory's JSON outputs validate against the shipped schemas:
+/// campaign.json, every line of rows.jsonl, and summary.json when the campaign finished.
+/// Returns the number of rows checked.
+pub fn assert_campaign_valid(dir: &std::path::Path) -> usize {
+    let read = |name: &str| std::fs::read(dir.join(name)).unwrap();
+    let manifest: serde_json::Value = serde_json::from_slice(&read("campaign.json")).unwrap();
+    assert_valid(
+        &manifest,
+        "campaign-manifest",
+        &format!("{}/campaign.json", dir.display()),
+    );
+    let rows = String::from_utf8(read("rows.jsonl")).unwrap();
+    for (k, line) in rows.lines().enumerate() {
+        let row: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert_valid(
+            &row,
+            "campaign-row",
+            &format!("{}/rows.jsonl line {}", dir.display(), k + 1),
+        );
+    }
+    if dir.join("summary.json").exists() {
+        assert_summary_valid(&dir.join("summary.json"), "campaign");
+    }
+    rows.lines().count()
 }

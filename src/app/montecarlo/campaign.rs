@@ -19,7 +19,7 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// What a campaign directory holds: enough to refuse merging it with another campaign.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Manifest {
     /// `ascent` version that flew it.
     pub version: String,
@@ -65,7 +65,7 @@ pub struct CampaignOptions {
 }
 
 /// The outcome of flying (or merging) a campaign.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct CampaignSummary {
     #[serde(flatten)]
     pub manifest: Manifest,

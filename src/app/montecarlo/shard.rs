@@ -6,7 +6,7 @@ use crate::error::{Error, InputError};
 use serde::{Deserialize, Serialize};
 
 /// Shard K of N.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Shard {
     pub index: u64,
     pub count: u64,

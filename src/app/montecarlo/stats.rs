@@ -35,17 +35,26 @@ pub fn percentile(sorted: &[f64], p: f64) -> f64 {
 }
 
 /// Statistics of one quantity over the runs that have it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// The values are in the quantity's own unit (its name ends in it); a statistic that
+/// needs more runs than there are (sigma of one run) is written as null.
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Moments {
     pub name: String,
     pub count: usize,
+    #[schemars(with = "Option<f64>")]
     pub mean: f64,
-    /// Sample standard deviation (n - 1).
+    /// Sample standard deviation (n - 1); null for one run.
+    #[schemars(with = "Option<f64>")]
     pub sigma: f64,
+    #[schemars(with = "Option<f64>")]
     pub min: f64,
+    #[schemars(with = "Option<f64>")]
     pub max: f64,
+    #[schemars(with = "Option<f64>")]
     pub p0_135: f64,
+    #[schemars(with = "Option<f64>")]
     pub p50: f64,
+    #[schemars(with = "Option<f64>")]
     pub p99_865: f64,
 }
 
@@ -79,7 +88,7 @@ impl Moments {
 }
 
 /// The statistics of a set of rows.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CampaignStats {
     pub runs: usize,
     pub orbit_reached: usize,
@@ -87,6 +96,8 @@ pub struct CampaignStats {
     pub guidance_failure: usize,
     pub flight_failure: usize,
     pub time_cap: usize,
+    /// Fraction of the runs that reached the orbit (0-1); null for no runs.
+    #[schemars(with = "Option<f64>")]
     pub success_rate: f64,
     /// Wilson score interval at 95 %.
     pub success_rate_95: (f64, f64),
@@ -94,6 +105,7 @@ pub struct CampaignStats {
     pub quantities: Vec<Moments>,
     /// Total and mean wall time of the runs (s).
     pub total_run_wall_s: f64,
+    #[schemars(with = "Option<f64>")]
     pub mean_run_wall_s: f64,
 }
 
