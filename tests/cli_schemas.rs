@@ -121,3 +121,27 @@ fn every_shipped_missions_plan_and_a_missed_flight_validate() {
     common::assert_summary_valid(&missed.join("summary.json"), "fly");
     let _ = std::fs::remove_dir_all(&base);
 }
+
+/// `ascent schema KIND` prints the shipped file of each kind, byte for byte.
+#[test]
+fn the_schema_subcommand_prints_the_shipped_files() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/schemas");
+    for (kind, file) in [
+        ("plan", "plan-summary"),
+        ("fly", "fly-summary"),
+        ("campaign", "campaign-summary"),
+        ("campaign-row", "campaign-row"),
+        ("campaign-manifest", "campaign-manifest"),
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_ascent"))
+            .args(["schema", kind])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{kind}: {out:?}");
+        let shipped = std::fs::read(dir.join(format!("{file}.schema.json"))).unwrap();
+        assert!(
+            out.stdout == shipped,
+            "ascent schema {kind} differs from {file}"
+        );
+    }
+}
