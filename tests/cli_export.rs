@@ -1,4 +1,4 @@
-//! `ascent export` end to end: OEMs of a plan and of a closed-loop flight, read by an
+//! `ascent export` end to end: OEMs (KVN and XML) of a plan and of a closed-loop flight, read by an
 //! independent reader (the `oem` Python package) and compared state by state with
 //! profile.csv after the documented rotation, computed independently with ERFA
 //! (tests/val_oem.py). Skipped, with a message, only where python3 lacks `oem`, `erfa` or
@@ -47,7 +47,7 @@ fn python_reader_available() -> bool {
     found
 }
 
-/// Export DIR in each frame and check each OEM with tests/val_oem.py.
+/// Export DIR in each frame, as KVN and as XML, and check each OEM with tests/val_oem.py.
 fn export_and_check(dir: &Path, frames: &[&str]) {
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/val_oem.py");
     let check = python_reader_available();
@@ -63,18 +63,34 @@ fn export_and_check(dir: &Path, frames: &[&str]) {
         ]);
         let text = std::fs::read_to_string(&file).unwrap();
         assert!(text.starts_with("CCSDS_OEM_VERS = 2.0\n"), "{text:.200}");
+        // The same message in NDM/XML.
+        let xml = dir.join(format!("{frame}.oem.xml"));
+        ok(&[
+            "export",
+            dir.to_str().unwrap(),
+            "--frame",
+            frame,
+            "--encoding",
+            "xml",
+            "-o",
+            xml.to_str().unwrap(),
+        ]);
+        let text = std::fs::read_to_string(&xml).unwrap();
+        assert!(text.starts_with("<?xml"), "{text:.200}");
         if check {
-            let out = Command::new("python3")
-                .args([script, file.to_str().unwrap(), dir.to_str().unwrap(), frame])
-                .output()
-                .unwrap();
-            let msg = format!(
-                "{}{}",
-                String::from_utf8_lossy(&out.stdout),
-                String::from_utf8_lossy(&out.stderr)
-            );
-            println!("{msg}");
-            assert!(out.status.success(), "{frame}: {msg}");
+            for f in [&file, &xml] {
+                let out = Command::new("python3")
+                    .args([script, f.to_str().unwrap(), dir.to_str().unwrap(), frame])
+                    .output()
+                    .unwrap();
+                let msg = format!(
+                    "{}{}",
+                    String::from_utf8_lossy(&out.stdout),
+                    String::from_utf8_lossy(&out.stderr)
+                );
+                println!("{}: {msg}", f.display());
+                assert!(out.status.success(), "{frame} {}: {msg}", f.display());
+            }
         }
     }
 }

@@ -6,6 +6,7 @@
 use crate::error::{Error, InputError};
 use crate::model::frames::epoch::LiftoffEpoch;
 use crate::model::frames::standard::{eci_to_frame, StandardFrame};
+use crate::output::ndm_xml::{oem_xml, opm_xml};
 use crate::output::oem::{oem_kvn, opm_kvn, split_arcs, MessageInfo, State};
 use crate::output::plot::run::read_profile;
 use nalgebra::Vector3;
@@ -20,10 +21,18 @@ pub enum MessageKind {
     Opm,
 }
 
+/// How the message is written (CCSDS 502.0-B-2 KVN, or NDM/XML 2.0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Encoding {
+    Kvn,
+    Xml,
+}
+
 /// Options of one export.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExportOptions {
     pub kind: MessageKind,
+    pub encoding: Encoding,
     pub frame: StandardFrame,
     /// Replaces the summary's epoch (`frame.epoch_utc`) when given.
     pub epoch: Option<LiftoffEpoch>,
@@ -237,7 +246,13 @@ pub fn export(dir: &Path, opts: &ExportOptions) -> Result<String, Error> {
         ],
     };
     Ok(match opts.kind {
-        MessageKind::Oem => oem_kvn(&info, &split_arcs(&converted, &run.events)),
+        MessageKind::Oem => {
+            let arcs = split_arcs(&converted, &run.events);
+            match opts.encoding {
+                Encoding::Kvn => oem_kvn(&info, &arcs),
+                Encoding::Xml => oem_xml(&info, &arcs),
+            }
+        }
         MessageKind::Opm => {
             let last = converted.last().map(|(_, s)| *s).ok_or_else(|| {
                 bad(
@@ -246,7 +261,10 @@ pub fn export(dir: &Path, opts: &ExportOptions) -> Result<String, Error> {
                     "no rows",
                 )
             })?;
-            opm_kvn(&info, &last)
+            match opts.encoding {
+                Encoding::Kvn => opm_kvn(&info, &last),
+                Encoding::Xml => opm_xml(&info, &last),
+            }
         }
     })
 }

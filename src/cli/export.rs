@@ -1,6 +1,6 @@
-//! `ascent export DIR [--format oem|opm] [--frame gcrf|eme2000|ecef] [--epoch UTC] [-o FILE]`.
+//! `ascent export DIR [--format oem|opm] [--encoding kvn|xml] [--frame gcrf|eme2000|ecef] [--epoch UTC] [-o FILE]`.
 
-use crate::app::export::{export, ExportOptions, MessageKind};
+use crate::app::export::{export, Encoding, ExportOptions, MessageKind};
 use crate::error::{Error, InputError};
 use crate::model::frames::epoch::LiftoffEpoch;
 use crate::model::frames::standard::StandardFrame;
@@ -11,10 +11,21 @@ use std::path::PathBuf;
 /// The message format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Format {
-    /// CCSDS Orbit Ephemeris Message (KVN): every profile row, one segment per arc.
+    /// CCSDS Orbit Ephemeris Message: every profile row, one segment per arc.
     Oem,
-    /// CCSDS Orbit Parameter Message (KVN): the state at the last row (insertion).
+    /// CCSDS Orbit Parameter Message: the state at the last row (insertion).
     Opm,
+}
+
+/// How the message is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EncodingArg {
+    /// Keyword = value notation (CCSDS 502.0-B-2).
+    #[value(alias = "KVN")]
+    Kvn,
+    /// XML (CCSDS 505.0-B-2, NDM/XML 2.0, unqualified element names).
+    #[value(alias = "XML")]
+    Xml,
 }
 
 /// The frame of the states.
@@ -40,6 +51,8 @@ pub struct ExportArgs {
     pub dir: PathBuf,
     #[arg(long = "format", value_enum, default_value = "oem")]
     pub format: Format,
+    #[arg(long = "encoding", value_enum, default_value = "kvn")]
+    pub encoding: EncodingArg,
     #[arg(long = "frame", value_enum, default_value = "gcrf")]
     pub frame: Frame,
     /// Lift-off epoch (UTC, ISO 8601, e.g. 2026-06-01T12:00:00Z); replaces the summary's.
@@ -79,6 +92,10 @@ pub fn run(args: &ExportArgs) -> Result<(), Error> {
         kind: match args.format {
             Format::Oem => MessageKind::Oem,
             Format::Opm => MessageKind::Opm,
+        },
+        encoding: match args.encoding {
+            EncodingArg::Kvn => Encoding::Kvn,
+            EncodingArg::Xml => Encoding::Xml,
         },
         frame: match args.frame {
             Frame::Gcrf => StandardFrame::Gcrf,

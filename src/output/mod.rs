@@ -5,6 +5,7 @@
 pub mod campaign_row;
 pub mod dir;
 pub mod flight;
+pub mod ndm_xml;
 pub mod oem;
 pub mod outcome;
 pub mod plot;

@@ -1,6 +1,6 @@
 //! CCSDS Orbit Data Messages (CCSDS 502.0-B-2, "ODM" 2.0) in KVN: the Orbit Ephemeris
 //! Message (OEM) of a trajectory, one segment per continuous arc, and the Orbit Parameter
-//! Message (OPM) of one state. States in km and km/s as the standard requires; time tags
+//! Message (OPM) of one state (the same messages in XML: `ndm_xml.rs`). States in km and km/s as the standard requires; time tags
 //! in UTC (`YYYY-MM-DDThh:mm:ss.fffffffff`). Contract: docs/output-format.md ("export").
 
 use crate::model::frames::epoch::{ccsds_utc, LiftoffEpoch};
@@ -94,11 +94,11 @@ pub fn split_arcs(rows: &[(String, State)], events: &[f64]) -> Vec<Arc> {
     arcs
 }
 
-fn km(x: f64) -> String {
+pub(super) fn km(x: f64) -> String {
     format!("{:.6}", x / 1e3)
 }
 
-fn km_s(x: f64) -> String {
+pub(super) fn km_s(x: f64) -> String {
     format!("{:.9}", x / 1e3)
 }
 
@@ -111,27 +111,51 @@ fn header(out: &mut String, kind: &str, info: &MessageInfo) {
     let _ = writeln!(out, "ORIGINATOR = ascent");
 }
 
+/// The arcs an OEM has a segment for: those with at least two states (an arc of one
+/// state has nothing to interpolate).
+pub fn segment_arcs(arcs: &[Arc]) -> impl Iterator<Item = &Arc> {
+    arcs.iter().filter(|a| a.states.len() >= 2)
+}
+
+/// The object's keys, in the order both messages' metadata give them.
+pub fn object_metadata(info: &MessageInfo) -> Vec<(&'static str, String)> {
+    vec![
+        ("OBJECT_NAME", info.object_name.clone()),
+        ("OBJECT_ID", info.object_id.clone()),
+        ("CENTER_NAME", "EARTH".to_string()),
+        ("REF_FRAME", info.frame.ccsds_name().to_string()),
+        ("TIME_SYSTEM", "UTC".to_string()),
+    ]
+}
+
+/// An OEM segment's metadata keys and values after its COMMENT, in the standard's order
+/// (CCSDS 502.0-B-2 Table 5-3).
+pub fn segment_metadata(info: &MessageInfo, arc: &Arc) -> Vec<(&'static str, String)> {
+    let first = arc.states[0].t_s;
+    let last = arc.states[arc.states.len() - 1].t_s;
+    let mut m = object_metadata(info);
+    m.extend([
+        ("START_TIME", ccsds_utc(info.epoch.at(first))),
+        ("STOP_TIME", ccsds_utc(info.epoch.at(last))),
+        ("INTERPOLATION", "HERMITE".to_string()),
+        ("INTERPOLATION_DEGREE", INTERPOLATION_DEGREE.to_string()),
+    ]);
+    m
+}
+
 /// The OEM in KVN: header, then per arc a META block and the ephemeris lines
 /// `epoch x y z x_dot y_dot z_dot` (km, km/s). Arcs with fewer than two states are left
 /// out (nothing to interpolate).
 pub fn oem_kvn(info: &MessageInfo, arcs: &[Arc]) -> String {
     let mut out = String::new();
     header(&mut out, "OEM", info);
-    for arc in arcs.iter().filter(|a| a.states.len() >= 2) {
-        let first = arc.states[0].t_s;
-        let last = arc.states[arc.states.len() - 1].t_s;
+    for arc in segment_arcs(arcs) {
         out.push('\n');
         let _ = writeln!(out, "META_START");
         let _ = writeln!(out, "COMMENT arc: {}", arc.phase);
-        let _ = writeln!(out, "OBJECT_NAME = {}", info.object_name);
-        let _ = writeln!(out, "OBJECT_ID = {}", info.object_id);
-        let _ = writeln!(out, "CENTER_NAME = EARTH");
-        let _ = writeln!(out, "REF_FRAME = {}", info.frame.ccsds_name());
-        let _ = writeln!(out, "TIME_SYSTEM = UTC");
-        let _ = writeln!(out, "START_TIME = {}", ccsds_utc(info.epoch.at(first)));
-        let _ = writeln!(out, "STOP_TIME = {}", ccsds_utc(info.epoch.at(last)));
-        let _ = writeln!(out, "INTERPOLATION = HERMITE");
-        let _ = writeln!(out, "INTERPOLATION_DEGREE = {INTERPOLATION_DEGREE}");
+        for (key, value) in segment_metadata(info, arc) {
+            let _ = writeln!(out, "{key} = {value}");
+        }
         let _ = writeln!(out, "META_STOP");
         out.push('\n');
         for s in &arc.states {
@@ -156,11 +180,9 @@ pub fn oem_kvn(info: &MessageInfo, arcs: &[Arc]) -> String {
 pub fn opm_kvn(info: &MessageInfo, s: &State) -> String {
     let mut out = String::new();
     header(&mut out, "OPM", info);
-    let _ = writeln!(out, "OBJECT_NAME = {}", info.object_name);
-    let _ = writeln!(out, "OBJECT_ID = {}", info.object_id);
-    let _ = writeln!(out, "CENTER_NAME = EARTH");
-    let _ = writeln!(out, "REF_FRAME = {}", info.frame.ccsds_name());
-    let _ = writeln!(out, "TIME_SYSTEM = UTC");
+    for (key, value) in object_metadata(info) {
+        let _ = writeln!(out, "{key} = {value}");
+    }
     let _ = writeln!(out, "EPOCH = {}", ccsds_utc(info.epoch.at(s.t_s)));
     for (k, x) in ["X", "Y", "Z"].iter().zip(s.r_m.iter()) {
         let _ = writeln!(out, "{k} = {} [km]", km(*x));
