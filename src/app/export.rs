@@ -8,7 +8,7 @@ use crate::model::frames::epoch::LiftoffEpoch;
 use crate::model::frames::standard::{eci_to_frame, StandardFrame};
 use crate::output::ndm_xml::{oem_xml, opm_xml};
 use crate::output::oem::{oem_kvn, opm_kvn, split_arcs, MessageInfo, State};
-use crate::output::plot::run::read_profile;
+use crate::output::plot::run::{read_profile, read_text};
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -59,8 +59,7 @@ fn bad(file: &str, field: &str, msg: impl Into<String>) -> Error {
 /// Read `mission`, `frame.*` and `events.*` of a summary.json.
 pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
     let file = path.display().to_string();
-    let text =
-        std::fs::read_to_string(path).map_err(|e| bad(&file, "", format!("cannot read: {e}")))?;
+    let text = read_text(path)?;
     let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
         Error::Input(
             InputError::new(&file, "", format!("not valid JSON: {e}")).at(e.line(), e.column()),

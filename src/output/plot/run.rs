@@ -81,9 +81,39 @@ pub fn read_run(dir: &Path, label: &str) -> Result<Run, InputError> {
     })
 }
 
-fn read_text(path: &Path) -> Result<String, InputError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(path.display().to_string(), "", format!("cannot read: {e}")))
+/// The largest run file read (summary.json, profile.csv, cycles.csv): far above what a
+/// flight writes (a ch6-m7 flight's profile.csv is about 0.2 MiB), low enough that a wrong
+/// path (a disk image, /dev/zero through a link) is refused instead of filling the memory.
+pub const MAX_RUN_FILE_BYTES: u64 = 256 << 20;
+
+/// The text of a regular UTF-8 file of at most [`MAX_RUN_FILE_BYTES`].
+pub fn read_text(path: &Path) -> Result<String, InputError> {
+    use std::io::Read as _;
+    let file = path.display().to_string();
+    let bad = |m: String| InputError::new(&file, "", m);
+    let meta = std::fs::metadata(path).map_err(|e| bad(format!("cannot read: {e}")))?;
+    if !meta.is_file() {
+        return Err(bad(
+            "not a regular file (a directory, a device, a FIFO or a socket); expected a file an ascent run wrote".into(),
+        ));
+    }
+    let too_big = || {
+        bad(format!(
+            "it has more than {MAX_RUN_FILE_BYTES} bytes ({} MiB); expected a file an ascent run wrote",
+            MAX_RUN_FILE_BYTES >> 20
+        ))
+    };
+    if meta.len() > MAX_RUN_FILE_BYTES {
+        return Err(too_big());
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_RUN_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| bad(format!("cannot read: {e}")))?;
+    if bytes.len() as u64 > MAX_RUN_FILE_BYTES {
+        return Err(too_big());
+    }
+    String::from_utf8(bytes).map_err(|_| bad("it is not UTF-8 text".into()))
 }
 
 /// The summary's events (`events.tau1_s`, `meco_s`, `oms_s`, `final_s`; null or absent
@@ -326,5 +356,23 @@ mod tests {
         write(&d, "b.json", r#"{"events":{"final_s":"late"}}"#);
         let e = read_summary(&d.join("b.json")).unwrap_err();
         assert_eq!(e.field, "events.final_s");
+    }
+
+    #[test]
+    fn directories_and_oversized_files_are_refused_before_reading() {
+        let d = tmp("cap");
+        std::fs::create_dir_all(&d).unwrap();
+        let e = read_profile(&d).unwrap_err();
+        assert!(e.to_string().contains("not a regular file"), "{e}");
+        // A sparse file one byte over the cap: refused from its length, never read.
+        let big = d.join("big.csv");
+        let f = std::fs::File::create(&big).unwrap();
+        f.set_len(MAX_RUN_FILE_BYTES + 1).unwrap();
+        let e = read_profile(&big).unwrap_err();
+        assert!(e.to_string().contains("more than 268435456 bytes"), "{e}");
+        let _ = std::fs::remove_file(&big);
+        std::fs::write(d.join("bin.csv"), [0x74, 0xff, 0xfe]).unwrap();
+        let e = read_profile(&d.join("bin.csv")).unwrap_err();
+        assert!(e.to_string().contains("not UTF-8"), "{e}");
     }
 }
