@@ -4,6 +4,7 @@
 
 use ascent::mission::load_mission;
 use ascent::vacuum::plan::solve_cold;
+use ascent::vacuum::VacuumInput;
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 
@@ -16,12 +17,13 @@ fn mission(alt_km: f64) -> ascent::mission::Mission {
 fn bench(c: &mut Criterion) {
     let m = mission(152.383325);
     let start = ascent::app::plan::vacuum_start(&m).expect("vacuum mission");
+    let input = VacuumInput::from_mission(&m);
     c.bench_function("ams_solve_ch6_m1_152km", |b| {
-        b.iter(|| solve_cold(&m, &start).expect("converges"))
+        b.iter(|| solve_cold(&input, &start).expect("converges"))
     });
     let sweep: Vec<_> = [152.383325, 251.883325, 351.383325, 450.883325, 550.383325]
         .iter()
-        .map(|&a| mission(a))
+        .map(|&a| VacuumInput::from_mission(&mission(a)))
         .collect();
     c.bench_function("ams_table_6_2_sweep", |b| {
         b.iter(|| {

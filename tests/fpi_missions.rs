@@ -137,10 +137,10 @@ fn fpi_options_from_the_mission() {
     use ascent::endo::fpi::FpiOptions;
     use ascent::junction::fpi_options;
     let plain = common::mission("ch6-m3", &["endo.fpi_acceleration=false"]);
-    assert_eq!(fpi_options(&plain), FpiOptions::dissertation());
+    assert_eq!(fpi_options(&plain.endo), FpiOptions::dissertation());
     let fast = common::mission("ch6-m3", &[]);
     assert_eq!(
-        fpi_options(&fast),
+        fpi_options(&fast.endo),
         FpiOptions {
             guess_start: true,
             ..FpiOptions::default()
@@ -154,7 +154,7 @@ fn fpi_options_from_the_mission() {
         ],
     );
     assert_eq!(
-        fpi_options(&chosen).inner,
+        fpi_options(&chosen.endo).inner,
         ascent::endo::relax::Relaxation::FullMatrix
     );
     let path = common::mission_path("ch6-m3");

@@ -30,6 +30,7 @@ const GUESSES: [(f64, f64, f64, f64); 16] = [
 fn all_sixteen_liftoff_guesses_converge_and_reach_their_state() {
     let m = common::mission("ch7-m1", &[]);
     let sc = Scales::new(&m.planet);
+    let input = ascent::vacuum::VacuumInput::from_mission(&m);
     for (k, &(r1, v1, g1, i)) in GUESSES.iter().enumerate() {
         let g = JunctionGuess {
             r1_km: r1,
@@ -37,7 +38,7 @@ fn all_sixteen_liftoff_guesses_converge_and_reach_their_state() {
             gamma1_deg: g1,
             inclination_deg: i,
         };
-        let sol = liftoff::solve(&m, &g).unwrap_or_else(|e| panic!("guess {}: {e}", k + 1));
+        let sol = liftoff::solve(&input, &g).unwrap_or_else(|e| panic!("guess {}: {e}", k + 1));
         let x = sol.state_at_fraction(1.0);
         let (r, v) = (
             x.fixed_rows::<3>(0).into_owned(),

@@ -234,7 +234,8 @@ fn regress_ch7_m1_fpi_matrix_without_q_limit() {
 
 /// Northbound or southbound at the end of the lift-off guess of `g`.
 fn liftoff_pass(m: &Mission, g: &JunctionGuess) -> Pass {
-    let sol = liftoff::solve(m, g).unwrap_or_else(|e| panic!("{}: {e}", m.name));
+    let sol = liftoff::solve(&ascent::vacuum::VacuumInput::from_mission(m), g)
+        .unwrap_or_else(|e| panic!("{}: {e}", m.name));
     let x = sol.state_at_fraction(1.0);
     let (r, v) = (
         Vector3::new(x[0], x[1], x[2]),

@@ -114,7 +114,8 @@ fn solve(pb: &Problem) -> (nalgebra::DVector<f64>, f64) {
 fn single_radius_setup() -> ascent::vacuum::plan::VacuumSetup {
     let m = mission("ch6-m1", &[r#"vacuum.gravity_reference="mean""#]);
     let start = ascent::app::plan::vacuum_start(&m).unwrap();
-    ascent::vacuum::plan::setup(&m, &start, true).unwrap()
+    ascent::vacuum::plan::setup(&ascent::vacuum::VacuumInput::from_mission(&m), &start, true)
+        .unwrap()
 }
 
 #[test]

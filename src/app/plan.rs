@@ -9,6 +9,7 @@ use crate::solver::Reported;
 use crate::vacuum::plan::{solve_cold, VacuumPlan, VacuumStart};
 use crate::vacuum::profile::{sample, SteeringPoint};
 use crate::vacuum::shooting::Arc;
+use crate::vacuum::VacuumInput;
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -51,11 +52,12 @@ pub fn plan(mission: &Mission) -> Result<PlanOutput, Error> {
 /// A vacuum-only plan from the mission's `[start]` state (AMS, Sec. 5.3).
 fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
     let start = vacuum_start(mission)?;
-    let vac = solve_cold(mission, &start).map_err(|source| Error::Vacuum {
+    let input = VacuumInput::from_mission(mission);
+    let vac = solve_cold(&input, &start).map_err(|source| Error::Vacuum {
         mission: mission.name.clone(),
         source: Box::new(source),
     })?;
-    let (rows, steering) = sample(&vac, mission, PROFILE_STEP_S);
+    let (rows, steering) = sample(&vac, &input, PROFILE_STEP_S);
     let mut summary = summarize(mission, &vac, &rows);
     summary.truth_check = Some(super::truth_check::truth_check(mission, &vac, &steering)?);
     Ok(PlanOutput {
@@ -69,14 +71,16 @@ fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
 /// The whole ascent from lift-off: atmospheric solver + AMS joined by Sec. 5.1, with the
 /// path constraints inside the plan when `endo.q_limit` is on.
 pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
-    let opts = crate::junction::JunctionOptions::from_mission(mission);
-    let (ap, updates) = crate::junction::throttle::plan_with_path_constraints(mission, &opts)
-        .map_err(|source| Error::Junction {
-            mission: mission.name.clone(),
-            source: Box::new(source),
-        })?;
-    let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, mission, PROFILE_STEP_S);
-    let (vrows, vsteer) = sample(&ap.vacuum, mission, PROFILE_STEP_S);
+    let input = crate::junction::JunctionInput::from_mission(mission);
+    let (ap, updates) =
+        crate::junction::throttle::plan_with_path_constraints(&input, &input.options).map_err(
+            |source| Error::Junction {
+                mission: mission.name.clone(),
+                source: Box::new(source),
+            },
+        )?;
+    let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, &input, PROFILE_STEP_S);
+    let (vrows, vsteer) = sample(&ap.vacuum, &input.vacuum, PROFILE_STEP_S);
     // The vacuum profile starts at tau_1, which the atmospheric profile already holds.
     rows.pop();
     steering.pop();

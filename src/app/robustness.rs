@@ -14,7 +14,7 @@
 use super::isolate::{run_capped, ChildOutcome};
 use crate::error::Error;
 use crate::junction::throttle::constrain_cold_plan;
-use crate::junction::{plan_from_liftoff, AscentPlan, JunctionError, JunctionOptions};
+use crate::junction::{plan_from_liftoff, AscentPlan, JunctionError, JunctionInput};
 use crate::mission::{EndoSolver, Mission, RobustnessGuess};
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -130,17 +130,18 @@ pub fn run_case(mission: &Mission, case: &Case) -> MatrixRow {
     let mut m = mission.clone();
     m.guess = Some(case.guess.guess.clone());
     m.endo.solver = case.solver;
-    let opts = JunctionOptions::from_mission(&m);
+    let input = JunctionInput::from_mission(&m);
+    let opts = input.options;
     let row = |status| MatrixRow::blank(&m.name, case, status, t0.elapsed());
     let failed = |reason, e: &JunctionError| {
         row(Status::Failed).failed(Status::Failed, reason, e.to_string())
     };
-    let cold = match plan_from_liftoff(&m, &opts) {
+    let cold = match plan_from_liftoff(&input, &opts) {
         Ok(p) => p,
         Err(e) => return failed(short_reason(&e), &e),
     };
     let (junction, endo) = (cold.junction_work.iterations, cold.endo_work.iterations);
-    let (plan, updates) = match constrain_cold_plan(&m, &opts, cold) {
+    let (plan, updates) = match constrain_cold_plan(&input, &opts, cold) {
         Ok(done) => done,
         Err(e) => {
             return MatrixRow {
@@ -150,7 +151,7 @@ pub fn run_case(mission: &Mission, case: &Case) -> MatrixRow {
             }
         }
     };
-    let (rows, _) = crate::vacuum::profile::sample(&plan.vacuum, &m, 1e6);
+    let (rows, _) = crate::vacuum::profile::sample(&plan.vacuum, &input.vacuum, 1e6);
     let tau1 = plan.vacuum.setup.start.time_s;
     MatrixRow {
         junction_iterations: Some(junction),

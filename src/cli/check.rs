@@ -293,7 +293,9 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
                 g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
             )?,
             None => {
-                let g = crate::vacuum::liftoff::default_guess(m);
+                let g = crate::vacuum::liftoff::default_guess(
+                    &crate::vacuum::VacuumInput::from_mission(m),
+                );
                 writeln!(
                     s,
                     "initial guess: default, from a pitch-program flight of the vehicle: r1 {:.1} km, v1 {:.1} m/s, gamma1 {:.2} deg, i {} deg",

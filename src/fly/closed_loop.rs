@@ -13,7 +13,7 @@ use super::open_loop::guidance_plan;
 use super::plan::GuidancePlan;
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::junction::throttle::{plan_with_path_constraints, replan_in_flight};
-use crate::junction::{AscentPlan, JunctionOptions};
+use crate::junction::{AscentPlan, JunctionInput, JunctionOptions};
 use crate::mission::Mission;
 
 /// No first-stage re-plan within this time (s) of the planned tau_1.
@@ -22,7 +22,10 @@ pub const HANDOVER_S: f64 = 3.0;
 /// Re-plans the first stage every cycle; keeps the newest converged ascent plan.
 #[derive(Debug, Clone)]
 pub struct ClosedLoopFirstStage {
-    mission: Mission,
+    /// The junction's input, built once for the flight.
+    input: JunctionInput,
+    /// Junction tolerance of the in-flight re-plans (`guidance.junction_tolerance`).
+    in_flight_tolerance: f64,
     name: String,
     current: Option<AscentPlan>,
 }
@@ -31,7 +34,8 @@ impl ClosedLoopFirstStage {
     pub fn new(mission: &Mission) -> Self {
         let solver = mission.endo.solver.name();
         Self {
-            mission: mission.clone(),
+            input: JunctionInput::from_mission(mission),
+            in_flight_tolerance: mission.guidance.junction_tolerance,
             name: format!("{solver}+ams"),
             current: None,
         }
@@ -53,7 +57,7 @@ impl Replanner for ClosedLoopFirstStage {
     /// In the atmospheric stage: the pad's first cycle, then every cycle until
     /// [`HANDOVER_S`] before the planned tau_1.
     fn handles(&self, now: &FlightState, has_plan: bool) -> bool {
-        if now.state.segment >= self.mission.vehicle.first_vacuum_segment() {
+        if now.state.segment >= self.input.endo.vehicle.first_vacuum_segment() {
             return false;
         }
         match self.planned_tau1_s() {
@@ -67,11 +71,11 @@ impl Replanner for ClosedLoopFirstStage {
         now: &FlightState,
         _last: Option<&GuidancePlan>,
     ) -> Result<Replan, ReplanFailure> {
-        let m = &self.mission;
+        let input = &self.input;
         let fail = ReplanFailure::unsolved;
-        let opts = JunctionOptions::from_mission(m);
+        let opts = input.options;
         let (ap, _updates) = match &self.current {
-            None if now.state.t_s == 0.0 => plan_with_path_constraints(m, &opts),
+            None if now.state.t_s == 0.0 => plan_with_path_constraints(input, &opts),
             None => {
                 return Err(fail(format!(
                     "no plan to re-plan from at t = {} s (the first plan is made on the pad)",
@@ -80,14 +84,14 @@ impl Replanner for ClosedLoopFirstStage {
             }
             Some(flown) => {
                 let in_flight = JunctionOptions {
-                    tolerance: m.guidance.junction_tolerance,
+                    tolerance: self.in_flight_tolerance,
                     ..opts
                 };
-                replan_in_flight(m, &in_flight, flown, &now.state)
+                replan_in_flight(input, &in_flight, flown, &now.state)
             }
         }
         .map_err(|e| fail(e.to_string()))?;
-        let plan = guidance_plan(&ap, m, now.state.t_s, now.state.segment).map_err(fail)?;
+        let plan = guidance_plan(&ap, input, now.state.t_s, now.state.segment).map_err(fail)?;
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
             residual: ap.junction_work.residual,

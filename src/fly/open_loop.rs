@@ -9,7 +9,7 @@
 use super::plan::{GuidancePlan, PlannedPhase};
 use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats};
 use crate::junction::throttle::plan_with_path_constraints;
-use crate::junction::{AscentPlan, JunctionOptions};
+use crate::junction::{AscentPlan, JunctionInput};
 use crate::mission::Mission;
 use crate::truth::SteeringTable;
 
@@ -20,7 +20,8 @@ pub const TABLE_STEP_S: f64 = 0.25;
 /// Plans once, from the pad; hands over to the next re-planner of the list after.
 #[derive(Debug, Clone)]
 pub struct OpenLoopFirstStage {
-    mission: Mission,
+    /// The junction's input, built once for the flight.
+    input: JunctionInput,
     name: String,
 }
 
@@ -28,7 +29,7 @@ impl OpenLoopFirstStage {
     pub fn new(mission: &Mission) -> Self {
         let solver = mission.endo.solver.name();
         Self {
-            mission: mission.clone(),
+            input: JunctionInput::from_mission(mission),
             name: format!("{solver}+ams (lift-off plan)"),
         }
     }
@@ -41,7 +42,7 @@ impl Replanner for OpenLoopFirstStage {
 
     /// Only the first cycle on the pad.
     fn handles(&self, now: &FlightState, has_plan: bool) -> bool {
-        !has_plan && now.state.segment < self.mission.vehicle.first_vacuum_segment()
+        !has_plan && now.state.segment < self.input.endo.vehicle.first_vacuum_segment()
     }
 
     fn replan(
@@ -49,7 +50,7 @@ impl Replanner for OpenLoopFirstStage {
         now: &FlightState,
         _last: Option<&GuidancePlan>,
     ) -> Result<Replan, ReplanFailure> {
-        let m = &self.mission;
+        let input = &self.input;
         let fail = ReplanFailure::unsolved;
         if now.state.t_s != 0.0 || now.state.segment_propellant_used_kg != 0.0 {
             return Err(fail(format!(
@@ -57,10 +58,9 @@ impl Replanner for OpenLoopFirstStage {
                 now.state.t_s
             )));
         }
-        let opts = JunctionOptions::from_mission(m);
         let (ap, _updates) =
-            plan_with_path_constraints(m, &opts).map_err(|e| fail(e.to_string()))?;
-        let plan = guidance_plan(&ap, m, 0.0, 0).map_err(fail)?;
+            plan_with_path_constraints(input, &input.options).map_err(|e| fail(e.to_string()))?;
+        let plan = guidance_plan(&ap, input, 0.0, 0).map_err(fail)?;
         let stats = SolveStats {
             iterations: ap.junction_work.iterations,
             residual: ap.junction_work.residual,
@@ -76,11 +76,12 @@ impl Replanner for OpenLoopFirstStage {
 /// (each planned to burn out at its last profile row), then the vacuum solution.
 pub fn guidance_plan(
     ap: &AscentPlan,
-    m: &Mission,
+    input: &JunctionInput,
     start_t_s: f64,
     from_segment: usize,
 ) -> Result<GuidancePlan, String> {
-    let (rows, points) = crate::junction::sampling::sample(ap, m, TABLE_STEP_S);
+    let (rows, points) = crate::junction::sampling::sample(ap, input, TABLE_STEP_S);
+    let vehicle = &input.endo.vehicle;
     let table = SteeringTable::new(
         &points
             .iter()
@@ -88,8 +89,8 @@ pub fn guidance_plan(
             .collect::<Vec<_>>(),
     )
     .map_err(|e| format!("atmospheric steering table: {e}"))?;
-    let segs = &m.vehicle.segments;
-    let first_stage = (from_segment..m.vehicle.first_vacuum_segment())
+    let segs = &vehicle.segments;
+    let first_stage = (from_segment..vehicle.first_vacuum_segment())
         .map(|k| PlannedPhase::Burn {
             segment: k,
             end_t_s: rows
@@ -105,6 +106,6 @@ pub fn guidance_plan(
         first_stage,
         table,
         ap.vacuum.clone(),
-        m,
+        vehicle,
     ))
 }

@@ -1,8 +1,8 @@
 //! What a re-planner hands the closed loop: the planned phases from the plan's start and
 //! the steering (body axis, throttle) the truth simulator flies until the next plan.
 
-use crate::mission::Mission;
 use crate::model::units::Scales;
+use crate::model::vehicle::Vehicle;
 use crate::truth::{Command, SteeringTable, TruthState};
 use crate::vacuum::costate::{self, Costate};
 use crate::vacuum::gravity::ArcGravity;
@@ -73,8 +73,8 @@ impl GuidancePlan {
     }
 
     /// A plan made of a vacuum solution alone (the vacuum re-planner's plans).
-    pub fn from_vacuum(vacuum: VacuumPlan, mission: &Mission) -> Self {
-        let steering = VacuumSteering::new(&vacuum, mission);
+    pub fn from_vacuum(vacuum: VacuumPlan, vehicle: &Vehicle) -> Self {
+        let steering = VacuumSteering::new(&vacuum, vehicle);
         Self {
             start_t_s: vacuum.setup.start.time_s,
             phases: vacuum_phases(&vacuum),
@@ -91,12 +91,12 @@ impl GuidancePlan {
         first_stage: Vec<PlannedPhase>,
         table: SteeringTable,
         vacuum: VacuumPlan,
-        mission: &Mission,
+        vehicle: &Vehicle,
     ) -> Self {
         let steering = StagedSteering {
             atmospheric: table,
-            first_vacuum_segment: mission.vehicle.first_vacuum_segment(),
-            vacuum: VacuumSteering::new(&vacuum, mission),
+            first_vacuum_segment: vehicle.first_vacuum_segment(),
+            vacuum: VacuumSteering::new(&vacuum, vehicle),
         };
         let mut phases = first_stage;
         phases.extend(vacuum_phases(&vacuum));
@@ -154,7 +154,7 @@ pub struct VacuumSteering {
 }
 
 impl VacuumSteering {
-    pub fn new(plan: &VacuumPlan, mission: &Mission) -> Self {
+    pub fn new(plan: &VacuumPlan, vehicle: &Vehicle) -> Self {
         let setup = &plan.setup;
         let pb = &setup.problem;
         let durs = pb.durations(&plan.z);
@@ -181,7 +181,7 @@ impl VacuumSteering {
         Self {
             scales: setup.scales,
             arcs,
-            min_throttle: mission.vehicle.limits.min,
+            min_throttle: vehicle.limits.min,
         }
     }
 

@@ -18,10 +18,11 @@ use super::replanner::{FlightState, Replan, ReplanFailure, Replanner, SolveStats
 use crate::mission::Mission;
 use crate::vacuum::plan::{setup, solve_cold, solve_from, PlanError, VacuumPlan, VacuumSetup};
 use crate::vacuum::shooting::{Arc, Duration};
+use crate::vacuum::VacuumInput;
 use nalgebra::DVector;
 
 /// The vacuum problem from a flight state.
-pub fn setup_from(mission: &Mission, now: &FlightState) -> Result<VacuumSetup, PlanError> {
+pub fn setup_from(input: &VacuumInput, now: &FlightState) -> Result<VacuumSetup, PlanError> {
     let st = &now.state;
     let start = crate::vacuum::plan::VacuumStart {
         time_s: st.t_s,
@@ -31,7 +32,7 @@ pub fn setup_from(mission: &Mission, now: &FlightState) -> Result<VacuumSetup, P
         segment: st.segment,
         segment_propellant_used_kg: st.segment_propellant_used_kg,
     };
-    let mut s = setup(mission, &start, mission.vacuum.coast)?;
+    let mut s = setup(input, &start, input.options.coast)?;
     if now.coasting {
         let gravity = s.problem.arcs[0].gravity().clone();
         s.problem.arcs.insert(0, Arc::Coast { gravity });
@@ -97,13 +98,14 @@ pub fn warm_start(new: &mut VacuumSetup, old: &VacuumPlan) -> Option<DVector<f64
 /// The vacuum re-planner (AMS), for states in a vacuum segment.
 #[derive(Debug, Clone)]
 pub struct VacuumReplanner {
-    mission: Mission,
+    /// The vacuum solver's input, built once for the flight.
+    input: VacuumInput,
 }
 
 impl VacuumReplanner {
     pub fn new(mission: &Mission) -> Self {
         Self {
-            mission: mission.clone(),
+            input: VacuumInput::from_mission(mission),
         }
     }
 
@@ -114,12 +116,12 @@ impl VacuumReplanner {
         now: &FlightState,
         last: Option<&VacuumPlan>,
     ) -> Result<VacuumPlan, ReplanFailure> {
-        let m = &self.mission;
+        let input = &self.input;
         let fail = |iterations, residual, message: String| ReplanFailure {
             stats: SolveStats::vacuum(iterations, residual),
             message,
         };
-        let mut s = setup_from(m, now).map_err(|e| fail(0, f64::NAN, e.to_string()))?;
+        let mut s = setup_from(input, now).map_err(|e| fail(0, f64::NAN, e.to_string()))?;
         let z0 = last.and_then(|old| warm_start(&mut s, old));
         let Some(z0) = z0 else {
             if now.coasting || last.is_some() {
@@ -129,7 +131,7 @@ impl VacuumReplanner {
                     "no warm start: the arc sequence is not a tail of the last plan's".into(),
                 ));
             }
-            return solve_cold(m, &s.start).map_err(|e| {
+            return solve_cold(input, &s.start).map_err(|e| {
                 let (it, res) = match e {
                     PlanError::NotConverged {
                         iterations,
@@ -141,7 +143,7 @@ impl VacuumReplanner {
                 fail(it, res, e.to_string())
             });
         };
-        let (plan, ok) = solve_from(s, z0, m);
+        let (plan, ok) = solve_from(s, z0, &input.options);
         if ok {
             Ok(plan)
         } else {
@@ -151,7 +153,7 @@ impl VacuumReplanner {
                 r.residual_norm,
                 format!(
                     "AMS did not converge: {:?} after {} iterations, |S| = {:.3e} (tolerance {:.1e})",
-                    r.termination, r.iterations, r.residual_norm, m.vacuum.tolerance
+                    r.termination, r.iterations, r.residual_norm, input.options.tolerance
                 ),
             ))
         }
@@ -164,8 +166,9 @@ impl Replanner for VacuumReplanner {
     }
 
     fn handles(&self, now: &FlightState, _has_plan: bool) -> bool {
-        now.state.segment >= self.mission.vehicle.first_vacuum_segment()
-            && now.state.segment < self.mission.vehicle.segments.len()
+        let vehicle = &self.input.vehicle;
+        now.state.segment >= vehicle.first_vacuum_segment()
+            && now.state.segment < vehicle.segments.len()
     }
 
     fn replan(
@@ -176,7 +179,7 @@ impl Replanner for VacuumReplanner {
         let plan = self.solve(now, last.and_then(|p| p.vacuum.as_ref()))?;
         let stats = SolveStats::vacuum(plan.report.iterations, plan.report.residual_norm);
         Ok(Replan {
-            plan: GuidancePlan::from_vacuum(plan, &self.mission),
+            plan: GuidancePlan::from_vacuum(plan, &self.input.vehicle),
             stats,
         })
     }
@@ -222,10 +225,11 @@ mod tests {
     fn a_coast_in_progress_becomes_a_free_coast_before_the_last_burn() {
         let m = mission();
         let start = crate::app::plan::vacuum_start(&m).unwrap();
-        let old = solve_cold(&m, &start).unwrap();
+        let input = VacuumInput::from_mission(&m);
+        let old = solve_cold(&input, &start).unwrap();
         assert_eq!(old.setup.arc_segments, [Some(1), None, Some(2)]);
         let now = on_plan(&old, 1, true);
-        let mut s = setup_from(&m, &now).unwrap();
+        let mut s = setup_from(&input, &now).unwrap();
         assert_eq!(s.arc_segments, [None, Some(2)]);
         assert!(matches!(s.problem.arcs[0], Arc::Coast { .. }));
         // Warm-started exactly on the old plan, the residual is already at the old plan's
@@ -234,7 +238,7 @@ mod tests {
         let z0 = warm_start(&mut s, &old).unwrap();
         let (res, _) = s.problem.evaluate(&z0, false).unwrap();
         assert!(res.norm() < 1e-9, "|S(z0)| = {:e}", res.norm());
-        let (new, ok) = solve_from(s, z0, &m);
+        let (new, ok) = solve_from(s, z0, &input.options);
         assert!(ok && new.report.iterations <= 2, "{:?}", new.report);
         let (a, b) = (old.durations_s(), new.durations_s());
         assert!(
@@ -247,7 +251,8 @@ mod tests {
     fn mid_burn_warm_start_keeps_the_remaining_propellant() {
         let m = mission();
         let start = crate::app::plan::vacuum_start(&m).unwrap();
-        let old = solve_cold(&m, &start).unwrap();
+        let input = VacuumInput::from_mission(&m);
+        let old = solve_cold(&input, &start).unwrap();
         // 50 s into stage 2 on the plan: propagate arc 0 and book the propellant used.
         let (x0, p0) = old.setup.problem.arc_start(&old.z, 0);
         let tl = old.setup.scales.time_nd(50.0);
@@ -268,7 +273,7 @@ mod tests {
             },
             coasting: false,
         };
-        let mut s = setup_from(&m, &now).unwrap();
+        let mut s = setup_from(&input, &now).unwrap();
         let d = s.problem.durations(&DVector::zeros(s.problem.n_unknowns()));
         // The remaining fixed burn: 208.195 - 50 s.
         assert!(
@@ -284,7 +289,7 @@ mod tests {
         let z0 = warm_start(&mut s, &old).unwrap();
         let (res, _) = s.problem.evaluate(&z0, false).unwrap();
         assert!(res.norm() < 1e-7, "|S(z0)| = {:e}", res.norm());
-        let (new, ok) = solve_from(s, z0, &m);
+        let (new, ok) = solve_from(s, z0, &input.options);
         assert!(ok, "{:?}", new.report);
         assert_eq!(new.report.iterations, 7);
     }
@@ -293,9 +298,10 @@ mod tests {
     fn a_sequence_that_is_not_a_tail_gets_no_warm_start() {
         let m = mission();
         let start = crate::app::plan::vacuum_start(&m).unwrap();
-        let old = solve_cold(&m, &start).unwrap();
-        let mut nocoast = m.clone();
-        nocoast.vacuum.coast = false;
+        let input = VacuumInput::from_mission(&m);
+        let old = solve_cold(&input, &start).unwrap();
+        let mut nocoast = input.clone();
+        nocoast.options.coast = false;
         let mut s = setup_from(&nocoast, &on_plan(&old, 0, false)).unwrap();
         assert_eq!(s.arc_segments, [Some(1), Some(2)]);
         assert!(warm_start(&mut s, &old).is_none());

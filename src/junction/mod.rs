@@ -17,6 +17,7 @@
 
 pub mod accel;
 pub mod homotopy;
+pub mod input;
 pub mod sampling;
 pub mod throttle;
 
@@ -26,11 +27,13 @@ use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
 use crate::endo::problem::{EndoModel, ThrustHistory};
 use crate::endo::EndoError;
 use crate::mission::{EndoSolver, Mission, StartState};
+use crate::model::vehicle::Vehicle;
 use crate::solver::{diagnostics, Reported, SolveReport, Termination};
 use crate::vacuum::costate;
 use crate::vacuum::liftoff::{self, LiftoffSolution};
 use crate::vacuum::plan::{self as vplan, VacuumPlan};
 use homotopy::ContinuationError;
+pub use input::JunctionInput;
 use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
@@ -103,10 +106,10 @@ impl JunctionOptions {
 /// (the project's accelerations, plus nodal starts from the previous junction
 /// iteration's profile), else [`FpiOptions::dissertation`] (Sec. 5.2.5); the algorithm
 /// and the relaxations as `[endo]` says.
-pub fn fpi_options(mission: &Mission) -> FpiOptions {
+pub fn fpi_options(endo: &crate::mission::EndoOptions) -> FpiOptions {
     use crate::endo::relax::Relaxation;
     use crate::mission::RelaxationChoice as R;
-    let d = if mission.endo.fpi_acceleration {
+    let d = if endo.fpi_acceleration {
         FpiOptions {
             guess_start: true,
             ..FpiOptions::default()
@@ -126,9 +129,9 @@ pub fn fpi_options(mission: &Mission) -> FpiOptions {
         _ => Relaxation::DirectProportion { c: 0.9 },
     };
     FpiOptions {
-        algorithm: mission.endo.algorithm,
-        inner: map(mission.endo.inner_relaxation, dp),
-        outer: map(mission.endo.outer_relaxation, dp),
+        algorithm: endo.algorithm,
+        inner: map(endo.inner_relaxation, dp),
+        outer: map(endo.outer_relaxation, dp),
         ..d
     }
 }
@@ -226,9 +229,9 @@ pub fn staging_events(model: &EndoModel) -> Vec<f64> {
         .collect()
 }
 
-fn vacuum_start(model: &EndoModel, mission: &Mission, x1: &Half) -> StartState {
+fn vacuum_start(model: &EndoModel, vehicle: &Vehicle, x1: &Half) -> StartState {
     let sc = model.scales();
-    let first_vac = mission.vehicle.first_vacuum_segment();
+    let first_vac = vehicle.first_vacuum_segment();
     StartState {
         time_s: sc.time_s(model.tau1()),
         position_m: sc.pos_m(&Vector3::new(x1[0], x1[1], x1[2])),
@@ -290,7 +293,7 @@ fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
 /// One run of the mission's atmospheric solver on `model`.
 #[allow(clippy::too_many_arguments)]
 fn run_solver(
-    mission: &Mission,
+    input: &JunctionInput,
     model: &EndoModel,
     solver: EndoSolver,
     bc: &Boundary,
@@ -300,7 +303,7 @@ fn run_solver(
     floor: f64,
     work: &mut FpiWorkspace,
 ) -> crate::junction::homotopy::SolveResult {
-    let base = fpi_options(mission);
+    let base = input.fpi;
     let (outer_tol, outer_reduction) = match accuracy {
         Accuracy::Tight => (base.outer_tol, 0.0),
         Accuracy::Relative => (base.outer_tol, FPI_REDUCTION),
@@ -402,7 +405,7 @@ pub const COLD_START_MAX_STALLED: usize = 3;
 /// options). FPI solves to `accuracy` and starts from (and updates) `work`.
 #[allow(clippy::too_many_arguments)]
 fn solve_endo(
-    mission: &Mission,
+    input: &JunctionInput,
     model: &EndoModel,
     solver: EndoSolver,
     bc: &Boundary,
@@ -416,12 +419,12 @@ fn solve_endo(
     let fd = FdOptions::default();
     let name = solver.name();
     match run_solver(
-        mission, model, solver, bc, guess, direct_fd, accuracy, floor, work,
+        input, model, solver, bc, guess, direct_fd, accuracy, floor, work,
     ) {
         Ok(done) => Ok(done),
-        Err(direct) if mission.endo.aero_continuation => {
+        Err(direct) if input.aero_continuation => {
             let mesh = crate::junction::homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
-                run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
+                run_solver(input, m, solver, b, g, &fd, accuracy, floor, work)
             });
             let mesh_error = match mesh {
                 Ok(done) => return Ok(done),
@@ -433,7 +436,7 @@ fn solve_endo(
             );
             let (result, record) =
                 crate::junction::homotopy::continue_in_air(model, bc, guess, |m, b, g| {
-                    run_solver(mission, m, solver, b, g, &fd, accuracy, floor, work)
+                    run_solver(input, m, solver, b, g, &fd, accuracy, floor, work)
                 });
             diagnostics().event(
                 "continuation",
@@ -458,22 +461,22 @@ fn solve_endo(
 /// Plan the whole ascent from lift-off with the mission's atmospheric solver, at the
 /// full-throttle (prescribed) throttle history.
 pub fn plan_from_liftoff(
-    mission: &Mission,
+    input: &JunctionInput,
     opts: &JunctionOptions,
 ) -> Result<AscentPlan, JunctionError> {
-    let (history, _) =
-        ThrustHistory::full_throttle(mission).map_err(|e| JunctionError::Model(e.to_string()))?;
-    plan_with_history(mission, history, opts, None)
+    let (history, _) = ThrustHistory::full_throttle(&input.endo)
+        .map_err(|e| JunctionError::Model(e.to_string()))?;
+    plan_with_history(input, history, opts, None)
 }
 
 /// Plan with a given throttle history, optionally warm-started from a previous plan.
 pub fn plan_with_history(
-    mission: &Mission,
+    input: &JunctionInput,
     history: ThrustHistory,
     opts: &JunctionOptions,
     warm: Option<&AscentPlan>,
 ) -> Result<AscentPlan, JunctionError> {
-    plan_leg(mission, history, opts, warm, None)
+    plan_leg(input, history, opts, warm, None)
 }
 
 /// Where an in-flight re-plan starts (Sec. 6.3: guidance re-solves the rest of the ascent
@@ -487,13 +490,13 @@ pub struct InFlightStart {
 /// Re-plan the rest of the ascent from an in-flight state with a given (re-based, see
 /// [`ThrustHistory::rebased`]) throttle history, warm-started from the plan being flown.
 pub fn plan_in_flight(
-    mission: &Mission,
+    input: &JunctionInput,
     history: ThrustHistory,
     opts: &JunctionOptions,
     flown: &AscentPlan,
     start: &InFlightStart,
 ) -> Result<AscentPlan, JunctionError> {
-    plan_leg(mission, history, opts, Some(flown), Some(start))
+    plan_leg(input, history, opts, Some(flown), Some(start))
 }
 
 /// Fewest grid intervals of an in-flight re-plan.
@@ -504,7 +507,7 @@ pub const MIN_INFLIGHT_NODES: usize = 10;
 /// flown; its nodes, interpolated in time onto the new grid, start the solver). In flight
 /// the grid keeps the mission's step: n = max(N (tau_1 - tau0) / tau_1, 10).
 fn plan_leg(
-    mission: &Mission,
+    input: &JunctionInput,
     history: ThrustHistory,
     opts: &JunctionOptions,
     warm: Option<&AscentPlan>,
@@ -512,11 +515,11 @@ fn plan_leg(
 ) -> Result<AscentPlan, JunctionError> {
     let t_start = Instant::now();
     let model =
-        EndoModel::new(mission, history).map_err(|e| JunctionError::Model(e.to_string()))?;
+        EndoModel::new(&input.endo, history).map_err(|e| JunctionError::Model(e.to_string()))?;
     let tau1 = model.tau1();
     let (tau0, x0) = match start {
         Some(s) => (s.tau0, s.x0),
-        None => (0.0, EndoModel::x0_from_mission(mission)),
+        None => (0.0, input.endo.x0),
     };
     if !(tau0 >= 0.0 && tau0 < tau1) {
         return Err(JunctionError::Model(format!(
@@ -526,11 +529,11 @@ fn plan_leg(
         )));
     }
     let n = match start {
-        Some(_) => ((mission.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
+        Some(_) => ((input.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
             .max(MIN_INFLIGHT_NODES),
-        None => mission.endo.nodes,
+        None => input.endo.nodes,
     };
-    let solver = mission.endo.solver;
+    let solver = input.solver;
     let solver_name = solver.name();
     let grid = Boundary::new(tau0, tau1, n, x0, Half::zeros(), &staging_events(&model));
     // First x(tau_1) and profile.
@@ -557,11 +560,11 @@ fn plan_leg(
             ))
         }
         None => {
-            let g = mission
+            let g = input
                 .guess
                 .clone()
-                .unwrap_or_else(|| liftoff::default_guess(mission));
-            let sol = liftoff::solve(mission, &g).map_err(JunctionError::Guess)?;
+                .unwrap_or_else(|| liftoff::default_guess(&input.vacuum));
+            let sol = liftoff::solve(&input.vacuum, &g).map_err(JunctionError::Guess)?;
             let x = sol.state_at_fraction(1.0);
             // Keep the guess for the first profile.
             let prof: Vec<Y> = initial_profile(&sol, &grid);
@@ -588,32 +591,33 @@ fn plan_leg(
     let mut work = FpiWorkspace::default();
     for k in 0..opts.max_iterations {
         // Step 2 of Sec. 5.1: the vacuum solver from x(tau_1).
-        let start = vacuum_start(&model, mission, &x1);
+        let start = vacuum_start(&model, &input.vacuum.vehicle, &x1);
         let plan = match vac.take() {
             Some(prev) => {
-                let mut s = vplan::setup(mission, &start, mission.vacuum.coast).map_err(|e| {
-                    JunctionError::Vacuum {
+                let mut s = vplan::setup(&input.vacuum, &start, input.vacuum.options.coast)
+                    .map_err(|e| JunctionError::Vacuum {
                         iteration: k,
                         source: e,
-                    }
-                })?;
+                    })?;
                 for (a, b) in s.problem.arcs.iter_mut().zip(&prev.setup.problem.arcs) {
                     a.set_gravity(b.gravity().clone());
                 }
-                let (p, ok) = vplan::solve_from(s, prev.z.clone(), mission);
+                let (p, ok) = vplan::solve_from(s, prev.z.clone(), &input.vacuum.options);
                 if ok {
                     p
                 } else {
-                    vplan::solve_cold(mission, &start).map_err(|e| JunctionError::Vacuum {
+                    vplan::solve_cold(&input.vacuum, &start).map_err(|e| JunctionError::Vacuum {
                         iteration: k,
                         source: e,
                     })?
                 }
             }
-            None => vplan::solve_cold(mission, &start).map_err(|e| JunctionError::Vacuum {
-                iteration: k,
-                source: e,
-            })?,
+            None => {
+                vplan::solve_cold(&input.vacuum, &start).map_err(|e| JunctionError::Vacuum {
+                    iteration: k,
+                    source: e,
+                })?
+            }
         };
         vac_work.absorb(&plan.report.solve_report());
         let (_, p1) = plan.setup.problem.arc_start(&plan.z, 0);
@@ -640,12 +644,12 @@ fn plan_leg(
         };
         let accuracy = match last_jump {
             _ if tight => Accuracy::Tight,
-            _ if solver == EndoSolver::Fpi && !mission.endo.fpi_acceleration => Accuracy::Tight,
+            _ if solver == EndoSolver::Fpi && !input.fpi_acceleration => Accuracy::Tight,
             None => Accuracy::Relative,
             Some(j) => Accuracy::Jump(j),
         };
         let (nodes, endo_report) = solve_endo(
-            mission,
+            input,
             &model,
             solver,
             &bc,
@@ -676,7 +680,7 @@ fn plan_leg(
         let precise = accuracy == Accuracy::Tight
             || match solver {
                 EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(opts.endo_floor),
-                EndoSolver::Fpi => res <= fpi_options(mission).outer_tol.max(opts.endo_floor),
+                EndoSolver::Fpi => res <= input.fpi.outer_tol.max(opts.endo_floor),
             };
         // Warm-started, the secant-accelerated junction gains more than a factor
         // TIGHT_AHEAD per iteration near the end: a jump within that factor of the

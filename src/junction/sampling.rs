@@ -3,10 +3,9 @@
 //! atmospheric phase), the body axis from the optimality
 //! condition (Eq. 3.32) at each sample.
 
-use super::AscentPlan;
+use super::{AscentPlan, JunctionInput};
 use crate::endo::bvp::split;
-use crate::mission::Mission;
-use crate::truth::observables::{ProfileRow, RowContext};
+use crate::truth::observables::ProfileRow;
 use crate::vacuum::profile::{SteeringPoint, SAME_INSTANT_S};
 use nalgebra::Vector3;
 
@@ -14,10 +13,10 @@ use nalgebra::Vector3;
 /// included), at the multiples of `step_s` and at tau0.
 pub fn sample(
     plan: &AscentPlan,
-    mission: &Mission,
+    input: &JunctionInput,
     step_s: f64,
 ) -> (Vec<ProfileRow>, Vec<SteeringPoint>) {
-    let ctx = RowContext::new(mission);
+    let ctx = &input.vacuum.rows;
     let sc = plan.model.scales();
     let (tau0, tau1) = (plan.boundary.tau0, plan.boundary.tau1);
     let (t0_s, t1_s) = (sc.time_s(tau0), sc.time_s(tau1));
@@ -56,7 +55,7 @@ pub fn sample(
         let r = sc.pos_m(&Vector3::new(x[0], x[1], x[2]));
         let v = sc.vel_mps(&Vector3::new(x[3], x[4], x[5]));
         let thrust_n = a.thrust_g0 * a.mass_kg * sc.accel_mps2;
-        let phase = &mission.vehicle.segments[a.segment].name;
+        let phase = &input.endo.vehicle.segments[a.segment].name;
         rows.push(ctx.row(
             t_s,
             phase,

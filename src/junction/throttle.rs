@@ -12,10 +12,14 @@ use crate::endo::problem::ThrustHistory;
 use crate::junction::homotopy::COARSE_NODES;
 use crate::junction::{
     plan_from_liftoff, plan_in_flight, plan_with_history, AscentPlan, InFlightStart, JunctionError,
-    JunctionOptions,
+    JunctionInput, JunctionOptions,
 };
 use crate::mission::guidance_y_axis;
 use crate::mission::{Mission, TruthOptions};
+use crate::model::atmosphere::Atmosphere;
+use crate::model::frames::{AeroFrame, FrameError};
+use crate::model::planet::Planet;
+use crate::model::vehicle::Vehicle;
 use crate::solver::diagnostics;
 use crate::truth::{
     start_state, Command, Phase, SteeringTable, TruthModel, TruthSettings, TruthState,
@@ -55,6 +59,72 @@ pub const REPLAN_TOLERANCE_PER_THROTTLE_STEP: f64 = 3e-2;
 /// 240, as the looser plans' error reaches the throttle samples).
 pub const ENDO_FLOOR_PER_JUNCTION_TOLERANCE: f64 = 1e-3;
 
+/// The truth model that evaluates the throttle laws, from the mission once: its planet,
+/// atmosphere, vehicle, guidance frame and aerodynamic frame, with nominal settings (no
+/// off-nominal scale, no density profile, no wind) and the mission's `[truth]`
+/// integration tolerances.
+#[derive(Debug, Clone)]
+pub struct ThrottleLaw {
+    planet: Planet,
+    atmosphere: Atmosphere,
+    vehicle: Vehicle,
+    nominal: TruthOptions,
+    y_g: Result<Vector3<f64>, FrameError>,
+    aero_frame: AeroFrame,
+    /// The state the throttle flights from lift-off start at ([`start_state`]).
+    start: TruthState,
+}
+
+impl ThrottleLaw {
+    /// The law of `mission`.
+    pub fn from_mission(mission: &Mission) -> Self {
+        Self {
+            planet: mission.planet,
+            atmosphere: mission.atmosphere,
+            vehicle: mission.vehicle.clone(),
+            nominal: TruthOptions {
+                thrust_scale: 1.0,
+                mass_flow_scale: 1.0,
+                density_scale: 1.0,
+                aero_scale: 1.0,
+                axial_scale: 1.0,
+                normal_scale: 1.0,
+                density_factor: None,
+                wind: None,
+                ..mission.truth.clone()
+            },
+            y_g: guidance_y_axis(mission),
+            aero_frame: mission.aero_frame,
+            start: start_state(mission),
+        }
+    }
+
+    /// The mission's `truth.rel_tol`.
+    pub fn rel_tol(&self) -> f64 {
+        self.nominal.rel_tol
+    }
+
+    /// The truth model of the law, integrated to the relative tolerance `rel_tol`.
+    fn model(&self, rel_tol: f64) -> Result<TruthModel, JunctionError> {
+        let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
+        let nominal = TruthOptions {
+            rel_tol,
+            ..self.nominal.clone()
+        };
+        let y_g = self.y_g.map_err(|e| JunctionError::Model(e.to_string()))?;
+        Ok(TruthModel::new(
+            self.planet,
+            self.atmosphere,
+            self.vehicle.clone(),
+            nominal,
+            y_g,
+            TruthSettings::default(),
+        )
+        .map_err(fail)?
+        .with_aero_frame(self.aero_frame))
+    }
+}
+
 /// Throttle samples (tau_i, eta_i) the laws give when the plan's atmospheric steering is
 /// flown: the truth model with nominal settings (no off-nominal scales, no wind) flies the
 /// plan's body axis from lift-off to the end of the atmospheric segments with the q and
@@ -64,11 +134,11 @@ pub const ENDO_FLOOR_PER_JUNCTION_TOLERANCE: f64 = 1e-3;
 /// relative tolerance is `rel_tol` (the mission's `truth.rel_tol`, or
 /// [`LOOSE_FLIGHT_REL_TOL`] early in the throttle fixed point).
 pub fn throttle_samples(
-    mission: &Mission,
+    input: &JunctionInput,
     plan: &AscentPlan,
     rel_tol: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
-    throttle_samples_from(mission, plan, &start_state(mission), rel_tol)
+    throttle_samples_from(input, plan, &input.law.start, rel_tol)
 }
 
 /// Relative tolerance of the throttle flights while the throttle is still far from settled
@@ -85,35 +155,14 @@ pub const LOOSE_FLIGHT_CHANGE: f64 = 1e-2;
 /// [`throttle_samples`] with the flight starting from `from` (an in-flight re-plan: the
 /// current state, on the plan's grid from its tau0).
 pub fn throttle_samples_from(
-    mission: &Mission,
+    input: &JunctionInput,
     plan: &AscentPlan,
     from: &TruthState,
     rel_tol: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
     let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
-    let nominal = TruthOptions {
-        thrust_scale: 1.0,
-        mass_flow_scale: 1.0,
-        density_scale: 1.0,
-        aero_scale: 1.0,
-        axial_scale: 1.0,
-        normal_scale: 1.0,
-        density_factor: None,
-        wind: None,
-        rel_tol,
-        ..mission.truth.clone()
-    };
-    let y_g = guidance_y_axis(mission).map_err(|e| JunctionError::Model(e.to_string()))?;
-    let law = TruthModel::new(
-        mission.planet,
-        mission.atmosphere,
-        mission.vehicle.clone(),
-        nominal,
-        y_g,
-        TruthSettings::default(),
-    )
-    .map_err(fail)?
-    .with_aero_frame(mission.aero_frame);
+    let law = input.law.model(rel_tol)?;
+    let vehicle = &input.endo.vehicle;
     let sc = plan.model.scales();
     let law = law.with_breakpoints(
         (0..plan.nodes.len())
@@ -130,12 +179,12 @@ pub fn throttle_samples_from(
         })
         .collect();
     let table = SteeringTable::new(&rows).map_err(fail)?;
-    let eta0 = mission.vehicle.limits.nominal;
+    let eta0 = vehicle.limits.nominal;
     let mut steer = |t: f64, _s: &TruthState| Command {
         throttle: eta0,
         ..table.at(t)
     };
-    let phases: Vec<Phase> = (from.segment..mission.vehicle.first_vacuum_segment())
+    let phases: Vec<Phase> = (from.segment..vehicle.first_vacuum_segment())
         .map(|segment| Phase::Burn {
             segment,
             cutoff_t_s: None,
@@ -160,11 +209,11 @@ pub fn throttle_samples_from(
 /// re-planning with the throttle the laws give until it changes by less than
 /// [`THROTTLE_TOLERANCE`]. Returns the plan and the number of throttle updates.
 pub fn plan_with_path_constraints(
-    mission: &Mission,
+    input: &JunctionInput,
     opts: &JunctionOptions,
 ) -> Result<(AscentPlan, usize), JunctionError> {
-    if !mission.endo.q_limit {
-        return Ok((plan_from_liftoff(mission, opts)?, 0));
+    if !input.q_limit {
+        return Ok((plan_from_liftoff(input, opts)?, 0));
     }
     // The full-throttle plan only gives the first throttle samples, and the first update
     // moves them by up to MAX_THROTTLE_STEP: its junction is closed to that step's
@@ -181,29 +230,29 @@ pub fn plan_with_path_constraints(
             .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * MAX_THROTTLE_STEP),
         ..*opts
     };
-    let coarse_nodes = COARSE_NODES.min(mission.endo.nodes / 2);
+    let coarse_nodes = COARSE_NODES.min(input.endo.nodes / 2);
     let plan = if coarse_nodes >= 2 {
-        let mut coarse = mission.clone();
+        let mut coarse = input.clone();
         coarse.endo.nodes = coarse_nodes;
         plan_from_liftoff(&coarse, &first)?
     } else {
-        plan_from_liftoff(mission, &first)?
+        plan_from_liftoff(input, &first)?
     };
-    settle(mission, opts, plan, first.tolerance)
+    settle(input, opts, plan, first.tolerance)
 }
 
 /// [`plan_with_path_constraints`] from a full-throttle plan already made
 /// ([`plan_from_liftoff`] with `opts`), so a caller that needs that plan as well (the
 /// cold-start matrix of `ascent robustness`) does not solve it twice.
 pub fn constrain_cold_plan(
-    mission: &Mission,
+    input: &JunctionInput,
     opts: &JunctionOptions,
     cold: AscentPlan,
 ) -> Result<(AscentPlan, usize), JunctionError> {
-    if !mission.endo.q_limit {
+    if !input.q_limit {
         return Ok((cold, 0));
     }
-    settle(mission, opts, cold, opts.tolerance)
+    settle(input, opts, cold, opts.tolerance)
 }
 
 /// Re-plan the rest of the ascent from the in-flight state `now` (Sec. 6.3), before tau_1,
@@ -214,7 +263,7 @@ pub fn constrain_cold_plan(
 /// throttle fixed point on, so a cycle re-plans once instead of iterating it to
 /// [`THROTTLE_TOLERANCE`]). Returns the plan and the number of throttle updates (0 or 1).
 pub fn replan_in_flight(
-    mission: &Mission,
+    input: &JunctionInput,
     opts: &JunctionOptions,
     flown: &AscentPlan,
     now: &TruthState,
@@ -228,8 +277,8 @@ pub fn replan_in_flight(
         x0: Half::from_column_slice(&[r.x, r.y, r.z, v.x, v.y, v.z]),
     };
     let hist = flown.model.history();
-    let (later, updates): (Vec<(f64, f64)>, usize) = if mission.endo.q_limit {
-        let (taus, etas) = throttle_samples_from(mission, flown, now, mission.truth.rel_tol)?;
+    let (later, updates): (Vec<(f64, f64)>, usize) = if input.q_limit {
+        let (taus, etas) = throttle_samples_from(input, flown, now, input.law.rel_tol())?;
         (taus.into_iter().zip(etas).collect(), 1)
     } else {
         let (t, e) = hist.samples();
@@ -239,20 +288,20 @@ pub fn replan_in_flight(
         .iter()
         .find(|(t, _)| *t >= tau0 - 1e-12)
         .map_or(hist.throttle(tau0), |&(_, e)| e);
-    let (history, _) = rebase(mission, now, tau0, eta_now, &later)?;
-    let plan = plan_in_flight(mission, history, opts, flown, &start)?;
+    let (history, _) = rebase(input, now, tau0, eta_now, &later)?;
+    let plan = plan_in_flight(input, history, opts, flown, &start)?;
     Ok((plan, updates))
 }
 
 fn rebase(
-    mission: &Mission,
+    input: &JunctionInput,
     now: &TruthState,
     tau0: f64,
     eta_now: f64,
     later: &[(f64, f64)],
 ) -> Result<(ThrustHistory, f64), JunctionError> {
     ThrustHistory::rebased(
-        mission,
+        &input.endo,
         tau0,
         now.segment,
         now.segment_propellant_used_kg,
@@ -268,7 +317,7 @@ fn rebase(
 /// are solved to [`REPLAN_TOLERANCE_PER_THROTTLE_STEP`] times the throttle step (never
 /// below `last`, the tolerance of the plan returned).
 fn settle(
-    mission: &Mission,
+    input: &JunctionInput,
     opts: &JunctionOptions,
     mut plan: AscentPlan,
     mut plan_tolerance: f64,
@@ -289,11 +338,11 @@ fn settle(
     while k < MAX_THROTTLE_UPDATES {
         let loose_flight = last_change > LOOSE_FLIGHT_CHANGE;
         let rel_tol = if loose_flight {
-            mission.truth.rel_tol.max(LOOSE_FLIGHT_REL_TOL)
+            input.law.rel_tol().max(LOOSE_FLIGHT_REL_TOL)
         } else {
-            mission.truth.rel_tol
+            input.law.rel_tol()
         };
-        let (taus, etas) = throttle_samples(mission, &plan, rel_tol)?;
+        let (taus, etas) = throttle_samples(input, &plan, rel_tol)?;
         // The throttle the plan flew, at the new samples.
         let flown: Vec<f64> = taus
             .iter()
@@ -309,7 +358,7 @@ fn settle(
             f64::INFINITY
         };
         let settled = change < THROTTLE_TOLERANCE
-            || (!updated && etas.iter().all(|&e| e >= mission.vehicle.limits.nominal));
+            || (!updated && etas.iter().all(|&e| e >= input.endo.vehicle.limits.nominal));
         // A loose flight does not decide convergence: fly again at the mission's tolerance.
         if settled && loose_flight {
             last_change = 0.0;
@@ -319,7 +368,7 @@ fn settle(
         if settled {
             if plan_tolerance > last.tolerance {
                 let hist = plan.model.history().clone();
-                plan = plan_with_history(mission, hist, &last, Some(&plan))?;
+                plan = plan_with_history(input, hist, &last, Some(&plan))?;
             }
             return Ok((plan, k));
         }
@@ -334,7 +383,7 @@ fn settle(
             .zip(&stepped)
             .map(|(f, s)| (s - f).abs())
             .fold(0.0, f64::max);
-        let (hist, _) = ThrustHistory::from_samples(mission, &taus, &stepped)
+        let (hist, _) = ThrustHistory::from_samples(&input.endo, &taus, &stepped)
             .map_err(|e| JunctionError::Model(e.to_string()))?;
         let tolerance = last
             .tolerance
@@ -353,7 +402,7 @@ fn settle(
                 loose.tolerance
             ),
         );
-        match plan_with_history(mission, hist, &loose, Some(&plan)) {
+        match plan_with_history(input, hist, &loose, Some(&plan)) {
             Ok(next) => {
                 plan = next;
                 plan_tolerance = loose.tolerance;

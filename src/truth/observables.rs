@@ -2,7 +2,9 @@
 //! from a state, the planet, the atmosphere and the guidance frame (Eq. 3.17).
 
 use crate::mission::Mission;
-use crate::model::frames;
+use crate::model::atmosphere::Atmosphere;
+use crate::model::frames::{self, AeroFrame};
+use crate::model::planet::Planet;
 use crate::model::units::G_STD_MPS2;
 use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
@@ -39,7 +41,10 @@ pub struct ProfileRow {
 /// What turns a state into a row: the planet, the atmosphere and the guidance frame.
 #[derive(Debug, Clone)]
 pub struct RowContext {
-    mission: Mission,
+    planet: Planet,
+    /// The mission's atmosphere (the truth model's): q and Mach of the rows.
+    atmosphere: Atmosphere,
+    aero_frame: AeroFrame,
     /// ECI -> guidance frame at lift-off (Eq. 3.17).
     t_eg: Matrix3<f64>,
 }
@@ -55,7 +60,9 @@ impl RowContext {
         )
         .unwrap_or(std::f64::consts::FRAC_PI_2);
         Self {
-            mission: mission.clone(),
+            planet: mission.planet,
+            atmosphere: mission.atmosphere,
+            aero_frame: mission.aero_frame,
             t_eg: frames::t_eg(lon, lat, az),
         }
     }
@@ -73,12 +80,12 @@ impl RowContext {
         thrust_n: f64,
         ub: &Vector3<f64>,
     ) -> ProfileRow {
-        let planet = &self.mission.planet;
+        let planet = &self.planet;
         let altitude_m = r.norm() - planet.radius_m;
         let vrel = v - planet.omega_vec().cross(r);
-        let atm = self.mission.atmosphere.sample(altitude_m);
+        let atm = self.atmosphere.sample(altitude_m);
         let y_g = self.t_eg.row(1).transpose();
-        let geo = frames::aero_geometry_with(self.mission.aero_frame, ub, &vrel, &y_g);
+        let geo = frames::aero_geometry_with(self.aero_frame, ub, &vrel, &y_g);
         let (pitch, yaw) = frames::pitch_yaw_from_body_axis(&(self.t_eg * ub));
         ProfileRow {
             t_s,

@@ -9,12 +9,13 @@ use super::burn::State;
 use super::elements_target::ElementConstraint;
 use super::gravity::ArcGravity;
 use super::guess;
+use super::input::VacuumInput;
 use super::newton;
 use super::quadrature::Milne;
 use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
-use crate::mission::{CoastMethod, JunctionGuess, Mission, OrbitElement, TargetKind};
+use crate::mission::{CoastMethod, JunctionGuess, OrbitElement, TargetKind};
 use crate::model::units::Scales;
 use nalgebra::{DVector, Vector3};
 
@@ -25,8 +26,8 @@ pub const LIFTOFF_ELEVATION_LADDER_DEG: [f64; 5] = [60.0, 45.0, 75.0, 30.0, 85.0
 /// The default (r_1, v_1, gamma_1, i) when a mission gives no `[guess]`: derived from the
 /// vehicle by a quick pitch-program flight ([`super::pitch_program`]), the target's
 /// inclination.
-pub fn default_guess(mission: &Mission) -> JunctionGuess {
-    super::pitch_program::derived_guess(mission)
+pub fn default_guess(input: &VacuumInput) -> JunctionGuess {
+    super::pitch_program::derived_guess(input)
 }
 
 /// The plane the lift-off guess starts in (step 1 of [`guess`]): one of the two planes
@@ -51,8 +52,8 @@ pub fn default_guess(mission: &Mission) -> JunctionGuess {
 ///   southbound, and the closed-loop flight from guess 5 of Table 7.5 found the
 ///   southbound optimum, 27 kg heavier. It remains the fallback where no plane of
 ///   inclination i passes through the pad.)
-pub fn guess_plane(mission: &Mission, problem: &Problem) -> Vector3<f64> {
-    let t = &mission.target;
+pub fn guess_plane(input: &VacuumInput, problem: &Problem) -> Vector3<f64> {
+    let t = &input.target;
     let fixes_node = match t.kind {
         TargetKind::Five => true,
         TargetKind::Elements => t.elements.contains(&OrbitElement::Raan),
@@ -125,14 +126,14 @@ impl LiftoffSolution {
 /// Solve the lift-off vacuum problem for `g` (one reference radius: the mean of the pad
 /// radius and r_1).
 pub fn solve(
-    mission: &Mission,
+    input: &VacuumInput,
     g: &JunctionGuess,
 ) -> Result<LiftoffSolution, super::plan::PlanError> {
-    let sc = Scales::new(&mission.planet);
-    let veh = &mission.vehicle;
-    let r0 = sc.pos_nd(&mission.site.position_m(&mission.planet));
-    let v0 = sc.vel_nd(&mission.site.velocity_mps(&mission.planet));
-    let r1 = sc.len_nd(mission.planet.radius_m + g.r1_km * 1e3);
+    let sc = Scales::new(&input.planet);
+    let veh = &input.vehicle;
+    let r0 = sc.pos_nd(&input.site.position_m(&input.planet));
+    let v0 = sc.vel_nd(&input.site.velocity_mps(&input.planet));
+    let r1 = sc.len_nd(input.planet.radius_m + g.r1_km * 1e3);
     let omega = (0.5 * (r0.norm() + r1)).powf(-1.5);
     let atm: Vec<usize> = (0..veh.segments.len())
         .filter(|&k| veh.segments[k].atmospheric)
@@ -172,11 +173,11 @@ pub fn solve(
         x0: State::new(r0.x, r0.y, r0.z, v0.x, v0.y, v0.z),
         arcs,
         target: TerminalTarget::elements(r1, 0.0, i, None, set),
-        rule: Milne::new(mission.vacuum.milne_panels),
+        rule: Milne::new(input.options.milne_panels),
         coast_method: CoastMethod::Universal,
     };
     problem.validate()?;
-    let plane = guess_plane(mission, &problem);
+    let plane = guess_plane(input, &problem);
     let mut best: Option<newton::NewtonReport> = None;
     for th in LIFTOFF_ELEVATION_LADDER_DEG {
         let Some(z0) = guess::guess_in_plane(&problem, &plane, th.to_radians()) else {
@@ -185,8 +186,8 @@ pub fn solve(
         let (z, report) = newton::solve(
             &problem,
             z0,
-            mission.vacuum.tolerance,
-            mission.vacuum.max_iterations,
+            input.options.tolerance,
+            input.options.max_iterations,
         );
         if report.converged() {
             return Ok(LiftoffSolution { problem, z, report });
@@ -209,7 +210,7 @@ pub fn solve(
         termination: b.termination,
         iterations: b.iterations,
         residual: b.residual_norm,
-        tolerance: mission.vacuum.tolerance,
+        tolerance: input.options.tolerance,
         attempts: LIFTOFF_ELEVATION_LADDER_DEG.len(),
     })
 }

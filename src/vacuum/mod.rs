@@ -15,7 +15,8 @@
 //!   their analytical Jacobian.
 //! - [`newton`]: the modified Newton method with step halving, Eqs. 5.85-5.87.
 //! - [`guess`]: initial guesses built from the mission alone.
-//! - [`plan`]: from a [`crate::mission::Mission`] to a solved vacuum plan.
+//! - [`input`]: what the solver knows of a mission ([`VacuumInput`], built once from it).
+//! - [`plan`]: from a [`VacuumInput`] to a solved vacuum plan.
 
 pub mod burn;
 pub mod coast;
@@ -23,6 +24,7 @@ pub mod costate;
 pub mod elements_target;
 pub mod gravity;
 pub mod guess;
+pub mod input;
 pub mod liftoff;
 pub mod newton;
 pub mod pitch_program;
@@ -32,3 +34,5 @@ pub mod quadrature;
 pub mod shooting;
 pub mod terminal;
 pub mod thrust;
+
+pub use input::VacuumInput;

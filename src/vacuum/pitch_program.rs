@@ -18,7 +18,8 @@
 //! When no kick reaches that flight-path angle (a vehicle too weak to climb, or one whose
 //! every gravity turn ends steeper), [`FALLBACK`] is used.
 
-use crate::mission::{JunctionGuess, Mission};
+use super::input::VacuumInput;
+use crate::mission::JunctionGuess;
 
 /// Vertical flight before the kick (s).
 pub const VERTICAL_S: f64 = 5.0;
@@ -34,15 +35,15 @@ pub const FALLBACK: (f64, f64, f64) = (55.0, 2300.0, 20.0);
 
 /// The end of one quick flight: altitude (m), inertial speed (m/s), inertial
 /// flight-path angle (rad); None if it fell back to the ground.
-fn fly(mission: &Mission, kick_rad: f64) -> Option<(f64, f64, f64)> {
-    let veh = &mission.vehicle;
-    let planet = &mission.planet;
-    let atm = mission.atmosphere.smoothed();
-    let lat = mission.site.latitude_deg.to_radians();
+fn fly(input: &VacuumInput, kick_rad: f64) -> Option<(f64, f64, f64)> {
+    let veh = &input.vehicle;
+    let planet = &input.planet;
+    let atm = input.guess_atmosphere;
+    let lat = input.site.latitude_deg.to_radians();
     let az = crate::mission::launch_azimuth_deg(
-        mission.site.latitude_deg,
-        mission.target.inclination_deg,
-        mission.target.descending,
+        input.site.latitude_deg,
+        input.target.inclination_deg,
+        input.target.descending,
     )
     .unwrap_or(90.0)
     .to_radians();
@@ -113,12 +114,12 @@ fn fly(mission: &Mission, kick_rad: f64) -> Option<(f64, f64, f64)> {
 
 /// The default (r_1, v_1, gamma_1, i): the pitch-program flight whose kick gives the
 /// flight-path angle [`BURNOUT_FPA_DEG`] at tau_1, or [`FALLBACK`].
-pub fn derived_guess(mission: &Mission) -> JunctionGuess {
+pub fn derived_guess(input: &VacuumInput) -> JunctionGuess {
     let target = BURNOUT_FPA_DEG.to_radians();
     // A small kick ends steep, a large one flat (or on the ground): bisect on
     // gamma(tau_1) - target between 0.01 and 45 deg.
     let (mut lo, mut hi) = (0.01_f64.to_radians(), 45.0_f64.to_radians());
-    let steep = |k: f64| fly(mission, k).is_some_and(|(h, _, g)| h > 0.0 && g > target);
+    let steep = |k: f64| fly(input, k).is_some_and(|(h, _, g)| h > 0.0 && g > target);
     let mut found = None;
     if steep(lo) && !steep(hi) {
         for _ in 0..50 {
@@ -129,7 +130,7 @@ pub fn derived_guess(mission: &Mission) -> JunctionGuess {
                 hi = mid;
             }
         }
-        found = fly(mission, lo).filter(|&(h, _, g)| h > 0.0 && (g - target).abs() < 1e-3);
+        found = fly(input, lo).filter(|&(h, _, g)| h > 0.0 && (g - target).abs() < 1e-3);
     }
     let (r1_km, v1_mps, gamma1_deg) = match found {
         Some((h, v, g)) => (h / 1e3, v, g.to_degrees()),
@@ -139,6 +140,6 @@ pub fn derived_guess(mission: &Mission) -> JunctionGuess {
         r1_km,
         v1_mps,
         gamma1_deg,
-        inclination_deg: mission.target.inclination_deg,
+        inclination_deg: input.target.inclination_deg,
     }
 }

@@ -1,16 +1,18 @@
-//! From a mission to a solved vacuum plan: SI inputs converted once through
+//! From the vacuum input ([`super::input::VacuumInput`], built once from the mission) to a
+//! solved vacuum plan: SI inputs converted once through
 //! [`crate::model::units::Scales`], the arc sequence built from the vehicle's segments, the
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
 use super::gravity::{ArcGravity, Forcing};
 use super::guess;
+use super::input::VacuumInput;
 use super::newton::{self, NewtonReport};
 use super::quadrature::Milne;
 use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
-use crate::mission::{GravityReference, Mission};
+use crate::mission::{GravityReference, VacuumOptions};
 use crate::model::units::Scales;
 use nalgebra::DVector;
 
@@ -88,12 +90,12 @@ impl VacuumSetup {
 /// Build the arc sequence: the remaining fixed burns, an optimal coast before the last
 /// (free) burn if the mission asks for one, then the last burn.
 pub fn setup(
-    mission: &Mission,
+    input: &VacuumInput,
     start: &VacuumStart,
     coast: bool,
 ) -> Result<VacuumSetup, PlanError> {
-    let scales = Scales::new(&mission.planet);
-    let veh = &mission.vehicle;
+    let scales = Scales::new(&input.planet);
+    let veh = &input.vehicle;
     let segs = &veh.segments;
     let first = segs
         .get(start.segment)
@@ -155,10 +157,10 @@ pub fn setup(
         }
         arc_segments.push(Some(k));
     }
-    let target = &mission.target;
-    let r_star = scales.len_nd(target.insertion_radius_m(&mission.planet));
+    let target = &input.target;
+    let r_star = scales.len_nd(target.insertion_radius_m(&input.planet));
     let r0 = scales.pos_nd(&start.position_m);
-    let r_bar = match mission.vacuum.gravity_reference {
+    let r_bar = match input.options.gravity_reference {
         GravityReference::Mean | GravityReference::PerArc | GravityReference::AlongPath => {
             0.5 * (r0.norm() + r_star)
         }
@@ -172,8 +174,8 @@ pub fn setup(
         x0: State::new(r0.x, r0.y, r0.z, v0.x, v0.y, v0.z),
         arcs,
         target: terminal_target(target, r_star),
-        rule: Milne::new(mission.vacuum.milne_panels),
-        coast_method: mission.vacuum.coast_method,
+        rule: Milne::new(input.options.milne_panels),
+        coast_method: input.options.coast_method,
     };
     problem.validate()?;
     Ok(VacuumSetup {
@@ -446,11 +448,11 @@ pub const MAX_RADIUS_UPDATES: usize = 12;
 pub fn newton_with_references(
     setup: &mut VacuumSetup,
     z0: DVector<f64>,
-    mission: &Mission,
+    options: &VacuumOptions,
 ) -> (DVector<f64>, NewtonReport) {
-    let (tol, maxit) = (mission.vacuum.tolerance, mission.vacuum.max_iterations);
+    let (tol, maxit) = (options.tolerance, options.max_iterations);
     let (mut z, mut report) = newton::solve(&setup.problem, z0, tol, maxit);
-    let along = match mission.vacuum.gravity_reference {
+    let along = match options.gravity_reference {
         GravityReference::PerArc => false,
         GravityReference::AlongPath => true,
         _ => return (z, report),
@@ -502,7 +504,7 @@ pub fn newton_with_references(
 
 /// The out-of-reach error of a solution whose last burn runs past its propellant limit
 /// ([`newton::Termination::PropellantLimit`]).
-fn out_of_reach(mission: &Mission, setup: &VacuumSetup, z: &DVector<f64>) -> PlanError {
+fn out_of_reach(input: &VacuumInput, setup: &VacuumSetup, z: &DVector<f64>) -> PlanError {
     let pb = &setup.problem;
     let k = pb.arcs.len() - 1;
     let d = pb.durations(z)[k];
@@ -515,7 +517,7 @@ fn out_of_reach(mission: &Mission, setup: &VacuumSetup, z: &DVector<f64>) -> Pla
         _ => (d, 0.0),
     };
     let name = setup.arc_segments[k]
-        .map(|s| mission.vehicle.segments[s].name.clone())
+        .map(|s| input.vehicle.segments[s].name.clone())
         .unwrap_or_default();
     PlanError::OutOfReach {
         name,
@@ -529,11 +531,11 @@ fn out_of_reach(mission: &Mission, setup: &VacuumSetup, z: &DVector<f64>) -> Pla
 /// the node is fixed) with the same insertion radius, eccentricity and inclination, whose
 /// solution seeds the general problem (costate, durations, the per-arc radii; the
 /// multipliers by least squares, [`Problem::shoot`]).
-fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, PlanError> {
+fn solve_elements(input: &VacuumInput, start: &VacuumStart) -> Result<VacuumPlan, PlanError> {
     use crate::mission::{OrbitElement, TargetKind};
-    let mut seed_mission = mission.clone();
-    let fixes_node = mission.target.elements.contains(&OrbitElement::Raan);
-    seed_mission.target.kind = if fixes_node {
+    let mut seed_input = input.clone();
+    let fixes_node = input.target.elements.contains(&OrbitElement::Raan);
+    seed_input.target.kind = if fixes_node {
         TargetKind::Five
     } else {
         TargetKind::Four
@@ -541,16 +543,16 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
     // The seed's perigee insertion may need more propellant than the target itself: then
     // it is solved with the last burn's load raised by a fifth (it only seeds the costate,
     // the durations and the gravity model).
-    let seed = match solve_cold(&seed_mission, start) {
+    let seed = match solve_cold(&seed_input, start) {
         Err(PlanError::OutOfReach { .. }) => {
-            if let Some(last) = seed_mission.vehicle.segments.last_mut() {
+            if let Some(last) = seed_input.vehicle.segments.last_mut() {
                 last.propellant_kg *= 1.2;
             }
-            solve_cold(&seed_mission, start)?
+            solve_cold(&seed_input, start)?
         }
         other => other?,
     };
-    let mut full = setup(mission, start, mission.vacuum.coast)?;
+    let mut full = setup(input, start, input.options.coast)?;
     for (a, b) in full.problem.arcs.iter_mut().zip(&seed.setup.problem.arcs) {
         a.set_gravity(b.gravity().clone());
     }
@@ -563,19 +565,19 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
             termination: newton::Termination::PropagationFailed,
             iterations: 0,
             residual: f64::NAN,
-            tolerance: mission.vacuum.tolerance,
+            tolerance: input.options.tolerance,
             attempts: seed.attempts + 1,
         })?;
-    let (z, report) = newton_with_references(&mut full, z0, mission);
+    let (z, report) = newton_with_references(&mut full, z0, &input.options);
     if report.termination == newton::Termination::PropellantLimit {
-        return Err(out_of_reach(mission, &full, &z));
+        return Err(out_of_reach(input, &full, &z));
     }
     if !report.converged() {
         return Err(PlanError::NotConverged {
             termination: report.termination,
             iterations: report.iterations,
             residual: report.residual_norm,
-            tolerance: mission.vacuum.tolerance,
+            tolerance: input.options.tolerance,
             attempts: seed.attempts + 1,
         });
     }
@@ -596,9 +598,9 @@ fn solve_elements(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, 
 pub fn solve_from(
     mut setup: VacuumSetup,
     z0: DVector<f64>,
-    mission: &Mission,
+    options: &VacuumOptions,
 ) -> (VacuumPlan, bool) {
-    let (z, report) = newton_with_references(&mut setup, z0, mission);
+    let (z, report) = newton_with_references(&mut setup, z0, options);
     let ok = report.converged();
     (
         VacuumPlan {
@@ -611,27 +613,27 @@ pub fn solve_from(
     )
 }
 
-/// Solve from the mission alone: the guess ladder of [`guess`]; if the sequence has a
+/// Solve from the input alone: the guess ladder of [`guess`]; if the sequence has a
 /// coast and no rung converges, the burn-burn problem is solved first and its primer
 /// seeds the ladder again (continuation from the problem without the coast).
-pub fn solve_cold(mission: &Mission, start: &VacuumStart) -> Result<VacuumPlan, PlanError> {
-    if mission.target.kind == crate::mission::TargetKind::Elements {
-        return solve_elements(mission, start);
+pub fn solve_cold(input: &VacuumInput, start: &VacuumStart) -> Result<VacuumPlan, PlanError> {
+    if input.target.kind == crate::mission::TargetKind::Elements {
+        return solve_elements(input, start);
     }
-    let base = setup(mission, start, mission.vacuum.coast)?;
-    let tol = mission.vacuum.tolerance;
+    let base = setup(input, start, input.options.coast)?;
+    let tol = input.options.tolerance;
     let mut attempts = 0;
     let mut best: Option<NewtonReport> = None;
     let mut reach: Option<PlanError> = None;
     let mut try_z = |z0: DVector<f64>, attempts: &mut usize, best: &mut Option<NewtonReport>| {
         *attempts += 1;
         let mut s = base.clone();
-        let (z, report) = newton_with_references(&mut s, z0, mission);
+        let (z, report) = newton_with_references(&mut s, z0, &input.options);
         if report.converged() {
             return Some((s, z, report));
         }
         if report.termination == newton::Termination::PropellantLimit && reach.is_none() {
-            reach = Some(out_of_reach(mission, &s, &z));
+            reach = Some(out_of_reach(input, &s, &z));
         }
         if best
             .as_ref()

@@ -2,10 +2,10 @@
 //! every `step_s` seconds and at every arc end, converted to SI.
 
 use super::costate;
+use super::input::VacuumInput;
 use super::plan::VacuumPlan;
 use super::shooting::Arc;
-use crate::mission::Mission;
-use crate::truth::observables::{ProfileRow, RowContext};
+use crate::truth::observables::ProfileRow;
 use nalgebra::Vector3;
 
 /// Two sampled instants closer than this (s) are the same instant.
@@ -22,12 +22,12 @@ pub struct SteeringPoint {
 /// Rows of profile.csv and the steering history of the plan.
 pub fn sample(
     plan: &VacuumPlan,
-    mission: &Mission,
+    input: &VacuumInput,
     step_s: f64,
 ) -> (Vec<ProfileRow>, Vec<SteeringPoint>) {
     let setup = &plan.setup;
     let (sc, pb) = (&setup.scales, &setup.problem);
-    let ctx = RowContext::new(mission);
+    let ctx = &input.rows;
     let durs = pb.durations(&plan.z);
     let mut rows = Vec::new();
     let mut steer: Vec<SteeringPoint> = Vec::new();
@@ -41,7 +41,7 @@ pub fn sample(
         // came back from solver units as 110.00000000000001 s has one end, not two).
         let n = (d_s / step_s - SAME_INSTANT_S / step_s).ceil().max(1.0) as usize;
         let phase = match setup.arc_segments[k] {
-            Some(s) => mission.vehicle.segments[s].name.clone(),
+            Some(s) => input.vehicle.segments[s].name.clone(),
             None => "coast".to_string(),
         };
         for i in 0..=n {

@@ -63,6 +63,7 @@
 mod aero_terms;
 pub mod control;
 mod heads_up;
+mod input;
 mod jacobian;
 mod thrust;
 
@@ -70,13 +71,12 @@ mod thrust;
 mod tests;
 
 pub use control::{Control, ControlCase};
+pub use input::EndoInput;
 pub use thrust::{SegmentSpan, ThrustHistory};
 
 use self::aero_terms::{AlphaSlice, Forces, Local, MachFits};
 use self::control::{optimal_axis, Plane};
 use crate::endo::bvp::{Half, Jac, Rhs, Y};
-use crate::mission::guidance_y_axis;
-use crate::mission::Mission;
 use crate::model::aero::AeroModel;
 use crate::model::atmosphere::Atmosphere;
 use crate::model::frames::{AeroFrame, FrameError};
@@ -205,10 +205,10 @@ fn parts(y: &Y) -> [Vector3<f64>; 4] {
 }
 
 impl EndoModel {
-    /// The model of `mission` flying `history` (from [`ThrustHistory::full_throttle`] or
-    /// [`ThrustHistory::from_samples`] of the same mission).
-    pub fn new(mission: &Mission, history: ThrustHistory) -> Result<Self, EndoModelError> {
-        let v = &mission.vehicle;
+    /// The model of a mission's `input` flying `history` (from
+    /// [`ThrustHistory::full_throttle`] or [`ThrustHistory::from_samples`] of the same input).
+    pub fn new(input: &EndoInput, history: ThrustHistory) -> Result<Self, EndoModelError> {
+        let v = &input.vehicle;
         let area = v.reference_area_m2;
         if !(area.is_finite() && area > 0.0) {
             return Err(EndoModelError::ReferenceArea { area_m2: area });
@@ -229,26 +229,26 @@ impl EndoModel {
                 })
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let scales = Scales::new(&mission.planet);
+        let scales = Scales::new(&input.planet);
         let tau1 = history.tau1();
         Ok(Self {
             scales,
-            omega: mission.planet.omega_vec() * scales.time_s,
-            atmosphere: mission.planner_atmosphere,
+            omega: input.planet.omega_vec() * scales.time_s,
+            atmosphere: input.atmosphere,
             aero: v.aero.clone(),
             reference_area_m2: area,
-            y_g: guidance_y_axis(mission)?.normalize(),
-            aero_frame: mission.aero_frame,
+            y_g: input.y_g?.normalize(),
+            aero_frame: input.aero_frame,
             engines,
             history,
             aero_scale: 1.0,
             vertical_rise: {
-                let x0 = Self::x0_from_mission(mission);
+                let x0 = input.x0;
                 let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
                 // The rise ends on the grid node nearest to vertical_rise_s, so that the
                 // corner of the control sits on a node of Eq. 5.5.
-                let h = tau1 / mission.endo.nodes.max(1) as f64;
-                let t = scales.time_nd(mission.endo.vertical_rise_s);
+                let h = tau1 / input.nodes.max(1) as f64;
+                let t = scales.time_nd(input.vertical_rise_s);
                 ((t / h).round() * h, up)
             },
             id: next_model_id(),
@@ -269,16 +269,6 @@ impl EndoModel {
     /// The factor on the aerodynamic forces ([`EndoModel::with_aero_scale`]).
     pub fn aero_scale(&self) -> f64 {
         self.aero_scale
-    }
-
-    /// The pad state x(0) (Eq. 5.3), nondimensional: the launch site on the sphere of radius
-    /// R0 at rest on the rotating Earth, V = omega_E x r (docs/model.md). The atmospheric problem
-    /// always starts at lift-off, whatever `mission.start` says.
-    pub fn x0_from_mission(mission: &Mission) -> Half {
-        let s = Scales::new(&mission.planet);
-        let r = s.pos_nd(&mission.site.position_m(&mission.planet));
-        let v = s.vel_nd(&mission.site.velocity_mps(&mission.planet));
-        Half::from_column_slice(&[r.x, r.y, r.z, v.x, v.y, v.z])
     }
 
     pub fn history(&self) -> &ThrustHistory {

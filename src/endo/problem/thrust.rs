@@ -11,8 +11,8 @@
 //! of a piecewise-linear throttle is piecewise quadratic, so masses and segment ends are
 //! exact (no quadrature error).
 
+use super::EndoInput;
 use super::EndoModelError;
-use crate::mission::Mission;
 use crate::model::units::Scales;
 
 /// Where one atmospheric segment burns.
@@ -44,9 +44,9 @@ pub struct ThrustHistory {
 impl ThrustHistory {
     /// The prescribed throttle eta_0 (`vehicle.limits.nominal`) throughout; tau_1 is the
     /// sum of the atmospheric full-eta_0 burn times. Returns the history and tau_1.
-    pub fn full_throttle(mission: &Mission) -> Result<(Self, f64), EndoModelError> {
-        let eta0 = mission.vehicle.limits.nominal;
-        Self::from_samples(mission, &[0.0], &[eta0])
+    pub fn full_throttle(input: &EndoInput) -> Result<(Self, f64), EndoModelError> {
+        let eta0 = input.vehicle.limits.nominal;
+        Self::from_samples(input, &[0.0], &[eta0])
     }
 
     /// Piecewise-linear throttle through (`tau[i]`, `eta[i]`), held constant before the
@@ -54,7 +54,7 @@ impl ThrustHistory {
     /// previous iterate). `tau` must be finite and strictly increasing and each `eta` finite
     /// in (0, 1]. Returns the history and tau_1, the time the atmospheric propellant is gone.
     pub fn from_samples(
-        mission: &Mission,
+        input: &EndoInput,
         tau: &[f64],
         eta: &[f64],
     ) -> Result<(Self, f64), EndoModelError> {
@@ -83,7 +83,7 @@ impl ThrustHistory {
             cum,
             spans: Vec::new(),
         };
-        h.spans = h.burn_segments(mission)?;
+        h.spans = h.burn_segments(input)?;
         let tau1 = h.tau1();
         Ok((h, tau1))
     }
@@ -100,15 +100,15 @@ impl ThrustHistory {
     /// beyond tau0). With an off-nominal mass flow the constant can exceed 1: it is
     /// clamped, and the planned mass then differs from the flown one by the excess.
     pub fn rebased(
-        mission: &Mission,
+        input: &EndoInput,
         tau0: f64,
         segment: usize,
         used_kg: f64,
         eta_now: f64,
         later: &[(f64, f64)],
     ) -> Result<(Self, f64), EndoModelError> {
-        let scales = Scales::new(&mission.planet);
-        let segs = &mission.vehicle.segments;
+        let scales = Scales::new(&input.planet);
+        let segs = &input.vehicle.segments;
         let flow = |k: usize| scales.mass_flow_nd(segs[k].mass_flow_kg_s);
         let burned: f64 = (0..segment.min(segs.len()))
             .map(|k| segs[k].propellant_kg / flow(k))
@@ -127,13 +127,13 @@ impl ThrustHistory {
             tau.push(t);
             eta.push(e.clamp(1e-6, 1.0));
         }
-        Self::from_samples(mission, &tau, &eta)
+        Self::from_samples(input, &tau, &eta)
     }
 
     /// Burn the atmospheric segments in order from lift-off.
-    fn burn_segments(&self, mission: &Mission) -> Result<Vec<SegmentSpan>, EndoModelError> {
-        let v = &mission.vehicle;
-        let scales = Scales::new(&mission.planet);
+    fn burn_segments(&self, input: &EndoInput) -> Result<Vec<SegmentSpan>, EndoModelError> {
+        let v = &input.vehicle;
+        let scales = Scales::new(&input.planet);
         let (mut tau, mut mass_kg) = (0.0, v.liftoff_mass_kg);
         let mut spans = Vec::new();
         for (k, seg) in v

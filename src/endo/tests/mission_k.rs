@@ -26,7 +26,7 @@
 use crate::endo::bvp::{split, Half};
 use crate::endo::nodal::{costate_sweep, NodeSettings, ThetaUpdate};
 use crate::endo::relax::{Mat6, Relaxation};
-use crate::junction::{plan_from_liftoff, JunctionOptions};
+use crate::junction::{plan_from_liftoff, JunctionInput};
 use crate::mission::load_mission;
 use std::path::PathBuf;
 
@@ -43,8 +43,8 @@ fn table() -> Vec<Row> {
             .chain([format!("endo.nodes={n}")])
             .collect();
         let mission = load_mission(&path, &ov).expect("shipped mission");
-        let plan = plan_from_liftoff(&mission, &JunctionOptions::from_mission(&mission))
-            .expect("FD plans Mission 3");
+        let input = JunctionInput::from_mission(&mission);
+        let plan = plan_from_liftoff(&input, &input.options).expect("FD plans Mission 3");
         let (x, p_plan): (Vec<Half>, Vec<Half>) = plan.nodes.iter().map(split).unzip();
         for relax in [
             Relaxation::DirectProportion { c: 0.9 },

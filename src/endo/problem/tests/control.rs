@@ -190,7 +190,7 @@ fn limits_of_the_optimality_condition() {
         assert!(f.iter().all(|v| v.is_finite()), "rhs {f:?}");
     };
     // The pad: V_r = 0 exactly, 1_b = 1_pV.
-    let x0 = EndoModel::x0_from_mission(&mission());
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission()).x0;
     assert!((x0.fixed_rows::<3>(0).norm() - 1.0).abs() < 1e-15);
     let pv = ax.up + ax.down * 0.1;
     let y = join(
@@ -341,7 +341,7 @@ fn vertical_rise_holds_the_pad_vertical() {
     assert_eq!(super::mission().endo.vertical_rise_s, 0.0);
     m.endo.vertical_rise_s = 10.0;
     let model = model_of(&m);
-    let x0 = EndoModel::x0_from_mission(&m);
+    let x0 = crate::endo::problem::EndoInput::from_mission(&m).x0;
     let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
     let mut y = Y::zeros();
     for k in 0..6 {

@@ -222,7 +222,7 @@ fn num_dual_jacobian(model: &EndoModel, tau: f64, y: &Y) -> Jac {
 fn special_states(model: &EndoModel) -> Vec<(f64, Y)> {
     let ax = axes(model);
     let tau = model.scales().time_nd(40.0);
-    let x0 = EndoModel::x0_from_mission(&mission());
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission()).x0;
     let pv = ax.up + ax.down * 0.1;
     let pad = Half::from_column_slice(&[0.3, -0.2, 0.1, pv.x, pv.y, pv.z]);
     let mut ys = vec![join(&x0, &pad), join(&x0, &Half::zeros())];

@@ -25,7 +25,7 @@ fn rk4(model: &EndoModel, tau: f64, y: &Y, h: f64) -> Y {
 fn forward_flight_from_the_pad_is_physical() {
     let model = model();
     let ax = axes(&model);
-    let x0 = EndoModel::x0_from_mission(&mission());
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission()).x0;
     let tilt = 3f64.to_radians();
     let pv = ax.up * tilt.cos() + ax.down * tilt.sin();
     let pr = ax.down * -20.0;

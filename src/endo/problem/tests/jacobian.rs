@@ -390,7 +390,7 @@ fn fixed_axis_cases_in(frame: AeroFrame) {
     let model = model(frame);
     let ax = axes(&model);
     let tau = model.scales().time_nd(0.5);
-    let x0 = EndoModel::x0_from_mission(&mission(frame));
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission(frame)).x0;
     let pv = ax.up + ax.down * 0.1;
     let pad = join(
         &x0,
@@ -473,7 +473,7 @@ fn finite_at_the_degenerate_points_in(frame: AeroFrame) {
     let y = state(&model, 9_000.0, 400.0, 70.0, 0.0, ax.up, Vector3::zeros());
     let e = vrel(&model, &y).normalize();
     let u = model.y_g().cross(&e).normalize();
-    let x0 = EndoModel::x0_from_mission(&mission(frame));
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission(frame)).x0;
     let mut ys = vec![join(&x0, &Half::zeros())];
     for tilt in [0.0, 1e-12] {
         ys.push(state(
@@ -577,9 +577,15 @@ fn fd_parity_in(frame: AeroFrame, tilt: f64, iterations: usize) {
     let mut mission = crate::mission::load_mission(&path, &[]).expect("shipped mission loads");
     mission.aero_frame = frame;
     mission.endo.vertical_rise_s = 0.0;
-    let (history, _) = ThrustHistory::full_throttle(&mission).unwrap();
-    let model = EndoModel::new(&mission, history).unwrap();
-    let x0 = EndoModel::x0_from_mission(&mission);
+    let (history, _) =
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(&mission))
+            .unwrap();
+    let model = EndoModel::new(
+        &crate::endo::problem::EndoInput::from_mission(&mission),
+        history,
+    )
+    .unwrap();
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission).x0;
     let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
     let down = up.cross(&model.y_g());
     let g = 80f64.to_radians();

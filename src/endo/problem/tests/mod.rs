@@ -34,8 +34,9 @@ pub(super) fn model() -> EndoModel {
 }
 
 pub(super) fn model_of(m: &Mission) -> EndoModel {
-    let (h, _) = ThrustHistory::full_throttle(m).unwrap();
-    EndoModel::new(m, h).unwrap()
+    let (h, _) =
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(m)).unwrap();
+    EndoModel::new(&crate::endo::problem::EndoInput::from_mission(m), h).unwrap()
 }
 
 /// Both conventions for alpha and 1_n.
@@ -63,7 +64,7 @@ pub(super) struct SiteAxes {
 }
 
 pub(super) fn axes(model: &EndoModel) -> SiteAxes {
-    let x0 = EndoModel::x0_from_mission(&mission());
+    let x0 = crate::endo::problem::EndoInput::from_mission(&mission()).x0;
     let up = Vector3::new(x0[0], x0[1], x0[2]).normalize();
     let y_g = model.y_g();
     SiteAxes {

@@ -12,7 +12,8 @@ const MDOT1_KG_S: f64 = 275.0;
 fn full_throttle_burns_stage_1_in_its_full_throttle_time() {
     let m = mission();
     let s = Scales::new(&m.planet);
-    let (h, tau1) = ThrustHistory::full_throttle(&m).unwrap();
+    let (h, tau1) =
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(&m)).unwrap();
     assert_eq!(tau1, h.tau1());
     // 156.392727... s (Table 6.1); 1e-9 s is rounding of the s <-> tau scaling.
     assert!(
@@ -40,7 +41,12 @@ fn sampled_throttle_mass_is_the_exact_integral() {
     let t_s = [0.0, 40.0, 60.0, 90.0, 110.0];
     let eta = [1.0, 1.0, 0.6, 0.6, 1.0];
     let tau: Vec<f64> = t_s.iter().map(|&t| s.time_nd(t)).collect();
-    let (h, tau1) = ThrustHistory::from_samples(&m, &tau, &eta).unwrap();
+    let (h, tau1) = ThrustHistory::from_samples(
+        &crate::endo::problem::EndoInput::from_mission(&m),
+        &tau,
+        &eta,
+    )
+    .unwrap();
     assert!((s.time_s(tau1) - (PROP1_KG / MDOT1_KG_S + 20.0)).abs() < 1e-9);
     for (t, burned_s) in [(50.0, 49.0), (75.0, 65.0)] {
         let mass = h.mass_kg(s.time_nd(t));
@@ -52,7 +58,11 @@ fn sampled_throttle_mass_is_the_exact_integral() {
     assert!((h.throttle(s.time_nd(50.0)) - 0.8).abs() < 1e-12);
     assert!((h.mass_kg(tau1) - (M0_KG - PROP1_KG)).abs() < 1e-8);
     // The model flies eta T_vac: T = 0.8 * 2.303 MN / (m g0) at 50 s.
-    let model = EndoModel::new(&m, h.clone()).unwrap();
+    let model = EndoModel::new(
+        &crate::endo::problem::EndoInput::from_mission(&m),
+        h.clone(),
+    )
+    .unwrap();
     let y = state(
         &model,
         5_000.0,
@@ -83,7 +93,8 @@ fn two_atmospheric_segments_with_a_jettison() {
     m.vehicle.segments[0].jettison_kg = 5_000.0;
     m.vehicle.segments[1].atmospheric = true;
     let s = Scales::new(&m.planet);
-    let (h, tau1) = ThrustHistory::full_throttle(&m).unwrap();
+    let (h, tau1) =
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(&m)).unwrap();
     let sp = h.spans().to_vec();
     assert_eq!(sp.len(), 2);
     let t_stage = PROP1_KG / MDOT1_KG_S;
@@ -99,7 +110,7 @@ fn two_atmospheric_segments_with_a_jettison() {
     let drop = h.mass_kg(sp[0].tau_end - eps) - h.mass_kg(sp[0].tau_end + eps);
     assert!((drop - 5_000.0).abs() < 1e-3, "drop {drop}");
     assert!((h.mass_kg(tau1) - (m2 - prop2)).abs() < 1e-8);
-    let model = EndoModel::new(&m, h).unwrap();
+    let model = EndoModel::new(&crate::endo::problem::EndoInput::from_mission(&m), h).unwrap();
     let t = sp[0].tau_end + s.time_nd(10.0);
     let y = state(
         &model,
@@ -125,13 +136,19 @@ fn time_at_same_burn_keeps_the_mass() {
     m.vehicle.segments[0].jettison_kg = 5_000.0;
     m.vehicle.segments[1].atmospheric = true;
     let s = Scales::new(&m.planet);
-    let (full, _) = ThrustHistory::full_throttle(&m).unwrap();
+    let (full, _) =
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(&m)).unwrap();
     let tau: Vec<f64> = [0.0, 40.0, 60.0, 90.0, 110.0, 170.0, 180.0]
         .iter()
         .map(|&t| s.time_nd(t))
         .collect();
     let eta = [1.0, 1.0, 0.6, 0.6, 1.0, 1.0, 0.7];
-    let (throttled, tau1) = ThrustHistory::from_samples(&m, &tau, &eta).unwrap();
+    let (throttled, tau1) = ThrustHistory::from_samples(
+        &crate::endo::problem::EndoInput::from_mission(&m),
+        &tau,
+        &eta,
+    )
+    .unwrap();
     assert!(tau1 > full.tau1());
     for k in 0..=200 {
         let t = tau1 * k as f64 / 200.0;
@@ -153,7 +170,10 @@ fn time_at_same_burn_keeps_the_mass() {
 #[test]
 fn bad_throttle_samples_are_errors() {
     let m = mission();
-    let err = |tau: &[f64], eta: &[f64]| ThrustHistory::from_samples(&m, tau, eta).unwrap_err();
+    let err = |tau: &[f64], eta: &[f64]| {
+        ThrustHistory::from_samples(&crate::endo::problem::EndoInput::from_mission(&m), tau, eta)
+            .unwrap_err()
+    };
     assert_eq!(
         err(&[], &[]),
         EndoModelError::SampleCount {
@@ -186,9 +206,10 @@ fn bad_throttle_samples_are_errors() {
     // A history of a two-segment atmosphere on a vehicle with one.
     let mut two = mission();
     two.vehicle.segments[1].atmospheric = true;
-    let (h2, _) = ThrustHistory::full_throttle(&two).unwrap();
+    let (h2, _) =
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(&two)).unwrap();
     assert_eq!(
-        EndoModel::new(&m, h2).unwrap_err(),
+        EndoModel::new(&crate::endo::problem::EndoInput::from_mission(&m), h2).unwrap_err(),
         EndoModelError::HistoryMismatch {
             segment: 1,
             count: 3
@@ -197,7 +218,8 @@ fn bad_throttle_samples_are_errors() {
     let mut vac = mission();
     vac.vehicle.segments[0].atmospheric = false;
     assert_eq!(
-        ThrustHistory::full_throttle(&vac).unwrap_err(),
+        ThrustHistory::full_throttle(&crate::endo::problem::EndoInput::from_mission(&vac))
+            .unwrap_err(),
         EndoModelError::NoAtmosphericSegment
     );
 }
