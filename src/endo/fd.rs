@@ -138,7 +138,9 @@ impl Reported for FdReport {
     }
 }
 
-/// Why an FD solve failed.
+/// Why an FD solve failed. Every failure of the Newton iteration carries the report of
+/// the iterations done ([`FdError::report`]: iterations accepted, |E|_inf at the last
+/// accepted profile, evaluations, the termination reason, the history).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FdError {
     #[error("FD option {name} = {value}: {expected}")]
@@ -149,24 +151,44 @@ pub enum FdError {
     },
     #[error("FD setup: {0}")]
     Setup(#[from] SetupError),
-    #[error("FD did not converge in {iterations} Newton iterations: residual {residual:e}, last step {step:e}")]
-    NotConverged {
-        iterations: usize,
-        residual: f64,
-        step: f64,
-    },
-    #[error("FD step halving failed in Newton iteration {iteration}: residual {residual:e} not decreased")]
-    LineSearchFailed { iteration: usize, residual: f64 },
-    #[error("FD stalled: {stalled} Newton iterations in a row up to {iteration} took steps below 1/32 (residual {residual:e})")]
-    Stalled {
+    #[error("FD did not converge in {} Newton iterations: residual {:e}, last step {step:e}", .report.iterations, .report.residual)]
+    NotConverged { step: f64, report: Box<SolveReport> },
+    #[error("FD step halving failed in Newton iteration {iteration}: residual {:e} not decreased", .report.residual)]
+    LineSearchFailed {
         iteration: usize,
-        stalled: usize,
-        residual: f64,
+        report: Box<SolveReport>,
     },
-    #[error("FD Jacobian block of interval {interval} singular in Newton iteration {iteration}")]
-    SingularBlock { interval: usize, iteration: usize },
+    #[error("FD stalled: {stalled} Newton iterations in a row up to {} took steps below 1/32 (residual {:e})", .report.iterations, .report.residual)]
+    Stalled {
+        stalled: usize,
+        report: Box<SolveReport>,
+    },
+    #[error("FD Jacobian block of interval {interval} singular in Newton iteration {iteration} (residual {:e})", .report.residual)]
+    SingularBlock {
+        interval: usize,
+        iteration: usize,
+        report: Box<SolveReport>,
+    },
     #[error("FD residual not finite at the initial profile (interval {interval})")]
-    NonFiniteResidual { interval: usize },
+    NonFiniteResidual {
+        interval: usize,
+        report: Box<SolveReport>,
+    },
+}
+
+impl FdError {
+    /// The work done before the failure: `None` when the iteration did not start (an
+    /// invalid option or setup).
+    pub fn report(&self) -> Option<&SolveReport> {
+        match self {
+            FdError::InvalidOption { .. } | FdError::Setup(_) => None,
+            FdError::NotConverged { report, .. }
+            | FdError::LineSearchFailed { report, .. }
+            | FdError::Stalled { report, .. }
+            | FdError::SingularBlock { report, .. }
+            | FdError::NonFiniteResidual { report, .. } => Some(report),
+        }
+    }
 }
 
 /// Residuals E (N + 2 blocks: E_0 in rows 0..6 of e[0], E_1..E_N, E_{N+1} in rows 6..12
@@ -220,8 +242,13 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     // The memos of the residual at y and at the trial profile (swapped with them).
     let mut memo = vec![R::Memo::default(); n];
     let mut memo_trial = memo.clone();
-    let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e, &mut memo)
-        .map_err(|interval| FdError::NonFiniteResidual { interval })?;
+    let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e, &mut memo).map_err(|interval| {
+        let report = rhs.report("fd", Termination::NonFinite, (0, f64::NAN), start, vec![]);
+        FdError::NonFiniteResidual {
+            interval,
+            report: Box::new(report),
+        }
+    })?;
     let mut history = vec![res];
     let (mut halvings, mut step, mut stalled) = (0, f64::INFINITY, 0);
     let eye = Block::identity();
@@ -232,6 +259,13 @@ pub fn solve_fd<R: Rhs + ?Sized>(
         let singular = |SingularBlock { interval }| FdError::SingularBlock {
             interval,
             iteration,
+            report: Box::new(rhs.report(
+                "fd",
+                Termination::SingularJacobian,
+                (iteration - 1, res),
+                start,
+                history.clone(),
+            )),
         };
         let (r0, rn) = (-e[0].fixed_rows::<6>(0), -e[n + 1].fixed_rows::<6>(6));
         if step <= CHORD_STEP {
@@ -270,9 +304,16 @@ pub fn solve_fd<R: Rhs + ?Sized>(
             lambda *= 0.5;
         }
         if !accepted {
+            let done = (iteration - 1, res);
             return Err(FdError::LineSearchFailed {
                 iteration,
-                residual: res,
+                report: Box::new(rhs.report(
+                    "fd",
+                    Termination::LineSearchFailed,
+                    done,
+                    start,
+                    history,
+                )),
             });
         }
         std::mem::swap(&mut y, &mut trial);
@@ -299,16 +340,21 @@ pub fn solve_fd<R: Rhs + ?Sized>(
         }
         if stalled >= opts.max_stalled_iterations {
             return Err(FdError::Stalled {
-                iteration,
                 stalled,
-                residual: res,
+                report: Box::new(rhs.report(
+                    "fd",
+                    Termination::Stalled,
+                    (iteration, res),
+                    start,
+                    history,
+                )),
             });
         }
     }
+    let done = (opts.max_iterations, res);
     Err(FdError::NotConverged {
-        iterations: opts.max_iterations,
-        residual: res,
         step,
+        report: Box::new(rhs.report("fd", Termination::MaxIterations, done, start, history)),
     })
 }
 
@@ -347,11 +393,11 @@ mod tests {
             ..FdOptions::default()
         };
         match solve_fd(&rhs, &bc, &guess, &opts) {
-            Err(FdError::Stalled {
-                iteration: 2,
-                stalled: 2,
-                residual,
-            }) => assert!(residual > 1.0, "{residual}"),
+            Err(FdError::Stalled { stalled: 2, report }) => {
+                assert_eq!(report.iterations, 2);
+                assert_eq!(report.termination, Termination::Stalled);
+                assert!(report.residual > 1.0, "{report:?}");
+            }
             other => panic!("{other:?}"),
         }
         let bad = FdOptions {

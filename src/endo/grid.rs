@@ -3,7 +3,9 @@
 //! evaluation counting.
 
 use super::bvp::{Boundary, Jac, Rhs, Y};
+use crate::solver::{SolveReport, Termination};
 use std::cell::Cell;
+use std::time::Instant;
 use thiserror::Error;
 
 /// A boundary or an initial profile the solvers cannot start from.
@@ -95,6 +97,28 @@ impl<'a, R: Rhs + ?Sized> Counted<'a, R> {
             inner,
             rhs_calls: Cell::new(0),
             jacobian_calls: Cell::new(0),
+        }
+    }
+
+    /// The work of a solve that started at `start`, in the common shape, with the
+    /// evaluations counted so far.
+    pub fn report(
+        &self,
+        solver: &'static str,
+        termination: Termination,
+        (iterations, residual): (usize, f64),
+        start: Instant,
+        history: Vec<f64>,
+    ) -> SolveReport {
+        SolveReport {
+            solver,
+            termination,
+            iterations,
+            residual,
+            rhs_evaluations: self.rhs_calls.get(),
+            jacobian_evaluations: self.jacobian_calls.get(),
+            wall_ms: start.elapsed().as_secs_f64() * 1e3,
+            history,
         }
     }
 }

@@ -28,3 +28,14 @@ pub enum EndoError {
     #[error("{0}")]
     Fpi(#[from] fpi::FpiError),
 }
+
+impl EndoError {
+    /// The work the failed solver did, with its termination reason, iterations and residual
+    /// (`None` for an invalid option or setup).
+    pub fn report(&self) -> Option<&crate::solver::SolveReport> {
+        match self {
+            EndoError::Fd(e) => e.report(),
+            EndoError::Fpi(e) => e.report(),
+        }
+    }
+}

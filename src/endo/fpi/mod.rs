@@ -205,16 +205,7 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
             p: &mut p,
             hat: &mut hat,
         };
-        let mut attempt = ends.sweep(
-            &rhs,
-            bc,
-            outer_is_x,
-            warm,
-            &settings,
-            (state, costate),
-            k,
-            j,
-        );
+        let mut attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, (state, costate), k);
         if attempt.is_err() {
             if let Some(plain) = retreat.take() {
                 ends.outer(outer_is_x).copy_from_slice(&plain);
@@ -228,20 +219,28 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
                     &settings,
                     (state, costate),
                     None,
-                    j,
                 );
             }
         }
-        let (s, c) = attempt?;
+        let (s, c) = attempt.map_err(|failed| {
+            let report = rhs.report(
+                "fpi",
+                Termination::InnerFailed,
+                (j - 1, residual),
+                start,
+                vec![],
+            );
+            node_error(failed, j, report)
+        })?;
         add(&mut totals, s, c);
         sweeps_x += 1;
         sweeps_p += 1;
         let z = if outer_is_x { &mut x } else { &mut p };
         residual = z.iter().zip(&hat).map(|(a, b)| (b - a).norm()).sum();
         if !residual.is_finite() {
+            let report = rhs.report("fpi", Termination::NonFinite, (j, residual), start, vec![]);
             return Err(FpiError::OuterNotConverged {
-                iterations: j,
-                residual,
+                report: Box::new(report),
             });
         }
         if j == 1 {
@@ -262,7 +261,16 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
                     state,
                     None,
                 )
-                .map_err(node_error(Sweep::State, j))?;
+                .map_err(|f| {
+                    let report = rhs.report(
+                        "fpi",
+                        Termination::InnerFailed,
+                        (j, residual),
+                        start,
+                        vec![],
+                    );
+                    node_error((Sweep::State, f), j, report)
+                })?;
                 add(&mut totals, s, SweepCount::default());
                 sweeps_x += 1;
             }
@@ -303,20 +311,23 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
         z.copy_from_slice(&next);
         last_step = kappa.abs() * residual;
     }
+    let done = (opts.max_outer, residual);
+    let report = rhs.report("fpi", Termination::MaxIterations, done, start, vec![]);
     Err(FpiError::OuterNotConverged {
-        iterations: opts.max_outer,
-        residual,
+        report: Box::new(report),
     })
 }
 
-/// The [`FpiError`] of a failed node in outer iteration `j`.
-fn node_error(sweep: Sweep, j: usize) -> impl Fn(NodeFailure) -> FpiError {
-    move |f| FpiError::NodeNotConverged {
+/// The [`FpiError`] of a node of `sweep` failed in outer iteration `j`, with the report of
+/// the outer iterations done.
+fn node_error((sweep, f): (Sweep, NodeFailure), j: usize, report: SolveReport) -> FpiError {
+    FpiError::NodeNotConverged {
         sweep,
         node: f.node,
         outer_iteration: j,
         iterations: f.iterations,
         residual: f.residual,
+        report: Box::new(report),
     }
 }
 
@@ -350,9 +361,9 @@ impl Ends<'_> {
         settings: &NodeSettings,
         (cache_x, cache_p): (&mut [Option<Mat6>], &mut [Option<Mat6>]),
         k: Option<&mut [usize]>,
-        j: usize,
-    ) -> Result<(SweepCount, SweepCount), FpiError> {
-        let (state, costate) = (node_error(Sweep::State, j), node_error(Sweep::Costate, j));
+    ) -> Result<(SweepCount, SweepCount), (Sweep, NodeFailure)> {
+        let state = |f| (Sweep::State, f);
+        let costate = |f| (Sweep::Costate, f);
         if outer_is_x {
             let c = costate_sweep(rhs, bc, self.x, self.p, warm_p, settings, cache_p, k)
                 .map_err(costate)?;

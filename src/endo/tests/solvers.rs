@@ -8,6 +8,8 @@ use crate::endo::grid::flat_guess;
 use crate::endo::nodal::ThetaUpdate;
 use crate::endo::relax::Relaxation;
 use crate::endo::tests::models::{Burn, Linear};
+use crate::endo::EndoError;
+use crate::solver::Termination;
 
 fn max_diff(a: &[Y], b: &[Y]) -> f64 {
     a.iter()
@@ -179,7 +181,7 @@ fn fd_reports_singular_blocks_and_non_finite_residuals() {
         }
     }
     let bc = linear_bc(10);
-    assert_eq!(
+    assert!(matches!(
         solve_fd(
             &Scaled(2.0 / bc.h()),
             &bc,
@@ -189,10 +191,11 @@ fn fd_reports_singular_blocks_and_non_finite_residuals() {
         .unwrap_err(),
         FdError::SingularBlock {
             interval: 1,
-            iteration: 1
+            iteration: 1,
+            ..
         }
-    );
-    assert_eq!(
+    ));
+    assert!(matches!(
         solve_fd(
             &Scaled(f64::NAN),
             &bc,
@@ -200,8 +203,8 @@ fn fd_reports_singular_blocks_and_non_finite_residuals() {
             &FdOptions::default()
         )
         .unwrap_err(),
-        FdError::NonFiniteResidual { interval: 1 }
-    );
+        FdError::NonFiniteResidual { interval: 1, .. }
+    ));
 }
 
 #[test]
@@ -214,11 +217,24 @@ fn fd_reports_non_convergence_with_numbers() {
     };
     let guess: Vec<Y> = flat_guess(&bc).iter().map(|y| y * 1.5).collect();
     match solve_fd(&burn, &bc, &guess, &opts) {
-        Err(FdError::NotConverged {
-            iterations: 1,
-            residual,
-            step,
-        }) => assert!(residual > 0.0 && step > 1e-9),
+        Err(e @ FdError::NotConverged { step, .. }) => {
+            let report = e.report().unwrap();
+            assert_eq!(report.solver, "fd");
+            assert_eq!(report.termination, Termination::MaxIterations);
+            assert_eq!(report.iterations, 1);
+            assert_eq!(report.history.len(), 2);
+            assert_eq!(report.residual, report.history[1]);
+            assert!(report.residual > 0.0 && step > 1e-9, "{report:?}");
+            assert!(report.rhs_evaluations >= 2 * 20 && report.jacobian_evaluations == 20);
+            let message = e.to_string();
+            assert!(
+                message.contains("in 1 Newton iterations")
+                    && message.contains(&format!("residual {:e}", report.residual)),
+                "{message}"
+            );
+            let up = EndoError::from(e.clone());
+            assert_eq!(up.report(), Some(report));
+        }
         other => panic!("{other:?}"),
     }
     let bad = FdOptions {
@@ -353,7 +369,14 @@ fn stiff_k_statistics_pinned() {
             outer_iteration: 1,
             iterations: 300,
             residual,
-        }) => assert!(residual > 1.0),
+            report,
+        }) => {
+            assert!(residual > 1.0);
+            assert_eq!(
+                (report.iterations, report.termination),
+                (0, Termination::InnerFailed)
+            );
+        }
         other => panic!("{other:?}"),
     }
 }
@@ -374,6 +397,7 @@ fn matrix_norm_converges_where_plain_iteration_fails() {
             outer_iteration: 1,
             iterations,
             residual,
+            ..
         }) => assert!(iterations <= 300 && (residual.is_nan() || residual > 1e-13)),
         other => panic!("{other:?}"),
     }
@@ -469,10 +493,28 @@ fn fpi_validates_options_and_reports_outer_failure() {
         max_outer: 1,
         ..FpiOptions::default()
     };
-    assert!(matches!(
-        solve_fpi(&burn, &bc, &g, &one),
-        Err(FpiError::OuterNotConverged { iterations: 1, .. })
-    ));
+    match solve_fpi(&burn, &bc, &g, &one) {
+        Err(e @ FpiError::OuterNotConverged { .. }) => {
+            let report = e.report().unwrap();
+            assert_eq!(report.solver, "fpi");
+            assert_eq!(report.termination, Termination::MaxIterations);
+            assert_eq!(report.iterations, 1);
+            assert!(
+                report.residual.is_finite() && report.residual > 0.0,
+                "{report:?}"
+            );
+            assert!(report.rhs_evaluations > 0 && report.jacobian_evaluations > 0);
+            let message = e.to_string();
+            assert!(
+                message.contains("in 1 iterations")
+                    && message.contains(&format!("residual {:e}", report.residual)),
+                "{message}"
+            );
+            let up = EndoError::from(e.clone());
+            assert_eq!(up.report(), Some(report));
+        }
+        other => panic!("{other:?}"),
+    }
     let few = FpiOptions {
         max_inner: 2,
         ..dissertation()
