@@ -104,7 +104,18 @@ pub fn short_reason(e: &JunctionError) -> String {
             "{} failed at junction iteration {iteration}",
             solver.to_uppercase()
         ),
-        JunctionError::Model(m) => m.split(": ").next().unwrap_or(m).to_string(),
+        JunctionError::Model(_)
+        | JunctionError::ThrottleFlight(_)
+        | JunctionError::Frame(_)
+        | JunctionError::ReplanTime { .. }
+        | JunctionError::NoFlownPlan
+        | JunctionError::ThrottleUpdate { .. }
+        | JunctionError::ThrottleNotSettled { .. } => {
+            // The model's own message up to its first colon.
+            let full = e.to_string();
+            let m = full.strip_prefix("atmospheric model: ").unwrap_or(&full);
+            m.split(": ").next().unwrap_or(m).to_string()
+        }
         JunctionError::NotConverged { iterations, .. } => {
             format!("junction not converged in {iterations} iterations")
         }

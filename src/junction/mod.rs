@@ -24,11 +24,13 @@ pub mod throttle;
 use crate::endo::bvp::{join, split, Boundary, Half, Y};
 use crate::endo::fd::{solve_fd, FdOptions};
 use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
-use crate::endo::problem::{EndoModel, ThrustHistory};
+use crate::endo::problem::{EndoModel, EndoModelError, ThrustHistory};
 use crate::endo::EndoError;
 use crate::mission::{EndoSolver, Mission, StartState};
+use crate::model::frames::FrameError;
 use crate::model::vehicle::Vehicle;
 use crate::solver::{diagnostics, Reported, SolveReport, Termination};
+use crate::truth::TruthError;
 use crate::vacuum::costate;
 use crate::vacuum::liftoff::{self, LiftoffSolution};
 use crate::vacuum::plan::{self as vplan, VacuumPlan};
@@ -178,8 +180,28 @@ pub enum JunctionError {
         mesh: Box<ContinuationError>,
         air: Box<ContinuationError>,
     },
+    /// The atmospheric model or a throttle history could not be built.
     #[error("atmospheric model: {0}")]
-    Model(String),
+    Model(#[from] EndoModelError),
+    /// The nominal truth flight of the throttle laws ([`throttle`]) failed.
+    #[error("atmospheric model: {0}")]
+    ThrottleFlight(#[from] TruthError),
+    /// No guidance frame for the throttle flight (an unreachable inclination).
+    #[error("atmospheric model: {0}")]
+    Frame(#[from] FrameError),
+    #[error("atmospheric model: re-plan time {t_s:.3} s is not before the end of the atmospheric stage ({tau1_s:.3} s)")]
+    ReplanTime { t_s: f64, tau1_s: f64 },
+    #[error("atmospheric model: an in-flight re-plan needs the plan being flown as its start")]
+    NoFlownPlan,
+    /// A re-plan of the throttle fixed point failed at the smallest throttle step.
+    #[error("atmospheric model: throttle update {update} (step {step:.4}) failed: {source}")]
+    ThrottleUpdate {
+        update: usize,
+        step: f64,
+        source: Box<JunctionError>,
+    },
+    #[error("atmospheric model: the planned throttle history did not settle in {updates} updates")]
+    ThrottleNotSettled { updates: usize },
     #[error("junction iteration (Sec. 5.1) did not converge: |x~(tau_1) - x(tau_1)| = {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e})")]
     NotConverged {
         residual: f64,
@@ -464,8 +486,7 @@ pub fn plan_from_liftoff(
     input: &JunctionInput,
     opts: &JunctionOptions,
 ) -> Result<AscentPlan, JunctionError> {
-    let (history, _) = ThrustHistory::full_throttle(&input.endo)
-        .map_err(|e| JunctionError::Model(e.to_string()))?;
+    let (history, _) = ThrustHistory::full_throttle(&input.endo)?;
     plan_with_history(input, history, opts, None)
 }
 
@@ -514,19 +535,17 @@ fn plan_leg(
     start: Option<&InFlightStart>,
 ) -> Result<AscentPlan, JunctionError> {
     let t_start = Instant::now();
-    let model =
-        EndoModel::new(&input.endo, history).map_err(|e| JunctionError::Model(e.to_string()))?;
+    let model = EndoModel::new(&input.endo, history)?;
     let tau1 = model.tau1();
     let (tau0, x0) = match start {
         Some(s) => (s.tau0, s.x0),
         None => (0.0, input.endo.x0),
     };
     if !(tau0 >= 0.0 && tau0 < tau1) {
-        return Err(JunctionError::Model(format!(
-            "re-plan time {:.3} s is not before the end of the atmospheric stage ({:.3} s)",
-            model.scales().time_s(tau0),
-            model.scales().time_s(tau1)
-        )));
+        return Err(JunctionError::ReplanTime {
+            t_s: model.scales().time_s(tau0),
+            tau1_s: model.scales().time_s(tau1),
+        });
     }
     let n = match start {
         Some(_) => ((input.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
@@ -554,11 +573,7 @@ fn plan_leg(
                 Some(w.vacuum.clone()),
             )
         }
-        None if start.is_some() => {
-            return Err(JunctionError::Model(
-                "an in-flight re-plan needs the plan being flown as its start".into(),
-            ))
-        }
+        None if start.is_some() => return Err(JunctionError::NoFlownPlan),
         None => {
             let g = input
                 .guess

@@ -106,12 +106,11 @@ impl ThrottleLaw {
 
     /// The truth model of the law, integrated to the relative tolerance `rel_tol`.
     fn model(&self, rel_tol: f64) -> Result<TruthModel, JunctionError> {
-        let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
         let nominal = TruthOptions {
             rel_tol,
             ..self.nominal.clone()
         };
-        let y_g = self.y_g.map_err(|e| JunctionError::Model(e.to_string()))?;
+        let y_g = self.y_g?;
         Ok(TruthModel::new(
             self.planet,
             self.atmosphere,
@@ -119,8 +118,7 @@ impl ThrottleLaw {
             nominal,
             y_g,
             TruthSettings::default(),
-        )
-        .map_err(fail)?
+        )?
         .with_aero_frame(self.aero_frame))
     }
 }
@@ -160,7 +158,6 @@ pub fn throttle_samples_from(
     from: &TruthState,
     rel_tol: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), JunctionError> {
-    let fail = |e: crate::truth::TruthError| JunctionError::Model(e.to_string());
     let law = input.law.model(rel_tol)?;
     let vehicle = &input.endo.vehicle;
     let sc = plan.model.scales();
@@ -178,7 +175,7 @@ pub fn throttle_samples_from(
             (sc.time_s(tau), plan.model.body_axis(tau, y).0, 1.0)
         })
         .collect();
-    let table = SteeringTable::new(&rows).map_err(fail)?;
+    let table = SteeringTable::new(&rows)?;
     let eta0 = vehicle.limits.nominal;
     let mut steer = |t: f64, _s: &TruthState| Command {
         throttle: eta0,
@@ -190,7 +187,7 @@ pub fn throttle_samples_from(
             cutoff_t_s: None,
         })
         .collect();
-    let flight = law.fly(from, &phases, &mut steer).map_err(fail)?;
+    let flight = law.fly(from, &phases, &mut steer)?;
     diagnostics().event("throttle", format_args!("flight: {:?}", flight.stats));
     let mut taus: Vec<f64> = Vec::with_capacity(flight.samples.len());
     let mut etas: Vec<f64> = Vec::with_capacity(flight.samples.len());
@@ -308,7 +305,7 @@ fn rebase(
         eta_now,
         later,
     )
-    .map_err(|e| JunctionError::Model(e.to_string()))
+    .map_err(JunctionError::from)
 }
 
 /// The throttle fixed point from lift-off: fly `plan`'s steering under the laws, step the
@@ -383,8 +380,7 @@ fn settle(
             .zip(&stepped)
             .map(|(f, s)| (s - f).abs())
             .fold(0.0, f64::max);
-        let (hist, _) = ThrustHistory::from_samples(&input.endo, &taus, &stepped)
-            .map_err(|e| JunctionError::Model(e.to_string()))?;
+        let (hist, _) = ThrustHistory::from_samples(&input.endo, &taus, &stepped)?;
         let tolerance = last
             .tolerance
             .max(REPLAN_TOLERANCE_PER_THROTTLE_STEP * applied);
@@ -410,14 +406,16 @@ fn settle(
                 max_step = (2.0 * max_step).min(MAX_THROTTLE_STEP);
             }
             Err(e) if max_step / 2.0 < MIN_THROTTLE_STEP => {
-                return Err(JunctionError::Model(format!(
-                    "throttle update {k} (step {max_step:.4}) failed: {e}"
-                )))
+                return Err(JunctionError::ThrottleUpdate {
+                    update: k,
+                    step: max_step,
+                    source: Box::new(e),
+                })
             }
             Err(_) => max_step /= 2.0,
         }
     }
-    Err(JunctionError::Model(format!(
-        "the planned throttle history did not settle in {MAX_THROTTLE_UPDATES} updates"
-    )))
+    Err(JunctionError::ThrottleNotSettled {
+        updates: MAX_THROTTLE_UPDATES,
+    })
 }
