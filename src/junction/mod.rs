@@ -19,6 +19,7 @@ pub mod accel;
 pub mod homotopy;
 pub mod input;
 pub mod sampling;
+mod start;
 pub mod throttle;
 
 use crate::endo::bvp::{join, split, Boundary, Half, Y};
@@ -32,7 +33,6 @@ use crate::model::vehicle::Vehicle;
 use crate::solver::{diagnostics, Reported, SolveReport, Termination};
 use crate::truth::TruthError;
 use crate::vacuum::costate;
-use crate::vacuum::liftoff::{self, LiftoffSolution};
 use crate::vacuum::plan::{self as vplan, VacuumPlan};
 use homotopy::ContinuationError;
 pub use input::JunctionInput;
@@ -264,54 +264,6 @@ fn vacuum_start(model: &EndoModel, vehicle: &Vehicle, x1: &Half) -> StartState {
     }
 }
 
-/// `plan`'s nodes interpolated linearly in time at the n + 1 nodes of `bc`
-/// (clamped to its own grid where the new one reaches beyond it).
-fn resample_in_time(plan: &AscentPlan, bc: &Boundary) -> Vec<Y> {
-    (0..=bc.n)
-        .map(|i| {
-            plan.node_at(if bc.is_uniform() {
-                bc.tau0 + (bc.tau1 - bc.tau0) * i as f64 / bc.n as f64
-            } else {
-                bc.tau(i)
-            })
-        })
-        .collect()
-}
-
-/// `plan`'s nodes at the n + 1 nodes of [0, tau_1] of `history` (a new throttle history of
-/// the same vehicle from lift-off), each taken where `plan` had burned the same propellant
-/// ([`ThrustHistory::time_at_same_burn`]), interpolated linearly in time: a throttle change
-/// stretches the trajectory where it acts, not uniformly.
-fn resample_by_burn(plan: &AscentPlan, history: &ThrustHistory, bc: &Boundary) -> Vec<Y> {
-    let old = plan.model.history();
-    let tau1 = history.tau1();
-    (0..=bc.n)
-        .map(|i| {
-            let tau = if bc.is_uniform() {
-                tau1 * i as f64 / bc.n as f64
-            } else {
-                tau1 * bc.fraction(i)
-            };
-            plan.node_at(old.time_at_same_burn(history, tau))
-        })
-        .collect()
-}
-
-/// The initial atmospheric profile from the lift-off guess: states rescaled in time onto
-/// the grid, costates by Eq. 5.66 run back from p1 (Schuler frequency at the pad).
-fn initial_profile(guess: &LiftoffSolution, bc: &Boundary) -> Vec<Y> {
-    let r_pad = bc.x0.fixed_rows::<3>(0).norm();
-    let w = r_pad.powf(-1.5);
-    (0..=bc.n)
-        .map(|i| {
-            let s = bc.fraction(i);
-            let x = guess.state_at_fraction(s);
-            let p = costate::propagate(w, &bc.p1, bc.tau1 * (s - 1.0));
-            join(&x, &p)
-        })
-        .collect()
-}
-
 /// One run of the mission's atmospheric solver on `model`.
 #[allow(clippy::too_many_arguments)]
 fn run_solver(
@@ -527,6 +479,12 @@ pub const MIN_INFLIGHT_NODES: usize = 10;
 /// tau0 = 0, x0 the pad) or from an in-flight state, which needs `warm` (the plan being
 /// flown; its nodes, interpolated in time onto the new grid, start the solver). In flight
 /// the grid keeps the mission's step: n = max(N (tau_1 - tau0) / tau_1, 10).
+///
+/// Each iteration k: the vacuum solver from x(tau_1)^(k) ([`vacuum_step`], step 1), the
+/// atmospheric TPBVP with x(tau0) = x0 (Eq. 5.3) and p(tau_1) from the vacuum solution
+/// (Eq. 5.4, step 2; [`solve_endo`] at the [`accuracy`] of this iteration), the jump
+/// |x~(tau_1) - x(tau_1)^(k)| against delta (step 3), and the next x(tau_1) by Eq. 5.1,
+/// Anderson-accelerated.
 fn plan_leg(
     input: &JunctionInput,
     history: ThrustHistory,
@@ -535,58 +493,14 @@ fn plan_leg(
     start: Option<&InFlightStart>,
 ) -> Result<AscentPlan, JunctionError> {
     let t_start = Instant::now();
-    let model = EndoModel::new(&input.endo, history)?;
-    let tau1 = model.tau1();
-    let (tau0, x0) = match start {
-        Some(s) => (s.tau0, s.x0),
-        None => (0.0, input.endo.x0),
-    };
-    if !(tau0 >= 0.0 && tau0 < tau1) {
-        return Err(JunctionError::ReplanTime {
-            t_s: model.scales().time_s(tau0),
-            tau1_s: model.scales().time_s(tau1),
-        });
-    }
-    let n = match start {
-        Some(_) => ((input.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
-            .max(MIN_INFLIGHT_NODES),
-        None => input.endo.nodes,
-    };
+    let leg = Leg::new(input, history, start)?;
+    let (tau0, tau1, n, x0) = (leg.tau0, leg.model.tau1(), leg.n, leg.x0);
+    let model = leg.model;
     let solver = input.solver;
-    let solver_name = solver.name();
     let grid = Boundary::new(tau0, tau1, n, x0, Half::zeros(), &staging_events(&model));
-    // First x(tau_1) and profile.
-    let (mut x1, mut profile, mut vac): (Half, Option<Vec<Y>>, Option<VacuumPlan>) = match warm {
-        Some(w) => {
-            let prof = match start {
-                Some(_) => {
-                    let mut p = resample_in_time(w, &grid);
-                    let (_, p0) = split(&p[0]);
-                    p[0] = join(&x0, &p0);
-                    p
-                }
-                None => resample_by_burn(w, model.history(), &grid),
-            };
-            (
-                split(prof.last().expect("nodes")).0,
-                Some(prof),
-                Some(w.vacuum.clone()),
-            )
-        }
-        None if start.is_some() => return Err(JunctionError::NoFlownPlan),
-        None => {
-            let g = input
-                .guess
-                .clone()
-                .unwrap_or_else(|| liftoff::default_guess(&input.vacuum));
-            let sol = liftoff::solve(&input.vacuum, &g).map_err(JunctionError::Guess)?;
-            let x = sol.state_at_fraction(1.0);
-            // Keep the guess for the first profile.
-            let prof: Vec<Y> = initial_profile(&sol, &grid);
-            (x, Some(prof), None)
-        }
-    };
-    let mut endo_work = SolveReport::new(solver_name);
+    let first = start::first_iterate(input, &model, &grid, warm, start)?;
+    let (mut x1, mut profile, mut vac) = (first.x1, Some(first.profile), first.vacuum);
+    let mut endo_work = SolveReport::new(solver.name());
     let mut vac_work = SolveReport::new("ams");
     let mut first_profile_costate_pending = warm.is_none();
     // A warm start solved nearly the same junction map (the cycle before in flight, the
@@ -605,64 +519,18 @@ fn plan_leg(
     // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
     let mut work = FpiWorkspace::default();
     for k in 0..opts.max_iterations {
-        // Step 2 of Sec. 5.1: the vacuum solver from x(tau_1).
-        let start = vacuum_start(&model, &input.vacuum.vehicle, &x1);
-        let plan = match vac.take() {
-            Some(prev) => {
-                let mut s = vplan::setup(&input.vacuum, &start, input.vacuum.options.coast)
-                    .map_err(|e| JunctionError::Vacuum {
-                        iteration: k,
-                        source: e,
-                    })?;
-                for (a, b) in s.problem.arcs.iter_mut().zip(&prev.setup.problem.arcs) {
-                    a.set_gravity(b.gravity().clone());
-                }
-                let (p, ok) = vplan::solve_from(s, prev.z.clone(), &input.vacuum.options);
-                if ok {
-                    p
-                } else {
-                    vplan::solve_cold(&input.vacuum, &start).map_err(|e| JunctionError::Vacuum {
-                        iteration: k,
-                        source: e,
-                    })?
-                }
-            }
-            None => {
-                vplan::solve_cold(&input.vacuum, &start).map_err(|e| JunctionError::Vacuum {
-                    iteration: k,
-                    source: e,
-                })?
-            }
-        };
+        // Step 1 of Sec. 5.1: the vacuum solver from x(tau_1).
+        let plan = vacuum_step(input, &model, &x1, vac.take(), k)?;
         vac_work.absorb(&plan.report.solve_report());
         let (_, p1) = plan.setup.problem.arc_start(&plan.z, 0);
-        // Step 3: the atmospheric TPBVP with x(tau0) = x0, p(tau_1) = p1.
+        // Step 2: the atmospheric TPBVP with x(tau0) = x0, p(tau_1) = p1.
         let bc = Boundary::new(tau0, tau1, n, x0, p1, &staging_events(&model));
         let mut guess = profile.take().expect("profile");
         if first_profile_costate_pending {
-            let w = x0.fixed_rows::<3>(0).norm().powf(-1.5);
-            for (i, y) in guess.iter_mut().enumerate() {
-                let (x, _) = split(y);
-                let t = tau1 * (bc.fraction(i) - 1.0);
-                *y = join(&x, &costate::propagate(w, &p1, t));
-            }
+            seed_costates(&mut guess, &x0, &p1, tau1, &bc);
             first_profile_costate_pending = false;
         }
-        // The cold start's direct FD solve gives up once it stalls.
-        let direct_fd = FdOptions {
-            max_stalled_iterations: if warm.is_none() && k == 0 {
-                COLD_START_MAX_STALLED
-            } else {
-                FdOptions::default().max_stalled_iterations
-            },
-            ..FdOptions::default()
-        };
-        let accuracy = match last_jump {
-            _ if tight => Accuracy::Tight,
-            _ if solver == EndoSolver::Fpi && !input.fpi_acceleration => Accuracy::Tight,
-            None => Accuracy::Relative,
-            Some(j) => Accuracy::Jump(j),
-        };
+        let accuracy = accuracy(input, tight, last_jump);
         let (nodes, endo_report) = solve_endo(
             input,
             &model,
@@ -670,13 +538,14 @@ fn plan_leg(
             &bc,
             &guess,
             k,
-            &direct_fd,
+            &direct_fd_options(warm.is_none() && k == 0),
             accuracy,
             opts.endo_floor,
             &mut work,
         )?;
         let (its, res) = (endo_report.iterations, endo_report.residual);
         endo_work.absorb(&endo_report);
+        // Step 3: the jump at tau_1.
         let (x1_new, _) = split(nodes.last().expect("nodes"));
         let jump = (x1_new - x1).norm();
         if last_jump.is_some_and(|j| jump > j) {
@@ -690,22 +559,8 @@ fn plan_leg(
                 plan.report.iterations
             ),
         );
-        // An inexact solve (FPI_REDUCTION, FD_REDUCTION) is repeated tight before the plan
-        // is accepted.
-        let precise = accuracy == Accuracy::Tight
-            || match solver {
-                EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(opts.endo_floor),
-                EndoSolver::Fpi => res <= input.fpi.outer_tol.max(opts.endo_floor),
-            };
-        // Warm-started, the secant-accelerated junction gains more than a factor
-        // TIGHT_AHEAD per iteration near the end: a jump within that factor of the
-        // tolerance makes the next solve the tight one (else an inexact solve that meets
-        // the tolerance would be repeated tight).
-        let tight_below = match warm {
-            Some(_) => TIGHT_AHEAD * opts.tolerance,
-            None => opts.tolerance,
-        };
-        tight |= jump <= tight_below;
+        let precise = is_precise(input, accuracy, res, opts.endo_floor);
+        tight |= jump <= tight_below(opts, warm.is_some());
         last_jump = Some(jump);
         jumps.push(jump);
         if jump <= opts.tolerance && precise {
@@ -746,6 +601,130 @@ fn plan_leg(
         iterations: opts.max_iterations,
         tolerance: opts.tolerance,
     })
+}
+
+/// The atmospheric model of one leg and where the leg starts: tau0 and x(tau0) (Eq. 5.3:
+/// the pad at lift-off, the flight's state in flight), and the grid's n intervals.
+struct Leg {
+    model: EndoModel,
+    tau0: f64,
+    x0: Half,
+    n: usize,
+}
+
+impl Leg {
+    fn new(
+        input: &JunctionInput,
+        history: ThrustHistory,
+        start: Option<&InFlightStart>,
+    ) -> Result<Self, JunctionError> {
+        let model = EndoModel::new(&input.endo, history)?;
+        let tau1 = model.tau1();
+        let (tau0, x0) = match start {
+            Some(s) => (s.tau0, s.x0),
+            None => (0.0, input.endo.x0),
+        };
+        if !(tau0 >= 0.0 && tau0 < tau1) {
+            return Err(JunctionError::ReplanTime {
+                t_s: model.scales().time_s(tau0),
+                tau1_s: model.scales().time_s(tau1),
+            });
+        }
+        let n = match start {
+            Some(_) => ((input.endo.nodes as f64 * (tau1 - tau0) / tau1).round() as usize)
+                .max(MIN_INFLIGHT_NODES),
+            None => input.endo.nodes,
+        };
+        Ok(Self { model, tau0, x0, n })
+    }
+}
+
+/// Step 1 of Sec. 5.1: the vacuum solution (AMS, Sec. 5.3) from x(tau_1)^(k), whose
+/// costate at the start of its first arc is the p(tau_1)^(k) of Eq. 5.4. Warm-started
+/// from `previous` (the last iteration's solution: its gravity model and unknowns) when
+/// there is one, cold (the guess ladder) when there is none or the warm solve fails.
+fn vacuum_step(
+    input: &JunctionInput,
+    model: &EndoModel,
+    x1: &Half,
+    previous: Option<VacuumPlan>,
+    iteration: usize,
+) -> Result<VacuumPlan, JunctionError> {
+    let failed = |source| JunctionError::Vacuum { iteration, source };
+    let start = vacuum_start(model, &input.vacuum.vehicle, x1);
+    let Some(prev) = previous else {
+        return vplan::solve_cold(&input.vacuum, &start).map_err(failed);
+    };
+    let mut s = vplan::setup(&input.vacuum, &start, input.vacuum.options.coast).map_err(failed)?;
+    for (a, b) in s.problem.arcs.iter_mut().zip(&prev.setup.problem.arcs) {
+        a.set_gravity(b.gravity().clone());
+    }
+    let (p, ok) = vplan::solve_from(s, prev.z.clone(), &input.vacuum.options);
+    if ok {
+        Ok(p)
+    } else {
+        vplan::solve_cold(&input.vacuum, &start).map_err(failed)
+    }
+}
+
+/// The costates of the first profile: the vacuum costate of Eq. 5.66 run back from
+/// p(tau_1) = `p1` (Schuler frequency at |r(tau0)|), the states kept.
+fn seed_costates(guess: &mut [Y], x0: &Half, p1: &Half, tau1: f64, bc: &Boundary) {
+    let w = x0.fixed_rows::<3>(0).norm().powf(-1.5);
+    for (i, y) in guess.iter_mut().enumerate() {
+        let (x, _) = split(y);
+        let t = tau1 * (bc.fraction(i) - 1.0);
+        *y = join(&x, &costate::propagate(w, p1, t));
+    }
+}
+
+/// The direct FD solve's options: the cold start's first solve gives up once it stalls
+/// ([`COLD_START_MAX_STALLED`]).
+fn direct_fd_options(cold_first: bool) -> FdOptions {
+    FdOptions {
+        max_stalled_iterations: if cold_first {
+            COLD_START_MAX_STALLED
+        } else {
+            FdOptions::default().max_stalled_iterations
+        },
+        ..FdOptions::default()
+    }
+}
+
+/// How finely this iteration's atmospheric solve goes ([`FPI_REDUCTION`],
+/// [`FD_REDUCTION`]): tight once a jump came within reach of delta (and always for the
+/// dissertation's FPI), else relative to the last jump (the first: relative to its own
+/// start).
+fn accuracy(input: &JunctionInput, tight: bool, last_jump: Option<f64>) -> Accuracy {
+    match last_jump {
+        _ if tight => Accuracy::Tight,
+        _ if input.solver == EndoSolver::Fpi && !input.fpi_acceleration => Accuracy::Tight,
+        None => Accuracy::Relative,
+        Some(j) => Accuracy::Jump(j),
+    }
+}
+
+/// Whether an atmospheric solve with residual `res` met the solver's own tolerance (at
+/// least `floor`): an inexact solve ([`FPI_REDUCTION`], [`FD_REDUCTION`]) is repeated
+/// tight before the plan is accepted.
+fn is_precise(input: &JunctionInput, accuracy: Accuracy, res: f64, floor: f64) -> bool {
+    accuracy == Accuracy::Tight
+        || match input.solver {
+            EndoSolver::Fd => res <= FdOptions::default().residual_tol.max(floor),
+            EndoSolver::Fpi => res <= input.fpi.outer_tol.max(floor),
+        }
+}
+
+/// The jump below which the next solve is the tight one. Warm-started, the
+/// secant-accelerated junction gains more than a factor [`TIGHT_AHEAD`] per iteration near
+/// the end: a jump within that factor of delta makes the next solve the tight one (else an
+/// inexact solve that meets delta would be repeated tight).
+fn tight_below(opts: &JunctionOptions, warm: bool) -> f64 {
+    if warm {
+        TIGHT_AHEAD * opts.tolerance
+    } else {
+        opts.tolerance
+    }
 }
 
 pub use homotopy::regrid;
