@@ -223,6 +223,10 @@ fn residual<R: Rhs + ?Sized>(
 
 /// Solve Eqs. 5.3-5.5 on the grid of `bc` from the initial profile `guess` (N + 1 nodes;
 /// its x_0 and p_N need not match the boundary values). Returns y_0..y_N.
+///
+/// Each iteration: the Newton correction of the linearised Eq. 5.5 ([`newton_correction`],
+/// a chord iteration after a small step), the damped step along it ([`damped_step`]), the
+/// convergence and stall tests of the module docs.
 pub fn solve_fd<R: Rhs + ?Sized>(
     rhs: &R,
     bc: &Boundary,
@@ -233,91 +237,41 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     opts.validate()?;
     grid::check(bc, guess)?;
     let rhs = Counted::new(rhs);
-    let n = bc.n;
-    let mut y = guess.to_vec();
-    let mut trial = y.clone();
-    let mut e = vec![Y::zeros(); n + 2];
-    let mut dy = vec![Y::zeros(); n + 1];
-    let mut ws = Staircase::new(n);
-    // The memos of the residual at y and at the trial profile (swapped with them).
-    let mut memo = vec![R::Memo::default(); n];
-    let mut memo_trial = memo.clone();
-    let (mut phi, mut res) = residual(&rhs, bc, &y, &mut e, &mut memo).map_err(|interval| {
-        let report = rhs.report("fd", Termination::NonFinite, (0, f64::NAN), start, vec![]);
-        FdError::NonFiniteResidual {
-            interval,
-            report: Box::new(report),
-        }
-    })?;
+    let mut nw = Newton::new(guess, bc.n);
+    let (mut phi, mut res) =
+        residual(&rhs, bc, &nw.y, &mut nw.e, &mut nw.memo).map_err(|interval| {
+            let report = rhs.report("fd", Termination::NonFinite, (0, f64::NAN), start, vec![]);
+            FdError::NonFiniteResidual {
+                interval,
+                report: Box::new(report),
+            }
+        })?;
     let mut history = vec![res];
     let (mut halvings, mut step, mut stalled) = (0, f64::INFINITY, 0);
-    let eye = Block::identity();
-    // The right sides of a chord iteration (its blocks are factored in `ws`).
-    let mut r_chord = vec![Y::zeros(); n];
     for iteration in 1..=opts.max_iterations {
-        // Newton system: S_i = -I - (h/2) J_i, T_i = I - (h/2) J_i, right side -E.
-        let singular = |SingularBlock { interval }| FdError::SingularBlock {
-            interval,
-            iteration,
-            report: Box::new(rhs.report(
-                "fd",
-                Termination::SingularJacobian,
-                (iteration - 1, res),
-                start,
-                history.clone(),
-            )),
-        };
-        let (r0, rn) = (-e[0].fixed_rows::<6>(0), -e[n + 1].fixed_rows::<6>(6));
-        if step <= CHORD_STEP {
-            // Chord: the blocks, so their factorisation, are those of the last iteration.
-            for (r, ei) in r_chord.iter_mut().zip(&e[1..=n]) {
-                *r = -ei;
-            }
-            ws.resolve(&r0, &r_chord, &rn, &mut dy).map_err(singular)?;
-        } else {
-            ws.start(&r0);
-            for i in 1..=n {
-                let mid = (y[i] + y[i - 1]) * 0.5;
-                let jh = rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &memo[i - 1])
-                    * (0.5 * bc.step(i));
-                ws.push(&(-eye - jh), &(eye - jh), &(-e[i]))
-                    .map_err(singular)?;
-            }
-            ws.finish(&rn, &mut dy);
-        }
-        let full = dy.iter().map(|v| v.amax()).fold(0.0, f64::max);
-        let mut lambda = 1.0;
-        let mut accepted = false;
-        for halving in 0..=opts.max_halvings {
-            for (t, (a, d)) in trial.iter_mut().zip(y.iter().zip(&dy)) {
-                *t = a + d * lambda;
-            }
-            if let Ok((phi_t, res_t)) = residual(&rhs, bc, &trial, &mut e, &mut memo_trial) {
-                let small = res <= opts.residual_tol && full <= opts.step_tol;
-                if small || phi_t <= (1.0 - ARMIJO_C * lambda) * phi {
-                    (phi, res) = (phi_t, res_t);
-                    halvings += halving;
-                    accepted = true;
-                    break;
-                }
-            }
-            lambda *= 0.5;
-        }
-        if !accepted {
+        if let Err(SingularBlock { interval }) =
+            newton_correction(&rhs, bc, &mut nw, step <= CHORD_STEP)
+        {
             let done = (iteration - 1, res);
-            return Err(FdError::LineSearchFailed {
+            let report = rhs.report("fd", Termination::SingularJacobian, done, start, history);
+            return Err(FdError::SingularBlock {
+                interval,
                 iteration,
-                report: Box::new(rhs.report(
-                    "fd",
-                    Termination::LineSearchFailed,
-                    done,
-                    start,
-                    history,
-                )),
+                report: Box::new(report),
             });
         }
-        std::mem::swap(&mut y, &mut trial);
-        std::mem::swap(&mut memo, &mut memo_trial);
+        let full = nw.dy.iter().map(|v| v.amax()).fold(0.0, f64::max);
+        let Some((lambda, halving)) =
+            damped_step(&rhs, bc, &mut nw, (&mut phi, &mut res), full, opts)
+        else {
+            let done = (iteration - 1, res);
+            let report = rhs.report("fd", Termination::LineSearchFailed, done, start, history);
+            return Err(FdError::LineSearchFailed {
+                iteration,
+                report: Box::new(report),
+            });
+        };
+        halvings += halving;
         step = full * lambda;
         history.push(res);
         stalled = if lambda < STALL_LAMBDA {
@@ -336,18 +290,13 @@ pub fn solve_fd<R: Rhs + ?Sized>(
                 wall_ms: start.elapsed().as_secs_f64() * 1e3,
                 history,
             };
-            return Ok((y, report));
+            return Ok((nw.y, report));
         }
         if stalled >= opts.max_stalled_iterations {
+            let report = rhs.report("fd", Termination::Stalled, (iteration, res), start, history);
             return Err(FdError::Stalled {
                 stalled,
-                report: Box::new(rhs.report(
-                    "fd",
-                    Termination::Stalled,
-                    (iteration, res),
-                    start,
-                    history,
-                )),
+                report: Box::new(report),
             });
         }
     }
@@ -356,6 +305,106 @@ pub fn solve_fd<R: Rhs + ?Sized>(
         step,
         report: Box::new(rhs.report("fd", Termination::MaxIterations, done, start, history)),
     })
+}
+
+/// The profiles and work arrays of one FD solve.
+struct Newton<M> {
+    /// The current profile y_0..y_N and the trial profile of the line search.
+    y: Vec<Y>,
+    trial: Vec<Y>,
+    /// The residuals E_0..E_{N+1} of the last profile evaluated (see [`residual`]).
+    e: Vec<Y>,
+    /// The Newton correction.
+    dy: Vec<Y>,
+    /// The block elimination, holding the factored blocks of the last Jacobian.
+    ws: Staircase,
+    /// The memos of the residual at y and at the trial profile (swapped with them).
+    memo: Vec<M>,
+    memo_trial: Vec<M>,
+    /// The right sides of a chord iteration.
+    r_chord: Vec<Y>,
+}
+
+impl<M: Clone + Default> Newton<M> {
+    fn new(guess: &[Y], n: usize) -> Self {
+        let memo = vec![M::default(); n];
+        Self {
+            y: guess.to_vec(),
+            trial: guess.to_vec(),
+            e: vec![Y::zeros(); n + 2],
+            dy: vec![Y::zeros(); n + 1],
+            ws: Staircase::new(n),
+            memo_trial: memo.clone(),
+            memo,
+            r_chord: vec![Y::zeros(); n],
+        }
+    }
+}
+
+/// The Newton correction dy of Eqs. 5.3-5.5 at y: J dy = -E with the blocks
+/// S_i = -I - (h/2) J_i, T_i = I - (h/2) J_i of interval i (J_i the Jacobian of the
+/// right-hand side at the midpoint, Eq. 5.5 differentiated), by block elimination. A
+/// `chord` iteration keeps the blocks, so the factorisation, of the last iteration and
+/// solves only for the new right side.
+fn newton_correction<R: Rhs + ?Sized>(
+    rhs: &R,
+    bc: &Boundary,
+    nw: &mut Newton<R::Memo>,
+    chord: bool,
+) -> Result<(), SingularBlock> {
+    let n = bc.n;
+    let e = &nw.e;
+    let (r0, rn) = (-e[0].fixed_rows::<6>(0), -e[n + 1].fixed_rows::<6>(6));
+    if chord {
+        for (r, ei) in nw.r_chord.iter_mut().zip(&e[1..=n]) {
+            *r = -ei;
+        }
+        return nw.ws.resolve(&r0, &nw.r_chord, &rn, &mut nw.dy);
+    }
+    let eye = Block::identity();
+    let y = &nw.y;
+    nw.ws.start(&r0);
+    for i in 1..=n {
+        let mid = (y[i] + y[i - 1]) * 0.5;
+        let jh =
+            rhs.jacobian_memo(grid::tau_mid(bc, i), &mid, &nw.memo[i - 1]) * (0.5 * bc.step(i));
+        nw.ws.push(&(-eye - jh), &(eye - jh), &(-e[i]))?;
+    }
+    nw.ws.finish(&rn, &mut nw.dy);
+    Ok(())
+}
+
+/// The damped Newton step y + lambda dy, lambda = 1, 1/2, 1/4, ... (at most
+/// `max_halvings` halvings), the first that passes the Armijo test
+/// phi(y + lambda dy) <= (1 - [`ARMIJO_C`] lambda) phi(y), or any full step once y and dy
+/// meet the tolerances (`full` = |dy|_inf). On success y and its residual (`phi`, `res` =
+/// |E|_2^2, |E|_inf) move to the accepted profile; returns (lambda, halvings), or `None`
+/// when no step was accepted.
+fn damped_step<R: Rhs + ?Sized>(
+    rhs: &R,
+    bc: &Boundary,
+    nw: &mut Newton<R::Memo>,
+    (phi, res): (&mut f64, &mut f64),
+    full: f64,
+    opts: &FdOptions,
+) -> Option<(f64, usize)> {
+    let mut lambda = 1.0;
+    for halving in 0..=opts.max_halvings {
+        for (t, (a, d)) in nw.trial.iter_mut().zip(nw.y.iter().zip(&nw.dy)) {
+            *t = a + d * lambda;
+        }
+        if let Ok((phi_t, res_t)) = residual(rhs, bc, &nw.trial, &mut nw.e, &mut nw.memo_trial) {
+            let small = *res <= opts.residual_tol && full <= opts.step_tol;
+            if small || phi_t <= (1.0 - ARMIJO_C * lambda) * *phi {
+                (*phi, *res) = (phi_t, res_t);
+                std::mem::swap(&mut nw.y, &mut nw.trial);
+                std::mem::swap(&mut nw.memo, &mut nw.memo_trial);
+                return Some((lambda, halving));
+            }
+        }
+        lambda *= 0.5;
+    }
+    None
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use super::state::TruthState;
 use super::steering::Command;
 use crate::mission::{guidance_y_axis, Mission, TruthOptions, WindProfile};
 use crate::model::atmosphere::Atmosphere;
-use crate::model::frames::{aero_geometry_with, side_force_coefficient, AeroFrame};
+use crate::model::frames::{aero_geometry_with, side_force_coefficient, AeroFrame, AeroGeometry};
 use crate::model::planet::Planet;
 use crate::model::propulsion::{
     axial_limited_throttle, q_limited_throttle, q_rate_coefficients, Engine, QRateInputs,
@@ -88,6 +88,26 @@ pub struct Flow {
     pub q_pa: f64,
     pub mach: f64,
     pub alpha_rad: f64,
+}
+
+/// What acts on the vehicle at a state before it acts itself (see
+/// [`TruthModel::flow`]): SI, ECI.
+struct Surroundings {
+    /// |r| (m).
+    rn: f64,
+    altitude_m: f64,
+    /// Inverse-square gravity (m/s^2), Eq. 3.1.
+    gravity: Vector3<f64>,
+    /// The planet's rotation (rad/s) and the wind (m/s) at r.
+    omega: Vector3<f64>,
+    wind: Vector3<f64>,
+    /// V_r (m/s), Eq. 3.6.
+    vrel: Vector3<f64>,
+    /// Density with its dispersions (kg/m^3) and its altitude slope (kg/m^4).
+    rho: f64,
+    rho_slope: f64,
+    q_pa: f64,
+    mach: f64,
 }
 
 /// The physical model the truth simulator integrates.
@@ -230,23 +250,65 @@ impl TruthModel {
     }
 
     /// The forces at `state`: in a coast (`segment` None) gravity only; in a burn, with
-    /// the steering `command` (required then).
+    /// the steering `command` (required then): Eq. 3.1 with the aerodynamic force of
+    /// Eqs. 3.3-3.4 ([`TruthModel::aero_accel`]) and the thrust at the throttle the limits
+    /// leave ([`TruthModel::limited_throttle`]).
     pub fn flow(
         &self,
         segment: Option<usize>,
         command: Option<&Command>,
         state: &TruthState,
     ) -> Result<Flow, TruthError> {
-        let (r, v, m) = (state.position_m, state.velocity_mps, state.mass_kg);
+        let air = self.surroundings(state);
+        let (Some(k), Some(cmd)) = (segment, command) else {
+            return Ok(self.coast_flow(state, &air));
+        };
+        let ub = self.command_axis(cmd, state)?;
+        let m = state.mass_kg;
+        let seg = &self.vehicle.segments[k];
+        let engine = &self.engines[k];
+        let geo = aero_geometry_with(self.aero_frame, &ub, &air.vrel, &self.y_g);
+        let aero_accel = if seg.atmospheric {
+            self.aero_accel(&air, &ub, &geo, m)
+        } else {
+            Vector3::zeros()
+        };
+        let eta = self.limited_throttle(
+            seg.atmospheric,
+            engine,
+            cmd,
+            state,
+            &air,
+            (&ub, &aero_accel),
+        );
+        let thrust_n = engine.thrust_n(eta, air.altitude_m);
+        Ok(Flow {
+            accel_mps2: air.gravity + aero_accel + ub * (thrust_n / m),
+            mass_flow_kg_s: engine.mass_flow_kg_s(eta),
+            throttle: eta,
+            thrust_n,
+            body_axis: ub,
+            altitude_m: air.altitude_m,
+            vrel_mps: air.vrel,
+            q_pa: air.q_pa,
+            mach: air.mach,
+            alpha_rad: geo.alpha_rad,
+        })
+    }
+
+    /// What acts on a vehicle at `state` before it acts itself: the inverse-square gravity
+    /// of Eq. 3.1, the air-relative velocity V_r = V - omega x r - wind (Eq. 3.6), and the
+    /// air: density with its dispersions (the density factor profile f(h) of the Monte
+    /// Carlo campaigns: rho f, (rho f)' = rho' f + rho f'), dynamic pressure, Mach number.
+    fn surroundings(&self, state: &TruthState) -> Surroundings {
+        let r = state.position_m;
         let rn = r.norm();
         let altitude_m = rn - self.planet.radius_m;
         let gravity = -r * (self.planet.mu_m3_s2 / (rn * rn * rn));
         let omega = self.planet.omega_vec();
         let wind = self.wind_mps(&r);
-        let vrel = v - omega.cross(&r) - wind;
+        let vrel = state.velocity_mps - omega.cross(&r) - wind;
         let air = self.atmosphere.sample(altitude_m);
-        // The density factor profile f(h) (Monte Carlo dispersions): rho f, (rho f)' =
-        // rho' f + rho f'.
         let (factor, factor_slope) = match &self.truth.density_factor {
             Some(p) => p.at(altitude_m),
             None => (1.0, 0.0),
@@ -255,29 +317,47 @@ impl TruthModel {
         let rho_slope = (air.density_slope_kg_m4 * factor + air.density_kg_m3 * factor_slope)
             * self.truth.density_scale;
         let vr = vrel.norm();
-        let q_pa = 0.5 * rho * vr * vr;
-        let mach = vr / air.sound_speed_mps;
-        let (Some(k), Some(cmd)) = (segment, command) else {
-            let vn = v.norm();
-            let body_axis = if vn > 0.0 { v / vn } else { r / rn };
-            let alpha_rad =
-                aero_geometry_with(self.aero_frame, &body_axis, &vrel, &self.y_g).alpha_rad;
-            return Ok(Flow {
-                accel_mps2: gravity,
-                mass_flow_kg_s: 0.0,
-                throttle: 0.0,
-                thrust_n: 0.0,
-                body_axis,
-                altitude_m,
-                vrel_mps: vrel,
-                q_pa,
-                mach,
-                alpha_rad,
-            });
-        };
+        Surroundings {
+            rn,
+            altitude_m,
+            gravity,
+            omega,
+            wind,
+            vrel,
+            rho,
+            rho_slope,
+            q_pa: 0.5 * rho * vr * vr,
+            mach: vr / air.sound_speed_mps,
+        }
+    }
+
+    /// A coast: gravity alone, the body axis along the inertial velocity (radial at rest).
+    fn coast_flow(&self, state: &TruthState, air: &Surroundings) -> Flow {
+        let (r, v) = (state.position_m, state.velocity_mps);
+        let vn = v.norm();
+        let body_axis = if vn > 0.0 { v / vn } else { r / air.rn };
+        let alpha_rad =
+            aero_geometry_with(self.aero_frame, &body_axis, &air.vrel, &self.y_g).alpha_rad;
+        Flow {
+            accel_mps2: air.gravity,
+            mass_flow_kg_s: 0.0,
+            throttle: 0.0,
+            thrust_n: 0.0,
+            body_axis,
+            altitude_m: air.altitude_m,
+            vrel_mps: air.vrel,
+            q_pa: air.q_pa,
+            mach: air.mach,
+            alpha_rad,
+        }
+    }
+
+    /// The unit body axis 1_b of a steering command, or why the command cannot be flown (an
+    /// axis of zero or non-finite length, a throttle outside [eta_min, 1]; 1e-12 of slack
+    /// for interpolated tables that land an ulp outside).
+    fn command_axis(&self, cmd: &Command, state: &TruthState) -> Result<Vector3<f64>, TruthError> {
         let limits = self.vehicle.limits;
         let axis_norm = cmd.body_axis_eci.norm();
-        // 1e-12 of slack for interpolated tables that land an ulp outside [eta_min, 1].
         let throttle_ok = cmd.throttle >= limits.min - 1e-12 && cmd.throttle <= 1.0 + 1e-12;
         if !(axis_norm.is_finite() && axis_norm > 0.0 && throttle_ok) {
             return Err(TruthError::BadCommand {
@@ -287,47 +367,68 @@ impl TruthModel {
                 throttle_min: limits.min,
             });
         }
-        let ub = cmd.body_axis_eci / axis_norm;
-        let seg = &self.vehicle.segments[k];
-        let engine = &self.engines[k];
-        let geo = aero_geometry_with(self.aero_frame, &ub, &vrel, &self.y_g);
-        // Eqs. 3.3-3.4: A = -q S C_A 1_b, N = q S C_N 1_n, only in the atmospheric portion;
-        // heads-up adds the side force q S C_Y 1_y of the sideslip (frames, "aero").
-        let aero_accel = if seg.atmospheric {
-            let aero = &self.vehicle.aero;
-            let (ca, cn, cn_alpha_at_zero) = aero.forces(mach, geo.alpha_rad);
-            let qs = q_pa * self.vehicle.reference_area_m2 * self.truth.aero_scale / m;
-            let cy = if geo.sideslip_rad == 0.0 {
-                0.0
-            } else {
-                side_force_coefficient(cn_alpha_at_zero, geo.sideslip_rad)
-            };
-            let (ka, kn) = (self.truth.axial_scale, self.truth.normal_scale);
-            ub * (-qs * ca * ka) + geo.un * (qs * cn * kn) + geo.uy * (qs * cy * kn)
+        Ok(cmd.body_axis_eci / axis_norm)
+    }
+
+    /// The aerodynamic acceleration of Eqs. 3.3-3.4 in the atmospheric portion:
+    /// A = -q S C_A 1_b, N = q S C_N 1_n, over the mass m; heads-up adds the side force
+    /// q S C_Y 1_y of the sideslip (frames, "aero").
+    fn aero_accel(
+        &self,
+        air: &Surroundings,
+        ub: &Vector3<f64>,
+        geo: &AeroGeometry,
+        m: f64,
+    ) -> Vector3<f64> {
+        let aero = &self.vehicle.aero;
+        let (ca, cn, cn_alpha_at_zero) = aero.forces(air.mach, geo.alpha_rad);
+        let qs = air.q_pa * self.vehicle.reference_area_m2 * self.truth.aero_scale / m;
+        let cy = if geo.sideslip_rad == 0.0 {
+            0.0
         } else {
-            Vector3::zeros()
+            side_force_coefficient(cn_alpha_at_zero, geo.sideslip_rad)
         };
+        let (ka, kn) = (self.truth.axial_scale, self.truth.normal_scale);
+        ub * (-qs * ca * ka) + geo.un * (qs * cn * kn) + geo.uy * (qs * cy * kn)
+    }
+
+    /// The throttle flown: the command's, clamped to [eta_min, 1], then lowered by the
+    /// dynamic-pressure limit of Eqs. 3.40-3.42 in the atmospheric portion (when the
+    /// settings enforce it and the vehicle has one) and by the axial-acceleration limit of
+    /// Eqs. 3.37, 4.36 (when enforced). `ub` and `aero_accel` are the body axis and the
+    /// aerodynamic acceleration the q-rate needs.
+    fn limited_throttle(
+        &self,
+        atmospheric: bool,
+        engine: &Engine,
+        cmd: &Command,
+        state: &TruthState,
+        air: &Surroundings,
+        (ub, aero_accel): (&Vector3<f64>, &Vector3<f64>),
+    ) -> f64 {
+        let limits = self.vehicle.limits;
+        let (r, v, m) = (state.position_m, state.velocity_mps, state.mass_kg);
         let mut eta = cmd.throttle.clamp(limits.min, 1.0);
-        if seg.atmospheric && self.settings.q_limit && limits.max_dynamic_pressure_pa.is_some() {
+        if atmospheric && self.settings.q_limit && limits.max_dynamic_pressure_pa.is_some() {
             let dt = self.settings.q_limit_delta_s;
             let inputs = QRateInputs {
                 position_m: r,
                 velocity_mps: v,
-                omega_rad_s: omega,
-                wind_mps: wind,
+                omega_rad_s: air.omega,
+                wind_mps: air.wind,
                 wind_rate_mps2: self.wind_rate_mps2(&r, &v),
-                density_kg_m3: rho,
-                density_slope_kg_m4: rho_slope,
-                accel_without_throttle_mps2: gravity
+                density_kg_m3: air.rho,
+                density_slope_kg_m4: air.rho_slope,
+                accel_without_throttle_mps2: air.gravity
                     + aero_accel
-                    + ub * (engine.delta_thrust_n(altitude_m).0 / m),
-                body_axis: ub,
+                    + ub * (engine.delta_thrust_n(air.altitude_m).0 / m),
+                body_axis: *ub,
                 vacuum_thrust_n: engine.vacuum_thrust_n,
                 mass_kg: m,
             };
             let (c1, c2) = q_rate_coefficients(&inputs);
             eta = q_limited_throttle(
-                q_pa,
+                air.q_pa,
                 c1,
                 c2,
                 dt,
@@ -338,21 +439,9 @@ impl TruthModel {
             );
         }
         if self.settings.axial_limit {
-            eta = axial_limited_throttle(eta, engine, altitude_m, m, &limits);
+            eta = axial_limited_throttle(eta, engine, air.altitude_m, m, &limits);
         }
-        let thrust_n = engine.thrust_n(eta, altitude_m);
-        Ok(Flow {
-            accel_mps2: gravity + aero_accel + ub * (thrust_n / m),
-            mass_flow_kg_s: engine.mass_flow_kg_s(eta),
-            throttle: eta,
-            thrust_n,
-            body_axis: ub,
-            altitude_m,
-            vrel_mps: vrel,
-            q_pa,
-            mach,
-            alpha_rad: geo.alpha_rad,
-        })
+        eta
     }
 
     /// dV_w/dt along the flight (m/s^2) for the q-rate law: a central difference of the

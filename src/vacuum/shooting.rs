@@ -35,6 +35,14 @@ pub enum Duration {
     },
 }
 
+/// The columns of one arc's unknowns in the shooting Jacobian: its start costate, its start
+/// state (none for the first arc, whose state is given) and its duration (if free).
+struct ArcColumns {
+    p: usize,
+    x: Option<usize>,
+    duration: Option<usize>,
+}
+
 /// One arc of the vacuum sequence. Each arc carries its own linear-gravity model
 /// (Eq. 4.2, piecewise in time: [`ArcGravity`]; see [`super::plan::refine_gravity`] for how
 /// it is chosen).
@@ -245,7 +253,10 @@ impl Problem {
         }
     }
 
-    /// Residuals S(z) and, if asked, the analytical Jacobian dS/dz.
+    /// Residuals S(z) and, if asked, the analytical Jacobian dS/dz (Appendix A): each arc
+    /// propagated from its start, then the continuity rows of the interior nodes
+    /// ([`Self::continuity`], Eqs. 5.76-5.79), the terminal rows ([`Self::terminal`],
+    /// Eq. 5.80) and the coasts' switching rows ([`Self::coast_switching`], Eq. 5.81).
     pub fn evaluate(
         &self,
         z: &DVector<f64>,
@@ -257,103 +268,153 @@ impl Problem {
         let mut jac = want_jacobian.then(|| DMatrix::zeros(nz, nz));
         let durs = self.durations(z);
         let free = self.free_arcs();
-        let dur_col = |k: usize| {
-            free.iter()
-                .position(|&f| f == k)
-                .map(|j| self.duration_offset() + j)
-        };
-        let term_row = 12 * (n - 1);
         for (k, &dur) in durs.iter().enumerate() {
             let (x, p) = self.arc_start(z, k);
             let end = self.propagate_arc(k, &x, &p, dur)?;
-            let p_col = if k == 0 { 0 } else { Self::node_offset(k) + 6 };
-            let x_col = (k > 0).then(|| Self::node_offset(k));
+            let cols = ArcColumns {
+                p: if k == 0 { 0 } else { Self::node_offset(k) + 6 },
+                x: (k > 0).then(|| Self::node_offset(k)),
+                duration: free
+                    .iter()
+                    .position(|&f| f == k)
+                    .map(|j| self.duration_offset() + j),
+            };
             if k + 1 < n {
-                let (xn, pn) = self.arc_start(z, k + 1);
-                let row = 12 * k;
-                s.rows_mut(row, 6).copy_from(&(end.p - pn));
-                s.rows_mut(row + 6, 6).copy_from(&(end.x - xn));
-                if let Some(j) = jac.as_mut() {
-                    let o = Self::node_offset(k + 1);
-                    j.view_mut((row, p_col), (6, 6)).copy_from(&end.dp_dp0);
-                    j.view_mut((row + 6, p_col), (6, 6)).copy_from(&end.dx_dp0);
-                    if let Some(xc) = x_col {
-                        j.view_mut((row + 6, xc), (6, 6)).copy_from(&end.dx_dx0);
-                    }
-                    for i in 0..6 {
-                        j[(row + i, o + 6 + i)] = -1.0;
-                        j[(row + 6 + i, o + i)] = -1.0;
-                    }
-                    if let Some(c) = dur_col(k) {
-                        j.view_mut((row, c), (6, 1)).copy_from(&end.dp_dt);
-                        j.view_mut((row + 6, c), (6, 1)).copy_from(&end.dx_dt);
-                    }
-                }
+                self.continuity(z, k, &end, &cols, &mut s, jac.as_mut());
             } else {
-                let Arc::Burn { thrust, .. } = &self.arcs[k] else {
-                    unreachable!("validated")
-                };
-                let (accel, daccel) = thrust.accel(dur);
-                let (cost, dcost) = (thrust.throttle(dur), thrust.throttle_rate(dur));
-                let nu = self.multipliers(z);
-                let mut te = terminal::evaluate_any(
-                    &self.target,
-                    self.arcs[k].gravity().omega_at(dur),
-                    &end.x,
-                    &end.p,
-                    &nu,
-                    accel,
-                    cost,
-                );
-                let nt = te.s.len();
-                // H(tau_f) with the burn's forcing (the p_V . f term of the Hamiltonian).
-                let (f, df) = self.arcs[k].gravity().forcing_at(dur);
-                let pv = costate::p_v(&end.p);
-                te.s[nt - 1] += pv.dot(&f);
-                for i in 0..3 {
-                    te.ds_dp[(nt - 1, 3 + i)] += f[i];
-                }
-                s.rows_mut(term_row, nt).copy_from(&te.s);
-                if let Some(j) = jac.as_mut() {
-                    let dx_dp0 = DMatrix::from_column_slice(6, 6, end.dx_dp0.as_slice());
-                    let dp_dp0 = DMatrix::from_column_slice(6, 6, end.dp_dp0.as_slice());
-                    let dp = &te.ds_dx * dx_dp0 + &te.ds_dp * dp_dp0;
-                    j.view_mut((term_row, p_col), (nt, 6)).copy_from(&dp);
-                    if let Some(xc) = x_col {
-                        let dx_dx0 = DMatrix::from_column_slice(6, 6, end.dx_dx0.as_slice());
-                        j.view_mut((term_row, xc), (nt, 6))
-                            .copy_from(&(&te.ds_dx * dx_dx0));
-                    }
-                    if let Some(c) = dur_col(k) {
-                        let dx_dt = DVector::from_column_slice(end.dx_dt.as_slice());
-                        let dp_dt = DVector::from_column_slice(end.dp_dt.as_slice());
-                        let mut dt = &te.ds_dx * dx_dt
-                            + &te.ds_dp * dp_dt
-                            + &te.ds_daccel * daccel
-                            + &te.ds_dcost * dcost;
-                        dt[nt - 1] += pv.dot(&df);
-                        j.view_mut((term_row, c), (nt, 1)).copy_from(&dt);
-                    }
-                    let nm = self.target.n_multipliers();
-                    if nm > 0 {
-                        j.view_mut((term_row, self.multiplier_offset()), (nt, nm))
-                            .copy_from(&te.ds_dnu);
-                    }
-                }
+                self.terminal(z, k, dur, &end, &cols, &mut s, jac.as_mut());
             }
         }
-        // H_NT = 0 at the end of each coast (Eq. 4.10), on the next node's values.
+        self.coast_switching(z, &mut s, jac.as_mut());
+        Ok((s, jac))
+    }
+
+    /// The continuity rows of the node after arc k (Eqs. 5.76-5.79): p^- - p^+ (6) and
+    /// x^- - x^+ (6), the arc's end minus the next arc's start, with their Jacobian rows
+    /// (the arc's transition matrices, -I on the next node, the end's rates in the
+    /// duration's column).
+    fn continuity(
+        &self,
+        z: &DVector<f64>,
+        k: usize,
+        end: &ArcEnd,
+        cols: &ArcColumns,
+        s: &mut DVector<f64>,
+        jac: Option<&mut DMatrix<f64>>,
+    ) {
+        let (xn, pn) = self.arc_start(z, k + 1);
+        let row = 12 * k;
+        s.rows_mut(row, 6).copy_from(&(end.p - pn));
+        s.rows_mut(row + 6, 6).copy_from(&(end.x - xn));
+        let Some(j) = jac else {
+            return;
+        };
+        let o = Self::node_offset(k + 1);
+        j.view_mut((row, cols.p), (6, 6)).copy_from(&end.dp_dp0);
+        j.view_mut((row + 6, cols.p), (6, 6)).copy_from(&end.dx_dp0);
+        if let Some(xc) = cols.x {
+            j.view_mut((row + 6, xc), (6, 6)).copy_from(&end.dx_dx0);
+        }
+        for i in 0..6 {
+            j[(row + i, o + 6 + i)] = -1.0;
+            j[(row + 6 + i, o + i)] = -1.0;
+        }
+        if let Some(c) = cols.duration {
+            j.view_mut((row, c), (6, 1)).copy_from(&end.dp_dt);
+            j.view_mut((row + 6, c), (6, 1)).copy_from(&end.dx_dt);
+        }
+    }
+
+    /// The terminal rows at the end of the last arc k (a burn of length `dur`): the
+    /// transversality conditions of the target and H(tau_f) = 0 (Eq. 5.80), H with the
+    /// burn's forcing (the p_V . f term of the Hamiltonian), and their Jacobian rows by the
+    /// chain rule through the arc's transition matrices, the burn length (thrust
+    /// acceleration and running cost at tau_f) and the target's multipliers.
+    #[allow(clippy::too_many_arguments)]
+    fn terminal(
+        &self,
+        z: &DVector<f64>,
+        k: usize,
+        dur: f64,
+        end: &ArcEnd,
+        cols: &ArcColumns,
+        s: &mut DVector<f64>,
+        jac: Option<&mut DMatrix<f64>>,
+    ) {
+        let Arc::Burn { thrust, .. } = &self.arcs[k] else {
+            unreachable!("validated")
+        };
+        let term_row = 12 * (self.arcs.len() - 1);
+        let (accel, daccel) = thrust.accel(dur);
+        let (cost, dcost) = (thrust.throttle(dur), thrust.throttle_rate(dur));
+        let nu = self.multipliers(z);
+        let mut te = terminal::evaluate_any(
+            &self.target,
+            self.arcs[k].gravity().omega_at(dur),
+            &end.x,
+            &end.p,
+            &nu,
+            accel,
+            cost,
+        );
+        let nt = te.s.len();
+        let (f, df) = self.arcs[k].gravity().forcing_at(dur);
+        let pv = costate::p_v(&end.p);
+        te.s[nt - 1] += pv.dot(&f);
+        for i in 0..3 {
+            te.ds_dp[(nt - 1, 3 + i)] += f[i];
+        }
+        s.rows_mut(term_row, nt).copy_from(&te.s);
+        let Some(j) = jac else {
+            return;
+        };
+        let dx_dp0 = DMatrix::from_column_slice(6, 6, end.dx_dp0.as_slice());
+        let dp_dp0 = DMatrix::from_column_slice(6, 6, end.dp_dp0.as_slice());
+        let dp = &te.ds_dx * dx_dp0 + &te.ds_dp * dp_dp0;
+        j.view_mut((term_row, cols.p), (nt, 6)).copy_from(&dp);
+        if let Some(xc) = cols.x {
+            let dx_dx0 = DMatrix::from_column_slice(6, 6, end.dx_dx0.as_slice());
+            j.view_mut((term_row, xc), (nt, 6))
+                .copy_from(&(&te.ds_dx * dx_dx0));
+        }
+        if let Some(c) = cols.duration {
+            let dx_dt = DVector::from_column_slice(end.dx_dt.as_slice());
+            let dp_dt = DVector::from_column_slice(end.dp_dt.as_slice());
+            let mut dt = &te.ds_dx * dx_dt
+                + &te.ds_dp * dp_dt
+                + &te.ds_daccel * daccel
+                + &te.ds_dcost * dcost;
+            dt[nt - 1] += pv.dot(&df);
+            j.view_mut((term_row, c), (nt, 1)).copy_from(&dt);
+        }
+        let nm = self.target.n_multipliers();
+        if nm > 0 {
+            j.view_mut((term_row, self.multiplier_offset()), (nt, nm))
+                .copy_from(&te.ds_dnu);
+        }
+    }
+
+    /// The switching rows: H_NT = 0 at the end of each coast (Eqs. 4.10, 5.81), on the
+    /// next node's values, with the Schuler frequency and forcing of the burn that starts
+    /// there (S = 0, Eq. 4.10), and their Jacobian rows.
+    fn coast_switching(
+        &self,
+        z: &DVector<f64>,
+        s: &mut DVector<f64>,
+        mut jac: Option<&mut DMatrix<f64>>,
+    ) {
+        let n = self.arcs.len();
+        let term_row = 12 * (n - 1);
         let coasts = (0..n).filter(|&k| matches!(self.arcs[k], Arc::Coast { .. }));
         for (row, k) in (term_row + self.target.n_rows()..).zip(coasts) {
             let (x, p) = self.arc_start(z, k + 1);
             let (r, v) = (x.fixed_rows::<3>(0), x.fixed_rows::<3>(3));
             let (pr, pv) = (costate::p_r(&p), costate::p_v(&p));
-            // The switching condition belongs to the burn that starts here (S = 0, Eq. 4.10).
             let g = self.arcs[k + 1].gravity();
             let w2 = g.first().powi(2);
             let (f0, _) = g.forcing_at(0.0);
             s[row] = pr.dot(&v) - w2 * pv.dot(&r) + pv.dot(&f0);
-            if let Some(j) = jac.as_mut() {
+            if let Some(j) = jac.as_deref_mut() {
                 let o = Self::node_offset(k + 1);
                 for i in 0..3 {
                     j[(row, o + i)] = -w2 * pv[i];
@@ -363,7 +424,6 @@ impl Problem {
                 }
             }
         }
-        Ok((s, jac))
     }
 
     /// Initialise z by single shooting: propagate every arc from (x0, p0) with the given

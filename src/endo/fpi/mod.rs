@@ -148,6 +148,11 @@ pub fn solve_fpi<R: Rhs + ?Sized>(
 }
 
 /// [`solve_fpi`] starting from (and updating) what `work` holds from an earlier solve.
+///
+/// Outer iteration j: the inner tolerance ([`inner_tolerance`]), the two sweeps
+/// ([`Ends::sweep`]; after a failure from an Anderson iterate once more from the plain
+/// step, [`OuterStep::retreat`]), the outer residual of Eq. 5.13 ([`outer_residual`]), the
+/// stopping test, and the relaxed step of Eq. 5.14 / 5.28 ([`OuterStep::take`]).
 pub fn solve_fpi_with<R: Rhs + ?Sized>(
     rhs: &R,
     bc: &Boundary,
@@ -175,72 +180,54 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
         Algorithm::F1 => (true, x.clone()),
         Algorithm::F2 => (false, p.clone()),
     };
-    let mut first = vec![0usize; n];
-    let mut totals = (SweepCount::default(), SweepCount::default());
-    let (mut sweeps_x, mut sweeps_p) = (0usize, 0usize);
+    let mut tally = Tally::new(n);
     let (mut last_step, mut residual) = (0.0, f64::INFINITY);
     let mut stop_at = opts.outer_tol;
-    // The plain Eq. 5.14 step, kept while the current iterate is an Anderson extrapolation.
-    let mut retreat: Option<Vec<Half>> = None;
-    let mut restarts = 0usize;
     work.fit(n, opts.outer_anderson);
     let FpiWorkspace {
         state,
         costate,
         accel,
     } = work;
+    let mut step = OuterStep {
+        accel,
+        retreat: None,
+        restarts: 0,
+    };
+    let failed = |termination, done| Box::new(rhs.report("fpi", termination, done, start, vec![]));
     for j in 1..=opts.max_outer {
         if opts.inner_forcing > 0.0 {
-            let last = if j == 1 { opts.outer_tol } else { residual };
-            let loose = (opts.inner_forcing * last / n as f64).min(INEXACT_CAP);
-            settings.tol = opts.inner_tol.max(loose);
+            settings.tol = inner_tolerance(opts, j, residual, n);
         }
         let warm = (
-            opts.warm_start && (sweeps_x > 0 || opts.guess_start),
-            opts.warm_start && (sweeps_p > 0 || opts.guess_start),
+            opts.warm_start && (tally.sweeps_x > 0 || opts.guess_start),
+            opts.warm_start && (tally.sweeps_p > 0 || opts.guess_start),
         );
-        let k = (sweeps_p == 0).then_some(first.as_mut_slice());
+        let k = (tally.sweeps_p == 0).then_some(tally.first.as_mut_slice());
         let mut ends = Ends {
             x: &mut x,
             p: &mut p,
             hat: &mut hat,
         };
-        let mut attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, (state, costate), k);
-        if attempt.is_err() {
-            if let Some(plain) = retreat.take() {
-                ends.outer(outer_is_x).copy_from_slice(&plain);
-                accel.reset();
-                restarts += 1;
-                attempt = ends.sweep(
-                    &rhs,
-                    bc,
-                    outer_is_x,
-                    warm,
-                    &settings,
-                    (state, costate),
-                    None,
-                );
-            }
+        let caches = (&mut state[..], &mut costate[..]);
+        let mut attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, caches, k);
+        if attempt.is_err() && step.retreat(ends.outer(outer_is_x)) {
+            let caches = (&mut state[..], &mut costate[..]);
+            attempt = ends.sweep(&rhs, bc, outer_is_x, warm, &settings, caches, None);
         }
-        let (s, c) = attempt.map_err(|failed| {
-            let report = rhs.report(
-                "fpi",
-                Termination::InnerFailed,
-                (j - 1, residual),
-                start,
-                vec![],
-            );
-            node_error(failed, j, report)
+        let (s, c) = attempt.map_err(|node| {
+            node_error(
+                node,
+                j,
+                *failed(Termination::InnerFailed, (j - 1, residual)),
+            )
         })?;
-        add(&mut totals, s, c);
-        sweeps_x += 1;
-        sweeps_p += 1;
+        tally.add(s, c);
         let z = if outer_is_x { &mut x } else { &mut p };
-        residual = z.iter().zip(&hat).map(|(a, b)| (b - a).norm()).sum();
+        residual = outer_residual(z, &hat);
         if !residual.is_finite() {
-            let report = rhs.report("fpi", Termination::NonFinite, (j, residual), start, vec![]);
             return Err(FpiError::OuterNotConverged {
-                report: Box::new(report),
+                report: failed(Termination::NonFinite, (j, residual)),
             });
         }
         if j == 1 {
@@ -250,6 +237,7 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
             if outer_is_x {
                 x = hat;
             } else {
+                // F2: the state of the converged costates (Sec. 5.2.2).
                 p = hat;
                 let s = state_sweep(
                     &rhs,
@@ -261,61 +249,147 @@ pub fn solve_fpi_with<R: Rhs + ?Sized>(
                     state,
                     None,
                 )
-                .map_err(|f| {
-                    let report = rhs.report(
-                        "fpi",
-                        Termination::InnerFailed,
-                        (j, residual),
-                        start,
-                        vec![],
-                    );
-                    node_error((Sweep::State, f), j, report)
+                .map_err(|node| {
+                    let report = *failed(Termination::InnerFailed, (j, residual));
+                    node_error((Sweep::State, node), j, report)
                 })?;
-                add(&mut totals, s, SweepCount::default());
-                sweeps_x += 1;
+                tally.add_state(s);
             }
-            let report = FpiReport {
-                algorithm: opts.algorithm,
-                outer_iterations: j,
-                outer_residual: residual,
-                first_costate_sweep: SweepStats::new(first),
-                inner_state_iterations: totals.0.iterations,
-                inner_costate_iterations: totals.1.iterations,
-                state_sweeps: sweeps_x,
-                costate_sweeps: sweeps_p,
-                fallbacks: totals.0.fallbacks + totals.1.fallbacks,
-                newton_nodes: totals.0.newton_nodes + totals.1.newton_nodes,
-                anderson_restarts: restarts,
-                rhs_evaluations: rhs.rhs_calls.get(),
-                jacobian_evaluations: rhs.jacobian_calls.get(),
-                wall_ms: start.elapsed().as_secs_f64() * 1e3,
-            };
+            let report = tally.report(opts.algorithm, (j, residual), step.restarts, &rhs, start);
             let y = x.iter().zip(&p).map(|(a, b)| join(a, b)).collect();
             return Ok((y, report));
         }
-        let kappa = match opts.outer {
-            Relaxation::Constant { theta } => theta,
-            Relaxation::DirectProportion { c } if opts.outer_anderson == 0 => {
-                direct_proportion_theta(c, j - 1, last_step, residual)
-            }
-            _ => 1.0,
-        };
-        // Eq. 5.14 (F1) / Eq. 5.28 (F2); the boundary node is fixed.
-        let plain: Vec<Half> = z
-            .iter()
-            .zip(&hat)
-            .map(|(a, b)| a + (b - a) * kappa)
-            .collect();
-        let next = accel.next(z, &hat, kappa);
-        retreat = (next != plain).then_some(plain);
-        z.copy_from_slice(&next);
+        let kappa = outer_kappa(opts, j, last_step, residual);
+        step.take(z, &hat, kappa);
         last_step = kappa.abs() * residual;
     }
-    let done = (opts.max_outer, residual);
-    let report = rhs.report("fpi", Termination::MaxIterations, done, start, vec![]);
     Err(FpiError::OuterNotConverged {
-        report: Box::new(report),
+        report: failed(Termination::MaxIterations, (opts.max_outer, residual)),
     })
+}
+
+/// The tolerance of the nodal fixed points in outer iteration j under inexact inner solves
+/// ([`FpiOptions::inner_forcing`]): the forcing times the last outer residual (the outer
+/// tolerance before the first) per node, at most [`INEXACT_CAP`], at least `inner_tol`.
+fn inner_tolerance(opts: &FpiOptions, j: usize, residual: f64, n: usize) -> f64 {
+    let last = if j == 1 { opts.outer_tol } else { residual };
+    let loose = (opts.inner_forcing * last / n as f64).min(INEXACT_CAP);
+    opts.inner_tol.max(loose)
+}
+
+/// The outer residual of Eq. 5.13, sum_i |z-hat_i - z_i|_2 over the nodes (F1: z = x;
+/// F2: z = p, its costate analogue).
+fn outer_residual(z: &[Half], hat: &[Half]) -> f64 {
+    z.iter().zip(hat).map(|(a, b)| (b - a).norm()).sum()
+}
+
+/// kappa of the outer step in iteration j: constant, Eq. 5.36 on the outer residuals
+/// (only without Anderson mixing), else 1.
+fn outer_kappa(opts: &FpiOptions, j: usize, last_step: f64, residual: f64) -> f64 {
+    match opts.outer {
+        Relaxation::Constant { theta } => theta,
+        Relaxation::DirectProportion { c } if opts.outer_anderson == 0 => {
+            direct_proportion_theta(c, j - 1, last_step, residual)
+        }
+        _ => 1.0,
+    }
+}
+
+/// The outer step: Eq. 5.14 (F1) / Eq. 5.28 (F2) through the Anderson mixer, and the way
+/// back to the plain step when an extrapolated iterate makes a sweep fail.
+struct OuterStep<'a> {
+    accel: &'a mut Anderson,
+    /// The plain Eq. 5.14 step, kept while the current iterate is an Anderson extrapolation.
+    retreat: Option<Vec<Half>>,
+    restarts: usize,
+}
+
+impl OuterStep<'_> {
+    /// Move the outer iterate `z` to the next one from the sweep result `hat` with
+    /// relaxation `kappa`; the boundary node is fixed (its difference is zero).
+    fn take(&mut self, z: &mut [Half], hat: &[Half], kappa: f64) {
+        let plain: Vec<Half> = z
+            .iter()
+            .zip(hat)
+            .map(|(a, b)| a + (b - a) * kappa)
+            .collect();
+        let next = self.accel.next(z, hat, kappa);
+        self.retreat = (next != plain).then_some(plain);
+        z.copy_from_slice(&next);
+    }
+
+    /// If the current iterate is an Anderson extrapolation, replace it by the plain step
+    /// and forget the mixer's history (true); else false.
+    fn retreat(&mut self, z: &mut [Half]) -> bool {
+        let Some(plain) = self.retreat.take() else {
+            return false;
+        };
+        z.copy_from_slice(&plain);
+        self.accel.reset();
+        self.restarts += 1;
+        true
+    }
+}
+
+/// The sweep counts of one solve.
+struct Tally {
+    /// K of the first costate sweep (Tables 6.6-6.8).
+    first: Vec<usize>,
+    /// Nodal work summed over the state sweeps and over the costate sweeps.
+    totals: (SweepCount, SweepCount),
+    sweeps_x: usize,
+    sweeps_p: usize,
+}
+
+impl Tally {
+    fn new(n: usize) -> Self {
+        Self {
+            first: vec![0; n],
+            totals: Default::default(),
+            sweeps_x: 0,
+            sweeps_p: 0,
+        }
+    }
+
+    /// One state sweep and one costate sweep.
+    fn add(&mut self, s: SweepCount, c: SweepCount) {
+        add(&mut self.totals, s, c);
+        self.sweeps_x += 1;
+        self.sweeps_p += 1;
+    }
+
+    /// One state sweep alone.
+    fn add_state(&mut self, s: SweepCount) {
+        add(&mut self.totals, s, SweepCount::default());
+        self.sweeps_x += 1;
+    }
+
+    fn report<R: Rhs + ?Sized>(
+        self,
+        algorithm: Algorithm,
+        (outer_iterations, outer_residual): (usize, f64),
+        anderson_restarts: usize,
+        rhs: &Counted<R>,
+        start: Instant,
+    ) -> FpiReport {
+        let totals = self.totals;
+        FpiReport {
+            algorithm,
+            outer_iterations,
+            outer_residual,
+            first_costate_sweep: SweepStats::new(self.first),
+            inner_state_iterations: totals.0.iterations,
+            inner_costate_iterations: totals.1.iterations,
+            state_sweeps: self.sweeps_x,
+            costate_sweeps: self.sweeps_p,
+            fallbacks: totals.0.fallbacks + totals.1.fallbacks,
+            newton_nodes: totals.0.newton_nodes + totals.1.newton_nodes,
+            anderson_restarts,
+            rhs_evaluations: rhs.rhs_calls.get(),
+            jacobian_evaluations: rhs.jacobian_calls.get(),
+            wall_ms: start.elapsed().as_secs_f64() * 1e3,
+        }
+    }
 }
 
 /// The [`FpiError`] of a node of `sweep` failed in outer iteration `j`, with the report of
