@@ -7,7 +7,6 @@
 pub mod bvp;
 
 // FD and FPI solvers (Sec. 5.2).
-pub mod anderson;
 pub mod block;
 pub mod fd;
 pub mod fpi;

@@ -11,32 +11,33 @@
 //! already a multisecant quasi-Newton step instead of the plain Eq. 5.1.
 
 use crate::endo::bvp::Half;
-use nalgebra::{DMatrix, DVector};
-use std::collections::VecDeque;
+use crate::numerics::anderson::{self, Mixer, Pair};
+use nalgebra::DVector;
 
-/// Anderson mixing over the last `depth` iterates, with the relaxation eps of Eq. 5.1.
+/// Anderson mixing over the last `depth` iterates, with the relaxation eps of Eq. 5.1: the
+/// crate's one mixer ([`Mixer`], regularised by [`anderson::JUNCTION`]) on x(tau_1).
 #[derive(Debug, Clone)]
 pub struct Anderson {
-    depth: usize,
+    mixer: Mixer,
     relaxation: f64,
-    x: VecDeque<Half>,
-    f: VecDeque<Half>,
-    /// Differences (dx, df) carried from an earlier solve of a nearby map, oldest first;
-    /// used before this solve's own and dropped first when the depth is exceeded.
-    prior: VecDeque<(Half, Half)>,
 }
 
 /// One secant pair of the junction map: a difference of iterates and of their residuals.
 pub type SecantPair = (Half, Half);
 
+fn column(h: &Half) -> DVector<f64> {
+    DVector::from_column_slice(h.as_slice())
+}
+
+fn half(v: &DVector<f64>) -> Half {
+    Half::from_column_slice(v.as_slice())
+}
+
 impl Anderson {
     pub fn new(depth: usize, relaxation: f64) -> Self {
         Self {
-            depth,
+            mixer: Mixer::new(depth, anderson::JUNCTION),
             relaxation,
-            x: VecDeque::new(),
-            f: VecDeque::new(),
-            prior: VecDeque::new(),
         }
     }
 
@@ -44,77 +45,31 @@ impl Anderson {
     /// `depth` of them).
     pub fn seeded(depth: usize, relaxation: f64, prior: &[SecantPair]) -> Self {
         let mut a = Self::new(depth, relaxation);
-        let skip = prior.len().saturating_sub(depth);
-        a.prior = prior[skip..].iter().copied().collect();
+        let pairs = prior
+            .iter()
+            .map(|(dx, df)| -> Pair { (column(dx), column(df)) });
+        a.mixer.seed(pairs);
         a
     }
 
     /// Forget the carried pairs (they no longer describe the map).
     pub fn drop_prior(&mut self) {
-        self.prior.clear();
+        self.mixer.drop_carried();
     }
 
     /// The secant pairs (carried and own, oldest first, at most `depth`) including the
     /// final iterate x with g(x) = `g`, for the next solve of a nearby map.
     pub fn secant_pairs(&self, x: &Half, g: &Half) -> Vec<SecantPair> {
-        let mut xs: Vec<Half> = self.x.iter().copied().collect();
-        let mut fs: Vec<Half> = self.f.iter().copied().collect();
-        xs.push(*x);
-        fs.push(g - x);
-        let own = xs
-            .windows(2)
-            .zip(fs.windows(2))
-            .map(|(a, b)| (a[1] - a[0], b[1] - b[0]));
-        let mut all: Vec<SecantPair> = self.prior.iter().copied().chain(own).collect();
-        let skip = all.len().saturating_sub(self.depth);
-        all.drain(..skip);
-        all
+        self.mixer
+            .secant_pairs(&column(x), &column(g))
+            .iter()
+            .map(|(dx, df)| (half(dx), half(df)))
+            .collect()
     }
 
     /// The next iterate from x_k and g(x_k) = x~_k.
     pub fn next(&mut self, x: &Half, g: &Half) -> Half {
-        let f = g - x;
-        self.x.push_back(*x);
-        self.f.push_back(f);
-        if self.x.len() > self.depth + 1 {
-            self.x.pop_front();
-            self.f.pop_front();
-        }
-        let own = self.x.len() - 1;
-        while !self.prior.is_empty() && self.prior.len() + own > self.depth {
-            self.prior.pop_front();
-        }
-        let np = self.prior.len();
-        let m = np + own;
-        let plain = x + f * self.relaxation;
-        if m == 0 {
-            return plain;
-        }
-        // Least squares for gamma: min |f_k - dF gamma|, dF_j = f_{j+1} - f_j (after the
-        // carried columns).
-        let mut df = DMatrix::zeros(6, m);
-        let mut dx = DMatrix::zeros(6, m);
-        for (j, (px, pf)) in self.prior.iter().enumerate() {
-            df.set_column(j, pf);
-            dx.set_column(j, px);
-        }
-        for j in 0..own {
-            df.set_column(np + j, &(self.f[j + 1] - self.f[j]));
-            dx.set_column(np + j, &(self.x[j + 1] - self.x[j]));
-        }
-        let rhs = DVector::from_column_slice(f.as_slice());
-        let Ok(gamma) = df.clone().svd(true, true).solve(&rhs, 1e-12) else {
-            return plain;
-        };
-        let corr_x = &dx * &gamma;
-        let corr_f = &df * &gamma;
-        let next = x + f * self.relaxation
-            - Half::from_column_slice((&corr_x + &corr_f * self.relaxation).as_slice());
-        if next.iter().all(|v| v.is_finite()) {
-            next
-        } else {
-            plain
-        }
+        half(&self.mixer.next(&column(x), &column(g), self.relaxation))
     }
 }
 

@@ -28,12 +28,13 @@ mod options;
 #[cfg(test)]
 mod tests;
 
-use crate::endo::anderson::Anderson;
 use crate::endo::bvp::{join, split, Boundary, Half, Rhs, Y};
 use crate::endo::grid::{self, Counted};
 use crate::endo::nodal::{costate_sweep, state_sweep, NodeFailure, NodeSettings, SweepCount};
 use crate::endo::relax::{direct_proportion_theta, Mat6, Relaxation};
+use crate::numerics::anderson::{self, Mixer};
 use crate::solver::{Reported, SolveReport, Termination};
+use nalgebra::DVector;
 use std::time::Instant;
 
 /// Per-node iteration counts K of one sweep and their statistics (Tables 6.6-6.8).
@@ -107,13 +108,23 @@ impl Reported for FpiReport {
 /// What one FPI solve leaves for the next on the same grid, for a sequence of nearby
 /// problems (the junction iterations of Sec. 5.1): the nodal G stored under
 /// [`crate::endo::nodal::ThetaUpdate::Reuse`] (state nodes, costate nodes) and the differences of the outer
-/// Anderson mixing ([`Anderson::new_problem`]). A workspace of another grid size is
+/// Anderson mixing ([`Mixer::new_problem`]). A workspace of another grid size is
 /// cleared.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct FpiWorkspace {
     state: Vec<Option<Mat6>>,
     costate: Vec<Option<Mat6>>,
-    accel: Anderson,
+    accel: Mixer,
+}
+
+impl Default for FpiWorkspace {
+    fn default() -> Self {
+        Self {
+            state: Vec::new(),
+            costate: Vec::new(),
+            accel: Mixer::new(0, anderson::FPI),
+        }
+    }
 }
 
 impl FpiWorkspace {
@@ -126,10 +137,10 @@ impl FpiWorkspace {
         if self.state.len() != n + 1 {
             self.state = vec![None; n + 1];
             self.costate = vec![None; n + 1];
-            self.accel = Anderson::new(depth);
+            self.accel = Mixer::new(depth, anderson::FPI);
         }
         if self.accel.depth() != depth {
-            self.accel = Anderson::new(depth);
+            self.accel = Mixer::new(depth, anderson::FPI);
         }
         self.accel.new_problem();
     }
@@ -297,8 +308,17 @@ fn outer_kappa(opts: &FpiOptions, j: usize, last_step: f64, residual: f64) -> f6
 
 /// The outer step: Eq. 5.14 (F1) / Eq. 5.28 (F2) through the Anderson mixer, and the way
 /// back to the plain step when an extrapolated iterate makes a sweep fail.
+///
+/// Why mix: the outer loop of F1 is the fixed-point iteration x = xi(theta(x)) of
+/// Eq. 5.21, and a scalar kappa contracts only if every eigenvalue lambda of D_x
+/// (Eq. 5.22) gives |1 + kappa (lambda - 1)| < 1, at the rate of the worst mode. The
+/// atmospheric problem has modes near lambda = 1 (on ch6-m4 the lift-off yaw of the primer
+/// creeps by about 5e-4 rad per iteration) next to modes with lambda < -1 (kappa = 1 then
+/// cycles), so no kappa is fast; the multisecant step needs no derivative. The mixer works
+/// on the profile of nodes as one vector (6 numbers per node, the boundary node's
+/// difference zero); with no history (or depth 0) its step is Eq. 5.14 exactly.
 struct OuterStep<'a> {
-    accel: &'a mut Anderson,
+    accel: &'a mut Mixer,
     /// The plain Eq. 5.14 step, kept while the current iterate is an Anderson extrapolation.
     retreat: Option<Vec<Half>>,
     restarts: usize,
@@ -313,7 +333,12 @@ impl OuterStep<'_> {
             .zip(hat)
             .map(|(a, b)| a + (b - a) * kappa)
             .collect();
-        let next = self.accel.next(z, hat, kappa);
+        let next = self.accel.next(&flat(z), &flat(hat), kappa);
+        let next: Vec<Half> = next
+            .as_slice()
+            .chunks(6)
+            .map(Half::from_column_slice)
+            .collect();
         self.retreat = (next != plain).then_some(plain);
         z.copy_from_slice(&next);
     }
@@ -329,6 +354,11 @@ impl OuterStep<'_> {
         self.restarts += 1;
         true
     }
+}
+
+/// A profile of nodes as one vector, node after node.
+fn flat(v: &[Half]) -> DVector<f64> {
+    DVector::from_iterator(6 * v.len(), v.iter().flat_map(|h| h.iter().copied()))
 }
 
 /// The sweep counts of one solve.

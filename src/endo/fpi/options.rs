@@ -40,7 +40,8 @@ pub struct FpiOptions {
     /// lets kappa decay geometrically once the outer map contracts more slowly than c, and
     /// the iteration freezes; measured on ch6-m4 at residual 1.46e-7 for 120 iterations).
     pub outer: Relaxation,
-    /// Depth m of the Anderson mixing of the outer loop ([`crate::endo::anderson`]); 0 is the
+    /// Depth m of the Anderson mixing of the outer loop ([`crate::numerics::anderson`], regularised by
+    /// [`crate::numerics::anderson::FPI`]); 0 is the
     /// plain Eq. 5.14 / 5.28. Range [0, 50]. Default 10 (Missions 3-5 at 185.2 km, q-limit
     /// on and off: 13 % fewer right-hand sides than depth 6, as many as 12-15).
     pub outer_anderson: usize,
