@@ -5,11 +5,11 @@
 pub mod campaign_row;
 pub mod dir;
 pub mod flight;
+pub mod ndm_xml;
 pub mod oem;
 pub mod outcome;
 pub mod plot;
 pub mod profile;
-pub mod schema;
 pub mod summary;
 pub mod sweep;
 pub mod tolerance;
