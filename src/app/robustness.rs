@@ -108,6 +108,10 @@ pub fn short_reason(e: &JunctionError) -> String {
         JunctionError::NotConverged { iterations, .. } => {
             format!("junction not converged in {iterations} iterations")
         }
+        JunctionError::NodeContinuation { reached_deg, .. } => match reached_deg {
+            Some(r) => format!("dog-leg continuation stopped at node {r:.2} deg"),
+            None => "dog-leg continuation failed in the pad plane".into(),
+        },
     }
 }
 

@@ -128,6 +128,7 @@ fn write_all(s: &mut String, m: &Mission) -> std::fmt::Result {
     if let Some(w) = t.arg_perigee_deg {
         writeln!(s, "  argument of perigee {w} deg")?;
     }
+    write_plane_offset(s, m)?;
     if t.kind == TargetKind::Elements && !t.elements.contains(&OrbitElement::FlightPath) {
         writeln!(
             s,
@@ -143,6 +144,33 @@ fn write_all(s: &mut String, m: &Mission) -> std::fmt::Result {
         )?;
     }
     write_solvers(s, m)
+}
+
+/// Where a fixed-node target's plane passes the site at lift-off: over it, or off it (a
+/// dog-leg: the vehicle turns its plane in flight).
+fn write_plane_offset(s: &mut String, m: &Mission) -> std::fmt::Result {
+    let launched = m.start == crate::mission::Start::Liftoff;
+    let (Some(off), true) = (crate::vacuum::liftoff::site_offset_rad(m), launched) else {
+        return Ok(());
+    };
+    let off_deg = off.to_degrees();
+    // The pad on the orbit normal's side of a prograde plane is north of it.
+    let north_of_plane = (off_deg > 0.0) == (m.target.inclination_deg < 90.0);
+    let pad_node = crate::vacuum::liftoff::pad_plane_node_rad(m)
+        .map_or("none (no plane of this inclination passes over the site)".to_string(), |n| {
+            format!("{:.4} deg", n.to_degrees())
+        });
+    if off_deg.abs() < 1e-3 {
+        return writeln!(s, "  the target plane passes over the site at lift-off");
+    }
+    writeln!(
+        s,
+        "  dog-leg: the target plane passes {:.4} deg {} of the site at lift-off (of the planes \
+         of this inclination through the site, the one whose node is nearer has node \
+         {pad_node}); the vehicle turns its plane in flight",
+        off_deg.abs(),
+        if north_of_plane { "south" } else { "north" },
+    )
 }
 
 fn write_vehicle(s: &mut String, v: &Vehicle) -> std::fmt::Result {

@@ -17,6 +17,7 @@
 
 pub mod accel;
 pub mod homotopy;
+pub mod node_continuation;
 pub mod sampling;
 pub mod throttle;
 
@@ -177,6 +178,18 @@ pub enum JunctionError {
     },
     #[error("atmospheric model: {0}")]
     Model(String),
+    /// A dog-leg target ([`node_continuation`]): the cold start failed (`direct`) and the
+    /// continuation on the node from the pad plane's did not reach the target's.
+    #[error("{direct}; continuation on the node (dog-leg) from the pad plane's {pad_deg:.4} deg to the target's {target_deg:.4} deg {}after {plans} plans: {last}", match reached_deg { Some(r) => format!("stopped at {r:.4} deg "), None => "failed at its start ".to_string() })]
+    NodeContinuation {
+        pad_deg: f64,
+        target_deg: f64,
+        /// The last node planned (deg), None when the in-plane start itself failed.
+        reached_deg: Option<f64>,
+        plans: usize,
+        direct: Box<JunctionError>,
+        last: Box<JunctionError>,
+    },
     #[error("junction iteration (Sec. 5.1) did not converge: |x~(tau_1) - x(tau_1)| = {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e})")]
     NotConverged {
         residual: f64,
@@ -456,14 +469,18 @@ fn solve_endo(
 }
 
 /// Plan the whole ascent from lift-off with the mission's atmospheric solver, at the
-/// full-throttle (prescribed) throttle history.
+/// full-throttle (prescribed) throttle history; a dog-leg target whose cold start fails
+/// is continued in its node ([`node_continuation`]).
 pub fn plan_from_liftoff(
     mission: &Mission,
     opts: &JunctionOptions,
 ) -> Result<AscentPlan, JunctionError> {
     let (history, _) =
         ThrustHistory::full_throttle(mission).map_err(|e| JunctionError::Model(e.to_string()))?;
-    plan_with_history(mission, history, opts, None)
+    match plan_with_history(mission, history.clone(), opts, None) {
+        Ok(plan) => Ok(plan),
+        Err(direct) => node_continuation::rescue(mission, opts, &history, direct),
+    }
 }
 
 /// Plan with a given throttle history, optionally warm-started from a previous plan.

@@ -61,18 +61,7 @@ pub fn guess_plane(mission: &Mission, problem: &Problem) -> Vector3<f64> {
     let r0 = Vector3::new(problem.x0[0], problem.x0[1], problem.x0[2]);
     let planes = guess::planes_through(&r0, problem.target.inclination_rad);
     match (fixes_node, t.raan_deg, planes) {
-        (true, Some(raan_deg), Some(planes)) => {
-            let off = |n: &Vector3<f64>| {
-                let d = guess::node_of_normal(n) - raan_deg.to_radians();
-                d.sin().atan2(d.cos()).abs()
-            };
-            let [asc, desc] = planes;
-            if off(&desc) < off(&asc) {
-                desc
-            } else {
-                asc
-            }
-        }
+        (true, Some(raan_deg), Some(planes)) => nearer_node(planes, raan_deg.to_radians()),
         (_, _, Some([asc, desc])) if !fixes_node => {
             let wanted = if t.descending { desc } else { asc };
             // Where the old rule already lands on that pass (or the passes coincide, as
@@ -86,6 +75,45 @@ pub fn guess_plane(mission: &Mission, problem: &Problem) -> Vector3<f64> {
         }
         _ => guess::target_plane_normal(problem),
     }
+}
+
+/// Of the two planes through the pad, the one whose node is nearer `raan_rad`.
+fn nearer_node(planes: [Vector3<f64>; 2], raan_rad: f64) -> Vector3<f64> {
+    let off = |n: &Vector3<f64>| {
+        let d = guess::node_of_normal(n) - raan_rad;
+        d.sin().atan2(d.cos()).abs()
+    };
+    let [asc, desc] = planes;
+    if off(&desc) < off(&asc) {
+        desc
+    } else {
+        asc
+    }
+}
+
+/// The node (rad, in (-pi, pi]) of the plane through the pad at lift-off that the guess
+/// of a node-fixing target starts in ([`guess_plane`]: of the two planes of the target's
+/// inclination through the pad, the one whose node is nearer the target's); None when
+/// the target leaves the node free or no such plane passes through the pad. The target
+/// plane misses the site at lift-off (a dog-leg) by as much as its node differs from this
+/// one ([`site_offset_rad`]).
+pub fn pad_plane_node_rad(mission: &Mission) -> Option<f64> {
+    let raan = mission.target.raan_deg?.to_radians();
+    let r0 = mission.site.position_m(&mission.planet);
+    let planes = guess::planes_through(&r0, mission.target.inclination_deg.to_radians())?;
+    Some(guess::node_of_normal(&nearer_node(planes, raan)))
+}
+
+/// The angle (rad) between the pad at lift-off and a node-fixing target's plane,
+/// asin(1_r . 1_n) with 1_n the target plane's unit normal: positive when the pad lies on
+/// the side of the orbit normal (north of a prograde plane), zero for a plane through the
+/// pad; None when the target leaves the node free.
+pub fn site_offset_rad(mission: &Mission) -> Option<f64> {
+    let raan = mission.target.raan_deg?.to_radians();
+    let i = mission.target.inclination_deg.to_radians();
+    let n = Vector3::new(raan.sin() * i.sin(), -raan.cos() * i.sin(), i.cos());
+    let r = mission.site.position_m(&mission.planet).normalize();
+    Some(r.dot(&n).clamp(-1.0, 1.0).asin())
 }
 
 /// A solved lift-off vacuum guess.
