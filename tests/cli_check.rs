@@ -6,7 +6,7 @@ use common::cli::{run as ascent, shipped as mission};
 use std::path::Path;
 use std::process::Output;
 
-const MISSIONS: [&str; 13] = [
+const MISSIONS: [&str; 14] = [
     "ch6-m1",
     "ch6-m2",
     "ch6-m3",
@@ -20,6 +20,7 @@ const MISSIONS: [&str; 13] = [
     "ch7-m2",
     "ch7-m3",
     "delta3",
+    "dogleg",
 ];
 
 fn stdout(o: &Output) -> String {

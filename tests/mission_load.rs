@@ -135,6 +135,7 @@ fn vacuum_missions_start_from_the_sec_6_2_state() {
 fn liftoff_missions_load_37168_39_kg_in_stage_2() {
     for name in [
         "ch6-m3", "ch6-m4", "ch6-m5", "ch6-m6", "ch6-m7", "ch6-m8", "ch7-m1", "ch7-m2", "ch7-m3",
+        "dogleg",
     ] {
         let m = mission(&format!("{name}.toml"), &[]);
         assert_eq!(m.start, Start::Liftoff, "{name}");
