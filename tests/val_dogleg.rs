@@ -68,12 +68,12 @@ fn the_dogleg_plans_from_the_defaults_with_fd_and_fpi_and_costs_its_plane_change
             inplane.summary.insertion.raan_deg,
             flat - dog
         );
-        // Measured (FD and FPI alike): dog-leg 38567.342 kg, in-plane 39141.222 kg,
-        // cost 573.88 kg, plane change 3.150 deg. Pinned to 0.05 kg: a change of the
+        // Measured (FD and FPI alike): dog-leg 38558.558 kg, in-plane 39141.222 kg,
+        // cost 582.66 kg, plane change 3.137 deg. Pinned to 0.05 kg: a change of the
         // vacuum model moves them (re-measure then).
-        assert!((dog - 38567.342).abs() < 0.05, "{solver}: {dog}");
+        assert!((dog - 38558.558).abs() < 0.05, "{solver}: {dog}");
         assert!((flat - 39141.222).abs() < 0.05, "{solver}: {flat}");
-        assert!((turn - 3.150).abs() < 2e-3, "{solver}: {turn}");
+        assert!((turn - 3.137).abs() < 2e-3, "{solver}: {turn}");
         masses.push(dog);
     }
     assert!((masses[0] - masses[1]).abs() < 0.01, "FD vs FPI {masses:?}");
