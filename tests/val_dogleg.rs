@@ -23,11 +23,26 @@ fn normal(ins: &Insertion) -> Vector3<f64> {
 fn assert_on_target(tag: &str, m: &Mission, ins: &Insertion) {
     let t = &m.target;
     let a_km = (m.planet.radius_m / 1e3 + t.insertion_altitude_km) / (1.0 - t.eccentricity);
-    assert!((ins.semi_major_axis_km - a_km).abs() < 1e-3, "{tag}: {ins:?}");
-    assert!((ins.eccentricity - t.eccentricity).abs() < 1e-8, "{tag}: {ins:?}");
-    assert!((ins.inclination_deg - t.inclination_deg).abs() < 1e-6, "{tag}: {ins:?}");
-    assert!((ins.raan_deg - t.raan_deg.unwrap()).abs() < 1e-6, "{tag}: {ins:?}");
-    assert!((ins.arg_perigee_deg - t.arg_perigee_deg.unwrap()).abs() < 1e-5, "{tag}: {ins:?}");
+    assert!(
+        (ins.semi_major_axis_km - a_km).abs() < 1e-3,
+        "{tag}: {ins:?}"
+    );
+    assert!(
+        (ins.eccentricity - t.eccentricity).abs() < 1e-8,
+        "{tag}: {ins:?}"
+    );
+    assert!(
+        (ins.inclination_deg - t.inclination_deg).abs() < 1e-6,
+        "{tag}: {ins:?}"
+    );
+    assert!(
+        (ins.raan_deg - t.raan_deg.unwrap()).abs() < 1e-6,
+        "{tag}: {ins:?}"
+    );
+    assert!(
+        (ins.arg_perigee_deg - t.arg_perigee_deg.unwrap()).abs() < 1e-5,
+        "{tag}: {ins:?}"
+    );
 }
 
 /// The same orbit with the node and argp free: the best in-plane launch.
@@ -47,7 +62,9 @@ fn in_plane(m: &Mission) -> Mission {
 fn the_dogleg_plans_from_the_defaults_with_fd_and_fpi_and_costs_its_plane_change() {
     let base = common::mission("dogleg", &[]);
     assert!(base.guess.is_none(), "planned from the default guess");
-    let off = ascent::vacuum::liftoff::site_offset_rad(&base).unwrap().to_degrees();
+    let off = ascent::vacuum::liftoff::site_offset_rad(&base)
+        .unwrap()
+        .to_degrees();
     assert!((off - 3.157).abs() < 1e-3, "site offset {off} deg");
     let mut masses = Vec::new();
     for solver in ["fd", "fpi"] {
@@ -110,7 +127,10 @@ fn a_dogleg_beyond_the_vehicle_says_how_far_it_got_and_why() {
     let m = common::mission("dogleg", &["endo.solver=fd", "target.raan_deg=-92"]);
     let e = plan(&m).expect_err("out of reach");
     let text = e.to_string();
-    assert!(text.contains("continuation on the node (dog-leg)"), "{text}");
+    assert!(
+        text.contains("continuation on the node (dog-leg)"),
+        "{text}"
+    );
     assert!(text.contains("stopped at -93.9"), "{text}");
     assert!(text.contains("out of reach"), "{text}");
     assert!(text.contains("kg short"), "{text}");
@@ -152,7 +172,13 @@ fn fly_reaches_the_dogleg_orbit() {
         serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["outcome"]["orbit_reached"], true, "{s}");
     let ins = &s["insertion"];
-    assert!((ins["raan_deg"].as_f64().unwrap() + 101.11).abs() < 1e-3, "{ins}");
-    assert!((ins["arg_perigee_deg"].as_f64().unwrap() - 85.5).abs() < 0.1, "{ins}");
+    assert!(
+        (ins["raan_deg"].as_f64().unwrap() + 101.11).abs() < 1e-3,
+        "{ins}"
+    );
+    assert!(
+        (ins["arg_perigee_deg"].as_f64().unwrap() - 85.5).abs() < 0.1,
+        "{ins}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

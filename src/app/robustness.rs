@@ -108,10 +108,9 @@ pub fn short_reason(e: &JunctionError) -> String {
         JunctionError::NotConverged { iterations, .. } => {
             format!("junction not converged in {iterations} iterations")
         }
-        JunctionError::NodeContinuation { reached_deg, .. } => match reached_deg {
-            Some(r) => format!("dog-leg continuation stopped at node {r:.2} deg"),
-            None => "dog-leg continuation failed in the pad plane".into(),
-        },
+        JunctionError::NodeContinuation { reached_deg, .. } => {
+            format!("dog-leg continuation stopped at node {reached_deg:.2} deg")
+        }
     }
 }
 

@@ -156,10 +156,10 @@ fn write_plane_offset(s: &mut String, m: &Mission) -> std::fmt::Result {
     let off_deg = off.to_degrees();
     // The pad on the orbit normal's side of a prograde plane is north of it.
     let north_of_plane = (off_deg > 0.0) == (m.target.inclination_deg < 90.0);
-    let pad_node = crate::vacuum::liftoff::pad_plane_node_rad(m)
-        .map_or("none (no plane of this inclination passes over the site)".to_string(), |n| {
-            format!("{:.4} deg", n.to_degrees())
-        });
+    let pad_node = crate::vacuum::liftoff::pad_plane_node_rad(m).map_or(
+        "none (no plane of this inclination passes over the site)".to_string(),
+        |n| format!("{:.4} deg", n.to_degrees()),
+    );
     if off_deg.abs() < 1e-3 {
         return writeln!(s, "  the target plane passes over the site at lift-off");
     }

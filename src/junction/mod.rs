@@ -180,12 +180,12 @@ pub enum JunctionError {
     Model(String),
     /// A dog-leg target ([`node_continuation`]): the cold start failed (`direct`) and the
     /// continuation on the node from the pad plane's did not reach the target's.
-    #[error("{direct}; continuation on the node (dog-leg) from the pad plane's {pad_deg:.4} deg to the target's {target_deg:.4} deg {}after {plans} plans: {last}", match reached_deg { Some(r) => format!("stopped at {r:.4} deg "), None => "failed at its start ".to_string() })]
+    #[error("{direct}; continuation on the node (dog-leg) from the pad plane's {pad_deg:.4} deg to the target's {target_deg:.4} deg stopped at {reached_deg:.4} deg after {plans} plans: {last}")]
     NodeContinuation {
         pad_deg: f64,
         target_deg: f64,
-        /// The last node planned (deg), None when the in-plane start itself failed.
-        reached_deg: Option<f64>,
+        /// The last node planned (deg).
+        reached_deg: f64,
         plans: usize,
         direct: Box<JunctionError>,
         last: Box<JunctionError>,

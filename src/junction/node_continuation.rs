@@ -48,14 +48,16 @@ pub fn fixes_node(mission: &Mission) -> bool {
 /// The plan of the cold start that failed with `direct`, continued in the node; `direct`
 /// itself when the continuation does not apply (the node is free, the failure is not the
 /// vacuum solve of junction iteration 0, no plane of the target's inclination passes
-/// through the pad, or the target's node is that plane's).
+/// through the pad, the target's node is that plane's) or cannot start (the in-plane
+/// ascent from the same guess fails too: the guess, not the dog-leg, is the trouble).
 pub fn rescue(
     mission: &Mission,
     opts: &JunctionOptions,
     history: &ThrustHistory,
     direct: JunctionError,
 ) -> Result<AscentPlan, JunctionError> {
-    let applies = matches!(direct, JunctionError::Vacuum { iteration: 0, .. }) && fixes_node(mission);
+    let applies =
+        matches!(direct, JunctionError::Vacuum { iteration: 0, .. }) && fixes_node(mission);
     let (Some(target_deg), Some(pad_rad), true) = (
         mission.target.raan_deg,
         liftoff::pad_plane_node_rad(mission),
@@ -76,18 +78,10 @@ pub fn rescue(
         m
     };
     let mut plans = 1;
-    let mut warm = match plan_with_history(&at(0.0), history.clone(), opts, None) {
-        Ok(p) => p,
-        Err(e) => {
-            return Err(JunctionError::NodeContinuation {
-                pad_deg,
-                target_deg,
-                reached_deg: None,
-                plans,
-                direct: Box::new(direct),
-                last: Box::new(e),
-            })
-        }
+    // Where the in-plane start fails too, the guess fails whatever the node: its own
+    // failure says more than the continuation's.
+    let Ok(mut warm) = plan_with_history(&at(0.0), history.clone(), opts, None) else {
+        return Err(direct);
     };
     let (mut s, mut step) = (0.0, FIRST_STEP);
     loop {
@@ -111,7 +105,7 @@ pub fn rescue(
                     return Err(JunctionError::NodeContinuation {
                         pad_deg,
                         target_deg,
-                        reached_deg: Some(pad_deg + s * offset_deg),
+                        reached_deg: pad_deg + s * offset_deg,
                         plans,
                         direct: Box::new(direct),
                         last: Box::new(e),
