@@ -192,6 +192,14 @@ fn write_vehicle(s: &mut String, v: &Vehicle) -> std::fmt::Result {
             t.source,
             t.fits[0].knots().len()
         )?,
+        AeroModel::DragTable(t) => writeln!(
+            s,
+            "  aero: drag only, C_D against Mach from table {} ({} Mach numbers, Ma {} to {}, natural cubic spline, held at its end values outside)",
+            t.source,
+            t.cd.knots().len(),
+            t.cd.knots()[0],
+            t.cd.knots()[t.cd.knots().len() - 1]
+        )?,
     }
     let l = &v.limits;
     write!(s, "  throttle: nominal {}, minimum {}", l.nominal, l.min)?;

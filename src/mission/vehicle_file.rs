@@ -355,8 +355,13 @@ fn validate_aero(raw: &RawAero, dir: &std::path::Path) -> Checked<AeroModel> {
                     format!("cannot read {}: {e}", path.display()),
                 )
             })?;
-            let t = crate::model::aero::TableAero::from_csv(&text, file)
-                .map_err(|e| issue("aero.table_csv", format!("{}: {e}", path.display())))?;
+            let bad = |e: String| issue("aero.table_csv", format!("{}: {e}", path.display()));
+            // Columns mach and cd without alpha_deg: a drag curve C_D(Ma).
+            if crate::model::aero::drag_table::is_drag_curve(&text) {
+                let t = crate::model::aero::DragTable::from_csv(&text, file).map_err(bad)?;
+                return Ok(AeroModel::DragTable(t));
+            }
+            let t = crate::model::aero::TableAero::from_csv(&text, file).map_err(bad)?;
             Ok(AeroModel::Table(t))
         }
         RawAeroModel::DragOnly => {

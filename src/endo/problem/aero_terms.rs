@@ -63,7 +63,7 @@ impl MachFits {
         let [ca, cn] = match aero {
             AeroModel::Rational(r) => r.fits_at(mach),
             AeroModel::Table(t) => t.fits_at(mach),
-            AeroModel::DragOnly { .. } => return None,
+            AeroModel::DragOnly { .. } | AeroModel::DragTable(_) => return None,
         };
         Some(Self { ca, cn })
     }

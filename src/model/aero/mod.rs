@@ -5,11 +5,13 @@
 //! and the side of 1_n). The coefficients hold no vehicle data: the fits come from the
 //! vehicle file.
 
+pub mod drag_table;
 mod rational;
 pub mod table;
 #[cfg(test)]
 pub(crate) mod tests;
 
+pub use drag_table::DragTable;
 pub use rational::{DENOMINATOR_SAMPLES, MAX_POWER};
 use serde::Serialize;
 pub use table::{MachSpline, TableAero};
@@ -50,6 +52,8 @@ pub enum AeroModel {
     DragOnly { cd: f64 },
     /// Axial and normal coefficients from a Mach x alpha table ([`table`]).
     Table(TableAero),
+    /// Drag only with C_D against Mach number from a table ([`drag_table`]).
+    DragTable(DragTable),
 }
 
 /// Axial and normal force coefficients with their partial derivatives in Mach number
@@ -196,6 +200,7 @@ impl AeroModel {
         match self {
             AeroModel::Rational(r) => r.forces(mach, alpha_rad),
             AeroModel::Table(t) => t.forces(mach, alpha_rad),
+            AeroModel::DragTable(t) => t.forces(mach, alpha_rad),
             &AeroModel::DragOnly { cd } => {
                 let (s, c) = alpha_rad.sin_cos();
                 (cd * c, cd * s, cd)
@@ -213,6 +218,7 @@ impl AeroModel {
         match self {
             AeroModel::Rational(r) => r.coefficients(mach, alpha_rad),
             AeroModel::Table(t) => t.coefficients(mach, alpha_rad),
+            AeroModel::DragTable(t) => t.coefficients(mach, alpha_rad),
             &AeroModel::DragOnly { cd } => {
                 let (s, c) = alpha_rad.sin_cos();
                 AeroCoefficients {
@@ -235,7 +241,7 @@ impl AeroModel {
     pub fn validate(&self) -> Result<(), String> {
         match self {
             AeroModel::Rational(r) => r.validate(),
-            AeroModel::Table(_) => Ok(()),
+            AeroModel::Table(_) | AeroModel::DragTable(_) => Ok(()),
             &AeroModel::DragOnly { cd } => {
                 if cd.is_finite() && cd >= 0.0 {
                     Ok(())

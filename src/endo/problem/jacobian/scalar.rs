@@ -120,6 +120,8 @@ pub(super) enum Coefficients {
     /// CA0, CA1, CA2, CN0, CN1, CN2 (Eqs. 3.7-3.8).
     Rational([Taylor; 6]),
     DragOnly(f64),
+    /// C_D(Ma) of a drag table (its spline's value, slope and curvature).
+    DragTable(Taylor),
 }
 
 /// C_A, C_N, their Mach and alpha partials and (real) second alpha partials.
@@ -163,6 +165,15 @@ impl Coefficients {
                 }))
             }
             &AeroModel::DragOnly { cd } => Self::DragOnly(cd),
+            AeroModel::DragTable(t) => {
+                let (value, slope, curvature) = t.taylor_at(mach);
+                let inside = if t.inside(mach) { 1.0 } else { 0.0 };
+                Self::DragTable(Taylor {
+                    value,
+                    slope: slope * inside,
+                    curvature: curvature * inside,
+                })
+            }
         }
     }
 
@@ -175,6 +186,10 @@ impl Coefficients {
                 (f[4].value(dm), f[4].slope(dm))
             }
             &Self::DragOnly(cd) => (T::from(cd), T::zero()),
+            Self::DragTable(t) => {
+                let dm = eps(mach);
+                (t.value(dm), t.slope(dm))
+            }
         }
     }
 
@@ -209,6 +224,21 @@ impl Coefficients {
                     cn_alpha: ca * cd,
                     ca_alpha2: -ca.re() * cd,
                     cn_alpha2: -sa.re() * cd,
+                }
+            }
+            Self::DragTable(t) => {
+                let dm = eps(mach);
+                let (cd, cd_mach) = (t.value(dm), t.slope(dm));
+                let (sa, ca) = alpha.sin_cos();
+                Coef {
+                    ca: ca * cd,
+                    cn: sa * cd,
+                    ca_mach: ca * cd_mach,
+                    cn_mach: sa * cd_mach,
+                    ca_alpha: -sa * cd,
+                    cn_alpha: ca * cd,
+                    ca_alpha2: -ca.re() * t.value,
+                    cn_alpha2: -sa.re() * t.value,
                 }
             }
         }
