@@ -164,10 +164,15 @@ fn fly_reaches_the_dogleg_orbit() {
         "endo.solver=fd",
         "-o",
         dir.to_str().unwrap(),
-        "--quiet",
     ]);
-    let (_, err) = common::cli::text(&o);
+    let (out, err) = common::cli::text(&o);
     assert_eq!(o.status.code(), Some(0), "{err}");
+    // The summary line gives the errors of the constrained elements (the insertion point
+    // is free: no dr, dV, dgamma).
+    assert!(
+        out.contains("delta_a_m ") && out.contains("delta_argp_deg ") && !out.contains("NaN"),
+        "{out}"
+    );
     let s: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap();
     assert_eq!(s["outcome"]["orbit_reached"], true, "{s}");

@@ -48,7 +48,25 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
     }
     let s = &out.summary;
     let (e, c) = (&s.errors, &s.cycles);
-    say!(
+    if e.delta_r_m.is_nan() {
+        // A target that leaves the insertion point free (kind elements without "fpa"):
+        // the errors of the elements it constrains.
+        let errors: Vec<String> = s
+            .outcome
+            .checks
+            .iter()
+            .map(|k| format!("{} {:.3e}", k.name, k.error))
+            .collect();
+        say!(
+            "{}: cut-off at {:.3} s ({:?}), m(tau_f) {:.3} kg; {}",
+            s.mission,
+            s.cutoff.t_s,
+            s.cutoff.reason,
+            s.final_mass_kg,
+            errors.join(", ")
+        );
+    } else {
+        say!(
         "{}: cut-off at {:.3} s ({:?}), m(tau_f) {:.3} kg; dr {:.3e} m, dV {:.3e} m/s, dgamma {:.3e} deg, di {:.3e} deg, de {:.3e}{}",
         s.mission,
         s.cutoff.t_s,
@@ -61,7 +79,8 @@ pub fn run(args: &FlyArgs) -> Result<(), Error> {
         e.delta_e,
         e.delta_omega_deg
             .map_or(String::new(), |o| format!(", dOmega {o:.3e} deg"))
-    );
+        );
+    }
     say!(
         "{} cycles, {} failed; solve median {:.3} ms, worst {:.3} ms",
         c.count,
