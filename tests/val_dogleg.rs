@@ -8,7 +8,8 @@
 mod common;
 use ascent::app::plan::plan;
 use ascent::endo::problem::ThrustHistory;
-use ascent::junction::{plan_with_history, JunctionError, JunctionOptions};
+use ascent::junction::input::JunctionInput;
+use ascent::junction::{plan_with_history, JunctionError};
 use ascent::mission::{Mission, OrbitElement};
 use ascent::output::summary::Insertion;
 use nalgebra::Vector3;
@@ -62,7 +63,7 @@ fn in_plane(m: &Mission) -> Mission {
 fn the_dogleg_plans_from_the_defaults_with_fd_and_fpi_and_costs_its_plane_change() {
     let base = common::mission("dogleg", &[]);
     assert!(base.guess.is_none(), "planned from the default guess");
-    let off = ascent::vacuum::liftoff::site_offset_rad(&base)
+    let off = ascent::vacuum::liftoff::site_offset_rad(&base.planet, &base.site, &base.target)
         .unwrap()
         .to_degrees();
     assert!((off - 3.157).abs() < 1e-3, "site offset {off} deg");
@@ -103,9 +104,9 @@ fn the_dogleg_plans_from_the_defaults_with_fd_and_fpi_and_costs_its_plane_change
 #[test]
 fn a_wide_dogleg_needs_the_continuation_on_the_node() {
     let m = common::mission("dogleg", &["endo.solver=fd", "target.raan_deg=-94"]);
-    let opts = JunctionOptions::from_mission(&m);
-    let (history, _) = ThrustHistory::full_throttle(&m).expect("history");
-    let direct = plan_with_history(&m, history, &opts, None);
+    let input = JunctionInput::from_mission(&m);
+    let (history, _) = ThrustHistory::full_throttle(&input.endo).expect("history");
+    let direct = plan_with_history(&input, history, &input.options, None);
     assert!(
         matches!(direct, Err(JunctionError::Vacuum { iteration: 0, .. })),
         "{direct:?}"

@@ -6,8 +6,9 @@
 use crate::error::{Error, InputError};
 use crate::model::frames::epoch::LiftoffEpoch;
 use crate::model::frames::standard::{eci_to_frame, StandardFrame};
+use crate::output::ndm_xml::{oem_xml, opm_xml};
 use crate::output::oem::{oem_kvn, opm_kvn, split_arcs, MessageInfo, State};
-use crate::output::plot::run::read_profile;
+use crate::output::plot::run::{read_profile, read_text};
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -20,10 +21,18 @@ pub enum MessageKind {
     Opm,
 }
 
+/// How the message is written (CCSDS 502.0-B-2 KVN, or NDM/XML 2.0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Encoding {
+    Kvn,
+    Xml,
+}
+
 /// Options of one export.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExportOptions {
     pub kind: MessageKind,
+    pub encoding: Encoding,
     pub frame: StandardFrame,
     /// Replaces the summary's epoch (`frame.epoch_utc`) when given.
     pub epoch: Option<LiftoffEpoch>,
@@ -50,8 +59,7 @@ fn bad(file: &str, field: &str, msg: impl Into<String>) -> Error {
 /// Read `mission`, `frame.*` and `events.*` of a summary.json.
 pub fn read_run_frame(path: &Path) -> Result<RunFrame, Error> {
     let file = path.display().to_string();
-    let text =
-        std::fs::read_to_string(path).map_err(|e| bad(&file, "", format!("cannot read: {e}")))?;
+    let text = read_text(path)?;
     let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
         Error::Input(
             InputError::new(&file, "", format!("not valid JSON: {e}")).at(e.line(), e.column()),
@@ -237,7 +245,13 @@ pub fn export(dir: &Path, opts: &ExportOptions) -> Result<String, Error> {
         ],
     };
     Ok(match opts.kind {
-        MessageKind::Oem => oem_kvn(&info, &split_arcs(&converted, &run.events)),
+        MessageKind::Oem => {
+            let arcs = split_arcs(&converted, &run.events);
+            match opts.encoding {
+                Encoding::Kvn => oem_kvn(&info, &arcs),
+                Encoding::Xml => oem_xml(&info, &arcs),
+            }
+        }
         MessageKind::Opm => {
             let last = converted.last().map(|(_, s)| *s).ok_or_else(|| {
                 bad(
@@ -246,7 +260,10 @@ pub fn export(dir: &Path, opts: &ExportOptions) -> Result<String, Error> {
                     "no rows",
                 )
             })?;
-            opm_kvn(&info, &last)
+            match opts.encoding {
+                Encoding::Kvn => opm_kvn(&info, &last),
+                Encoding::Xml => opm_xml(&info, &last),
+            }
         }
     })
 }

@@ -150,16 +150,20 @@ fn write_all(s: &mut String, m: &Mission) -> std::fmt::Result {
 /// dog-leg: the vehicle turns its plane in flight).
 fn write_plane_offset(s: &mut String, m: &Mission) -> std::fmt::Result {
     let launched = m.start == crate::mission::Start::Liftoff;
-    let (Some(off), true) = (crate::vacuum::liftoff::site_offset_rad(m), launched) else {
+    let (Some(off), true) = (
+        crate::vacuum::liftoff::site_offset_rad(&m.planet, &m.site, &m.target),
+        launched,
+    ) else {
         return Ok(());
     };
     let off_deg = off.to_degrees();
     // The pad on the orbit normal's side of a prograde plane is north of it.
     let north_of_plane = (off_deg > 0.0) == (m.target.inclination_deg < 90.0);
-    let pad_node = crate::vacuum::liftoff::pad_plane_node_rad(m).map_or(
-        "none (no plane of this inclination passes over the site)".to_string(),
-        |n| format!("{:.4} deg", n.to_degrees()),
-    );
+    let pad_node = crate::vacuum::liftoff::pad_plane_node_rad(&m.planet, &m.site, &m.target)
+        .map_or(
+            "none (no plane of this inclination passes over the site)".to_string(),
+            |n| format!("{:.4} deg", n.to_degrees()),
+        );
     if off_deg.abs() < 1e-3 {
         return writeln!(s, "  the target plane passes over the site at lift-off");
     }
@@ -329,7 +333,9 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
                 g.r1_km, g.v1_mps, g.gamma1_deg, g.inclination_deg
             )?,
             None => {
-                let g = crate::vacuum::liftoff::default_guess(m);
+                let g = crate::vacuum::liftoff::default_guess(
+                    &crate::vacuum::VacuumInput::from_mission(m),
+                );
                 writeln!(
                     s,
                     "initial guess: default, from a pitch-program flight of the vehicle: r1 {:.1} km, v1 {:.1} m/s, gamma1 {:.2} deg, i {} deg",

@@ -21,9 +21,9 @@
 //! [`MIN_STEP`] the continuation stops and reports the node it reached and why the next
 //! step failed (for a target beyond the vehicle, the propellant shortfall there).
 
-use super::{plan_with_history, AscentPlan, JunctionError, JunctionOptions};
+use super::{plan_with_history, AscentPlan, JunctionError, JunctionInput, JunctionOptions};
 use crate::endo::problem::ThrustHistory;
-use crate::mission::{Mission, OrbitElement, TargetKind};
+use crate::mission::{OrbitElement, Target, TargetKind};
 use crate::solver::diagnostics;
 use crate::vacuum::liftoff;
 
@@ -36,11 +36,11 @@ pub const MIN_STEP: f64 = 1.0 / 64.0;
 /// Node offsets (rad) below which there is nothing to continue in.
 pub const MIN_NODE_OFFSET_RAD: f64 = 1e-6;
 
-/// Whether `mission`'s target fixes the node (the only case this continuation serves).
-pub fn fixes_node(mission: &Mission) -> bool {
-    match mission.target.kind {
+/// Whether `target` fixes the node (the only case this continuation serves).
+pub fn fixes_node(target: &Target) -> bool {
+    match target.kind {
         TargetKind::Five => true,
-        TargetKind::Elements => mission.target.elements.contains(&OrbitElement::Raan),
+        TargetKind::Elements => target.elements.contains(&OrbitElement::Raan),
         TargetKind::Four => false,
     }
 }
@@ -51,16 +51,17 @@ pub fn fixes_node(mission: &Mission) -> bool {
 /// through the pad, the target's node is that plane's) or cannot start (the in-plane
 /// ascent from the same guess fails too: the guess, not the dog-leg, is the trouble).
 pub fn rescue(
-    mission: &Mission,
+    input: &JunctionInput,
     opts: &JunctionOptions,
     history: &ThrustHistory,
     direct: JunctionError,
 ) -> Result<AscentPlan, JunctionError> {
+    let v = &input.vacuum;
     let applies =
-        matches!(direct, JunctionError::Vacuum { iteration: 0, .. }) && fixes_node(mission);
+        matches!(direct, JunctionError::Vacuum { iteration: 0, .. }) && fixes_node(&v.target);
     let (Some(target_deg), Some(pad_rad), true) = (
-        mission.target.raan_deg,
-        liftoff::pad_plane_node_rad(mission),
+        v.target.raan_deg,
+        liftoff::pad_plane_node_rad(&v.planet, &v.site, &v.target),
         applies,
     ) else {
         return Err(direct);
@@ -73,9 +74,9 @@ pub fn rescue(
         return Err(direct);
     }
     let at = |s: f64| {
-        let mut m = mission.clone();
-        m.target.raan_deg = Some(pad_deg + s * offset_deg);
-        m
+        let mut i = input.clone();
+        i.vacuum.target.raan_deg = Some(pad_deg + s * offset_deg);
+        i
     };
     let mut plans = 1;
     // Where the in-plane start fails too, the guess fails whatever the node: its own
