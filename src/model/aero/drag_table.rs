@@ -150,7 +150,7 @@ pub(crate) mod tests {
     use super::*;
 
     /// A drag curve with a transonic rise (shape of a typical launcher's C_D(Ma)).
-    pub(crate) const TRANSONIC_CSV: &str = "# test curve\nmach, cd\n0.0, 0.30\n0.5, 0.28\n0.8, 0.30\n0.95, 0.45\n1.05, 0.55\n1.2, 0.50\n1.5, 0.42\n2.0, 0.35\n3.0, 0.28\n5.0, 0.22\n8.0, 0.20\n";
+    pub(crate) const TRANSONIC_CSV: &str = "# test curve\nmach, cd\n0.0, 0.30\n0.5, 0.28\n0.8, 0.30\n0.93, 0.45\n1.07, 0.55\n1.2, 0.50\n1.5, 0.42\n2.0, 0.35\n3.0, 0.28\n5.0, 0.22\n8.0, 0.20\n";
 
     pub(crate) fn transonic() -> DragTable {
         DragTable::from_csv(TRANSONIC_CSV, "test.csv").expect("valid curve")
@@ -159,7 +159,7 @@ pub(crate) mod tests {
     #[test]
     fn the_curve_passes_through_its_points_and_holds_its_ends() {
         let t = transonic();
-        for (m, cd) in [(0.0, 0.30), (0.95, 0.45), (1.05, 0.55), (8.0, 0.20)] {
+        for (m, cd) in [(0.0, 0.30), (0.93, 0.45), (1.07, 0.55), (8.0, 0.20)] {
             assert!((t.taylor_at(m).0 - cd).abs() < 1e-15, "Ma {m}");
         }
         // Constant with zero slopes outside [0, 8].
@@ -213,7 +213,7 @@ pub(crate) mod tests {
             assert!((dd - c).abs() < 1e-6, "Ma {mach}: {dd} vs {c}");
         }
         // C1 across the knots: left and right slopes agree.
-        for &k in &[0.5, 0.8, 0.95, 1.05, 1.2, 1.5, 2.0, 3.0, 5.0] {
+        for &k in &[0.5, 0.8, 0.93, 1.07, 1.2, 1.5, 2.0, 3.0, 5.0] {
             let (l, r) = (t.taylor_at(k - 1e-9).1, t.taylor_at(k + 1e-9).1);
             assert!((l - r).abs() < 1e-6, "knot {k}: {l} vs {r}");
         }

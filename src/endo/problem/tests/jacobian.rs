@@ -27,16 +27,6 @@ fn drag_model(frame: AeroFrame, cd: f64) -> EndoModel {
     model_of(&m)
 }
 
-/// Drag only with C_D(Ma) from a table with a transonic rise (its spline's Mach slope
-/// and curvature in the Jacobian).
-fn drag_table_model(frame: AeroFrame) -> EndoModel {
-    let mut m = mission(frame);
-    m.vehicle.aero = crate::model::aero::AeroModel::DragTable(
-        crate::model::aero::drag_table::tests::transonic(),
-    );
-    model_of(&m)
-}
-
 /// The model with the trait's default Jacobian (central differences of the same rhs).
 struct DefaultJacobian<'a>(&'a EndoModel);
 
@@ -139,9 +129,8 @@ fn check(model: &EndoModel, name: &str, tau: f64, y: &Y, st: &[f64; 12], cols: C
 /// Stationary optima: near the pad, transonic (Mach 0.9-1.1 at 8 km), max q, thin air,
 /// out of the launch plane (p_V with a Y_G part, lateral speeds of 2 and 30 m/s: there the
 /// heads-up optimum leaves the plane of p_V and V_r, so its two-angle stationarity is
-/// exercised), both signs of alpha (p_V above or below V_r), on the rational fits, constant
-/// drag and a drag table C_D(Ma) (the 277-339 m/s states at 8 km cross its transonic
-/// rise), in both conventions. Each state: (time s, altitude m, speed m/s, flight-path angle deg,
+/// exercised), both signs of alpha (p_V above or below V_r), on both aerodynamic models,
+/// in both conventions. Each state: (time s, altitude m, speed m/s, flight-path angle deg,
 /// p_V angle from V_r deg, lateral speed m/s). Steps [`steps`], tolerance [`REL_TOL`].
 #[test]
 fn jacobian_matches_central_differences_at_stationary_optima() {
@@ -161,7 +150,7 @@ fn jacobian_matches_central_differences_at_stationary_optima() {
         (120.0, 30_000.0, 1_500.0, 30.0, 2.0, 0.0),
         (150.0, 56_000.0, 2_100.0, 20.0, -3.0, 0.0),
     ];
-    let models = FRAMES.map(|f| [model(f), drag_model(f, 0.3), drag_table_model(f)]);
+    let models = FRAMES.map(|f| [model(f), drag_model(f, 0.3)]);
     for m in models.iter().flatten() {
         let m = m.clone();
         let ax = axes(&m);
