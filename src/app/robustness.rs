@@ -119,6 +119,9 @@ pub fn short_reason(e: &JunctionError) -> String {
         JunctionError::NotConverged { iterations, .. } => {
             format!("junction not converged in {iterations} iterations")
         }
+        JunctionError::NodeContinuation { reached_deg, .. } => {
+            format!("dog-leg continuation stopped at node {reached_deg:.2} deg")
+        }
     }
 }
 
