@@ -66,7 +66,7 @@ fn fly(input: &VacuumInput, kick_rad: f64) -> Option<(f64, f64, f64)> {
         };
         let air = atm.sample(r - r0);
         let mach = vrel / air.sound_speed_mps;
-        let (ca, _, _) = veh.aero.forces(mach, 0.0);
+        let ca = veh.aero.axial_at_zero_alpha(mach);
         let drag = 0.5 * air.density_kg_m3 * vrel * vrel * veh.reference_area_m2 * ca;
         let (ur, ut) = if vrel > 1e-9 {
             (vr / vrel, vrel_t / vrel)

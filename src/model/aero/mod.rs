@@ -162,6 +162,14 @@ impl RationalAero {
         (ca, cn, cn_alpha_at_zero)
     }
 
+    /// C_A at zero angle of attack: the CA0 fit alone at the clamped Mach, bitwise the first
+    /// entry of `forces(mach, 0.0)` (there c0 + (c1 + c2 0) 0 = c0) for a sixth of the work:
+    /// what the drag of the pitch-program guess needs.
+    pub fn axial_at_zero_alpha(&self, mach: f64) -> f64 {
+        let x = rational::PowerTable::new(self.clamped(mach), self.ca0.max_power());
+        self.ca0.value_at(&x)
+    }
+
     /// The powers of `mach` that the six fits use (one table for all of them): every power
     /// up to [`MAX_POWER`], the most a valid fit uses. Filling the whole table (one
     /// multiplication per entry) is cheaper than scanning the fits for their largest power
@@ -205,6 +213,15 @@ impl AeroModel {
                 let (s, c) = alpha_rad.sin_cos();
                 (cd * c, cd * s, cd)
             }
+        }
+    }
+
+    /// C_A at zero angle of attack (the drag coefficient of a body flying along its axis),
+    /// bitwise the first entry of `forces(mach, 0.0)`; cheaper for the rational fits.
+    pub fn axial_at_zero_alpha(&self, mach: f64) -> f64 {
+        match self {
+            AeroModel::Rational(r) => r.axial_at_zero_alpha(mach),
+            other => other.forces(mach, 0.0).0,
         }
     }
 

@@ -408,3 +408,26 @@ fn forces_equal_coefficients_bitwise() {
         }
     }
 }
+
+#[test]
+fn axial_at_zero_alpha_is_bitwise_the_forces_entry() {
+    // The pitch-program guess asks for C_A(Ma, 0) alone: the same bits as `forces`, inside
+    // the fits' range, at and past the clamp, and at Mach 0.
+    let models = [
+        AeroModel::Rational(appendix_b()),
+        AeroModel::DragOnly { cd: 0.3 },
+    ];
+    let mut machs = mach_grid();
+    machs.extend([0.0, 9.99, 10.0, 12.5, -1.0]);
+    for model in &models {
+        for &m in &machs {
+            let full = model.forces(m, 0.0).0;
+            let alone = model.axial_at_zero_alpha(m);
+            assert_eq!(
+                full.to_bits(),
+                alone.to_bits(),
+                "Mach {m}: {full} vs {alone}"
+            );
+        }
+    }
+}
