@@ -260,7 +260,7 @@ fn write_solvers(s: &mut String, m: &Mission) -> std::fmt::Result {
     let gravity = match vac.gravity_reference {
         GravityReference::PerArc => "per-arc mean radius (re-solved until settled)".to_string(),
         GravityReference::AlongPath => {
-            "true gravity along each burn's path, sub-arcs of at most 150 s (re-solved until settled)"
+            "true gravity and its costate along the path, burn sub-arcs of at most 150 s (re-solved until settled)"
                 .to_string()
         }
         GravityReference::Mean => "mean radius".to_string(),

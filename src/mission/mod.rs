@@ -114,12 +114,13 @@ pub enum CoastMethod {
 #[serde(rename_all = "snake_case")]
 pub enum GravityReference {
     /// Each arc has its own r_bar: the time-averaged radius along that arc in the
-    /// solution, found by re-solving until the radii settle (default).
+    /// solution, found by re-solving until the radii settle (linear gravity, Eq. 4.2).
     PerArc,
-    /// The burns fly the inverse-square field along their own trajectory (a known forcing
-    /// on top of linear gravity) on sub-arcs of at most 150 s, each with its own r_bar
-    /// (`vacuum::gravity`; README, "Sub-arcs and forcing"): the truth flight lands on the
-    /// orbit.
+    /// The default. The burns fly the inverse-square field along their own trajectory (a
+    /// known forcing on top of linear gravity) on sub-arcs of at most 150 s, each with its
+    /// own r_bar, and every arc's costate is that of the inverse-square field along the
+    /// same trajectory (`vacuum::gravity`, `vacuum::costate_flow`; docs/model.md Sec. 10):
+    /// the truth flight lands on the orbit and the plan is the inverse-square optimum.
     AlongPath,
     /// r_bar = mean of the radius at the start of the vacuum phase and the target radius.
     Mean,

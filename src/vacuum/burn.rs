@@ -13,7 +13,7 @@
 //! vector; that is what is used here.)
 
 use super::costate::{self, Costate};
-use super::gravity::{ArcGravity, Forcing};
+use super::gravity::{ArcGravity, Forcing, SubArcCostate};
 use super::quadrature::Milne;
 use super::thrust::BurnThrust;
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
@@ -44,9 +44,12 @@ struct Integrals {
 }
 
 /// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
-/// law and the forcing, if any, are read at t_off + z).
+/// law and the forcing, if any, are read at t_off + z; the primer comes from the
+/// sub-arc's costate model `cs`).
+#[allow(clippy::too_many_arguments)]
 fn integrals(
     omega: f64,
+    cs: &SubArcCostate,
     thrust: &BurnThrust,
     forcing: Option<&Forcing>,
     t_off: f64,
@@ -77,7 +80,7 @@ fn integrals(
         let h = b - a;
         for (frac, wt) in rule.fractions.iter().zip(&rule.weights) {
             let z = a + frac * h;
-            let (pv, dpv) = costate::primer(omega, p0, z);
+            let (pv, dpv_dz, dpv) = cs.primer(p0, z);
             let n = pv.norm();
             let u = pv / n;
             let proj = (Matrix3::identity() - u * u.transpose()) / n;
@@ -98,8 +101,7 @@ fn integrals(
             out.is += fz * (sz * wt * h);
             if k == last {
                 // d/dt of h * sum w g(a + frac h) with b = t: sum w g + h sum w g'(z) frac.
-                let prz = omega * sz * costate::p_v(p0) + cz * costate::p_r(p0);
-                let du_dz = proj * (-prz);
+                let du_dz = proj * dpv_dz;
                 let dgc = du_dz * (acc * cz) + u * (dacc * cz - acc * omega * sz);
                 let dgs = du_dz * (acc * sz) + u * (dacc * sz + acc * omega * cz);
                 out.dic_dt += gc * *wt + dgc * (wt * h * frac);
@@ -123,7 +125,8 @@ pub fn propagate(
     p0: &Costate,
     t: f64,
 ) -> ArcEnd {
-    propagate_offset(omega, thrust, None, 0.0, rule, x0, p0, t)
+    let cs = SubArcCostate::Linear(omega);
+    propagate_offset(omega, &cs, thrust, None, 0.0, rule, x0, p0, t)
 }
 
 /// Propagate a burn over its sub-arcs ([`ArcGravity`]): Eqs. 5.66-5.71 on each, the state
@@ -156,6 +159,7 @@ pub fn propagate_piecewise_from(
         let (x, p) = acc.as_ref().map_or((*x0, *p0), |a| (a.x, a.p));
         let e = propagate_offset(
             s.omega,
+            &gravity.sub_arc(&s),
             thrust,
             gravity.forcing(),
             s.start,
@@ -177,10 +181,12 @@ pub fn propagate_piecewise_from(
     acc.expect("at least one sub-arc")
 }
 
-/// A burn sub-arc of duration `t` starting `t_off` after ignition.
+/// A burn sub-arc of duration `t` starting `t_off` after ignition: the state under the
+/// linear field of frequency `omega` (plus the forcing), the costate by `cs`.
 #[allow(clippy::too_many_arguments)]
 fn propagate_offset(
     omega: f64,
+    cs: &SubArcCostate,
     thrust: &BurnThrust,
     forcing: Option<&Forcing>,
     t_off: f64,
@@ -192,7 +198,7 @@ fn propagate_offset(
     let (s, c) = (omega * t).sin_cos();
     let r0 = x0.fixed_rows::<3>(0).into_owned();
     let v0 = x0.fixed_rows::<3>(3).into_owned();
-    let ig = integrals(omega, thrust, forcing, t_off, rule, p0, t);
+    let ig = integrals(omega, cs, thrust, forcing, t_off, rule, p0, t);
     let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
     let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
     let mut dx_dx0 = Matrix6::zeros();
@@ -215,14 +221,14 @@ fn propagate_offset(
         + omega * c * ig.is
         + c * ig.dic_dt
         + s * ig.dis_dt;
-    let p = costate::propagate(omega, p0, t);
+    let (p, dp_dt, dp_dp0) = cs.at(p0, t);
     ArcEnd {
         x: costate::join(&r, &v),
-        dp_dt: costate::rate(omega, &p),
+        dp_dt,
         p,
         dx_dx0,
         dx_dp0,
-        dp_dp0: costate::transition(omega, t),
+        dp_dp0,
         dx_dt: costate::join(&dr_dt, &dv_dt),
     }
 }
@@ -301,9 +307,24 @@ mod tests {
                 (r, v)
             })
             .collect();
-        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
+        let linear = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
             .with_forcing(Forcing::from_samples(0.025, &states));
-        let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(&g, &thrust, &rule, x, p, t);
+        // The same with the inverse-square costate flow along the reference.
+        let flow = linear
+            .clone()
+            .with_flow(super::super::costate_flow::CostateFlow::from_samples(0.025, &states));
+        for g in [linear, flow] {
+            piecewise_case(&g, &thrust, &rule, &x0, &p0);
+        }
+        // One sub-arc is the plain arc.
+        let u = ArcGravity::uniform(0.95);
+        let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
+        assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
+    }
+
+    fn piecewise_case(g: &ArcGravity, thrust: &BurnThrust, rule: &Milne, x0: &State, p0: &Costate) {
+        let (x0, p0) = (*x0, *p0);
+        let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(g, thrust, rule, x, p, t);
         for &t in &[0.05, 0.26, 0.35] {
             let e = f(&x0, &p0, t);
             let h = 1e-6;
@@ -327,12 +348,8 @@ mod tests {
             );
             assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
             // The costate is the piecewise model's (continuous at the nodes).
-            assert!((e.p - g.costate(&p0, t)).norm() < 1e-13);
+            assert!((e.p - g.costate(&p0, t)).norm() < 1e-12);
         }
-        // One sub-arc is the plain arc.
-        let u = ArcGravity::uniform(0.95);
-        let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
-        assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
     }
 
     #[test]

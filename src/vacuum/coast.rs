@@ -1,6 +1,7 @@
 //! The coast arc (Sec. 5.3.2-5.3.3): the state by the Lagrange f and g coefficients of the
 //! true Kepler problem (Eq. 5.72), the costate by the linear-gravity solution (Eq. 5.66),
-//! as the dissertation prescribes. Partials: the Kepler state transition matrix
+//! as the dissertation prescribes, or (`along_path`) by the inverse-square costate flow
+//! along the reference coast ([`super::costate_flow`]). Partials: the Kepler state transition matrix
 //! (Eqs. 8.18-8.20) and the costate transition; in time, the equations of motion.
 
 use super::burn::{ArcEnd, State};
@@ -10,8 +11,8 @@ use crate::mission::CoastMethod;
 use crate::numerics::kepler::{self, KeplerError};
 use nalgebra::{Matrix6, Vector3};
 
-/// Propagate a coast of duration `t` (mu = 1); the costate over the arc's linear-gravity
-/// sub-arcs.
+/// Propagate a coast of duration `t` (mu = 1); the costate by the arc's costate model
+/// ([`ArcGravity::costate_with_partials`]).
 ///
 /// With [`CoastMethod::Series`] the state comes from the truncated series of Eq. 5.73 and
 /// the partials from the exact universal-variable solution (the difference is the series
@@ -33,14 +34,14 @@ pub fn propagate(
             (s.r, s.v)
         }
     };
-    let p = gravity.costate(p0, t);
+    let (p, dp_dt, dp_dp0) = gravity.costate_with_partials(p0, t);
     Ok(ArcEnd {
         x: costate::join(&r, &v),
         dx_dx0: stm,
         dx_dp0: Matrix6::zeros(),
-        dp_dp0: gravity.transition(t),
+        dp_dp0,
         dx_dt: costate::join(&v, &(-r / r.norm().powi(3))),
-        dp_dt: costate::rate(gravity.omega_at(t), &p),
+        dp_dt,
         p,
     })
 }

@@ -8,7 +8,8 @@
 //! [`super::plan::refine_gravity`].
 
 use super::costate::{self, Costate};
-use nalgebra::{Matrix3, Matrix6, Vector3};
+use super::costate_flow::{self, CostateFlow};
+use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3};
 
 /// The inverse-square field along a reference trajectory of a burn, to turn linear gravity
 /// into the true one along it: the burn flies r'' = -omega^2 r + f(t) + A_T 1_pV with the
@@ -123,6 +124,61 @@ pub struct ArcGravity {
     omegas: Vec<f64>,
     /// The forcing that makes a burn's gravity the true one along a reference trajectory.
     forcing: Option<Forcing>,
+    /// The costate of the inverse-square field along the same reference trajectory; when
+    /// present it replaces Eq. 5.66 on every sub-arc (the frequencies then act on the
+    /// state only).
+    flow: Option<CostateFlow>,
+}
+
+/// The costate model of one sub-arc, from p0 at the sub-arc's start: Eq. 5.66 with the
+/// sub-arc's frequency, or the inverse-square flow p(t_off + z) = Phi(t_off + z)
+/// Phi(t_off)^-1 p0 ([`CostateFlow`]).
+#[derive(Debug, Clone)]
+pub enum SubArcCostate<'a> {
+    Linear(f64),
+    Flow {
+        flow: &'a CostateFlow,
+        t_off: f64,
+        inv: Matrix6<f64>,
+    },
+}
+
+impl SubArcCostate<'_> {
+    /// p(z), dp/dz and dp/dp0 after z from p0.
+    pub fn at(&self, p0: &Costate, z: f64) -> (Costate, Costate, Matrix6<f64>) {
+        match self {
+            SubArcCostate::Linear(w) => {
+                let m = costate::transition(*w, z);
+                let p = m * p0;
+                (p, costate::rate(*w, &p), m)
+            }
+            SubArcCostate::Flow { flow, t_off, inv } => {
+                let (phi, dphi) = flow.at(t_off + z);
+                let m = phi * inv;
+                (m * p0, dphi * (inv * p0), m)
+            }
+        }
+    }
+
+    /// The primer p_V(z), its rate dp_V/dz and dp_V/dp0 (3x6) after z from p0.
+    pub fn primer(&self, p0: &Costate, z: f64) -> (Vector3<f64>, Vector3<f64>, Matrix3x6<f64>) {
+        match self {
+            SubArcCostate::Linear(w) => {
+                let (pv, d) = costate::primer(*w, p0, z);
+                let (s, c) = (w * z).sin_cos();
+                // p_V' = -p_r (Eq. 4.7), p_r(z) from Eq. 5.66.
+                let pr = w * s * costate::p_v(p0) + c * costate::p_r(p0);
+                (pv, -pr, d)
+            }
+            SubArcCostate::Flow { flow, t_off, inv } => {
+                let (phi, dphi) = flow.at(t_off + z);
+                let m = inv * p0;
+                let pv = phi.fixed_view::<3, 6>(3, 0) * m;
+                let dpv = dphi.fixed_view::<3, 6>(3, 0) * m;
+                (pv, dpv, phi.fixed_view::<3, 6>(3, 0) * inv)
+            }
+        }
+    }
 }
 
 /// One sub-arc over [start, end] of local time with frequency omega.
@@ -140,6 +196,7 @@ impl ArcGravity {
             starts: vec![0.0],
             omegas: vec![omega],
             forcing: None,
+            flow: None,
         }
     }
 
@@ -151,6 +208,7 @@ impl ArcGravity {
             starts,
             omegas,
             forcing: None,
+            flow: None,
         }
     }
 
@@ -161,6 +219,43 @@ impl ArcGravity {
 
     pub fn forcing(&self) -> Option<&Forcing> {
         self.forcing.as_ref()
+    }
+
+    /// The same model with the costate of the inverse-square field along a reference
+    /// trajectory in place of Eq. 5.66.
+    pub fn with_flow(self, flow: Option<CostateFlow>) -> Self {
+        Self { flow, ..self }
+    }
+
+    pub fn flow(&self) -> Option<&CostateFlow> {
+        self.flow.as_ref()
+    }
+
+    /// The costate model of sub-arc `span`.
+    pub fn sub_arc(&self, span: &Span) -> SubArcCostate<'_> {
+        match &self.flow {
+            Some(flow) => SubArcCostate::Flow {
+                flow,
+                t_off: span.start,
+                inv: costate_flow::inverse_at(flow, span.start),
+            },
+            None => SubArcCostate::Linear(span.omega),
+        }
+    }
+
+    /// Costate after t from p0 at local time 0, its rate in t and dp/dp0.
+    pub fn costate_with_partials(&self, p0: &Costate, t: f64) -> (Costate, Costate, Matrix6<f64>) {
+        match &self.flow {
+            Some(flow) => {
+                let (m, dm) = costate_flow::between(flow, 0.0, t);
+                (m * p0, dm * p0, m)
+            }
+            None => {
+                let m = self.transition(t);
+                let p = m * p0;
+                (p, costate::rate(self.omega_at(t), &p), m)
+            }
+        }
     }
 
     /// The forcing f(t) and f'(t) at local time t (zero without one).
@@ -221,6 +316,9 @@ impl ArcGravity {
 
     /// Costate at t0 + t from p at local time t0.
     pub fn costate_between(&self, p: &Costate, t0: f64, t: f64) -> Costate {
+        if let Some(flow) = &self.flow {
+            return costate_flow::between(flow, t0, t0 + t).0 * p;
+        }
         self.spans_from(t0, t)
             .iter()
             .fold(*p, |p, s| costate::propagate(s.omega, &p, s.end - s.start))
@@ -232,8 +330,12 @@ impl ArcGravity {
         self.omegas[n]
     }
 
-    /// Costate transition over [0, t] (Eq. 5.66 chained over the sub-arcs).
+    /// Costate transition over [0, t] (Eq. 5.66 chained over the sub-arcs, or the
+    /// inverse-square flow).
     pub fn transition(&self, t: f64) -> Matrix6<f64> {
+        if let Some(flow) = &self.flow {
+            return costate_flow::between(flow, 0.0, t).0;
+        }
         self.spans(t).iter().fold(Matrix6::identity(), |m, s| {
             costate::transition(s.omega, s.end - s.start) * m
         })
@@ -241,6 +343,9 @@ impl ArcGravity {
 
     /// Costate after t from p0.
     pub fn costate(&self, p0: &Costate, t: f64) -> Costate {
+        if self.flow.is_some() {
+            return self.transition(t) * p0;
+        }
         self.spans(t)
             .iter()
             .fold(*p0, |p, s| costate::propagate(s.omega, &p, s.end - s.start))
@@ -259,6 +364,7 @@ impl ArcGravity {
             starts,
             omegas: self.omegas[first..].to_vec(),
             forcing: self.forcing.clone().map(|f| Forcing { t0: f.t0 - t0, ..f }),
+            flow: self.flow.as_ref().map(|f| f.after(t0)),
         }
     }
 }

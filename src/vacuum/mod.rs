@@ -4,6 +4,8 @@
 //! mu = 1, accelerations in g0, masses in kg, mass flow in kg per unit time.
 //!
 //! - [`costate`]: the analytical costate of Eq. 5.66 under linear gravity (Eq. 4.2).
+//! - [`costate_flow`]: the costate of the inverse-square field along a reference
+//!   trajectory (the `along_path` gravity model).
 //! - [`quadrature`]: composite Milne rule of Eq. 5.71.
 //! - [`thrust`]: thrust-acceleration history of a burn, with the constant-acceleration
 //!   arc of Sec. 4.3.2.
@@ -20,6 +22,7 @@
 pub mod burn;
 pub mod coast;
 pub mod costate;
+pub mod costate_flow;
 pub mod elements_target;
 pub mod gravity;
 pub mod guess;

@@ -3,6 +3,7 @@
 //! initial guess ladder of [`super::guess`], and the Newton solve of [`super::newton`].
 
 use super::burn::State;
+use super::costate_flow::CostateFlow;
 use super::gravity::{ArcGravity, Forcing};
 use super::guess;
 use super::newton::{self, NewtonReport};
@@ -318,8 +319,11 @@ fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
 /// split into equal sub-arcs by the rule of [`MAX_SUBARC_S`] (never fewer than `previous`
 /// has, so the refinement settles) and given the [`Forcing`] of its own trajectory, so that
 /// its state flies the inverse-square field; each coast one arc (its state is the exact
-/// Kepler solution, Eq. 5.72: its frequency acts on the costate only); the frequency of
-/// each (sub-)arc balanced on its radius history ([`balanced_omega`]).
+/// Kepler solution, Eq. 5.72); the frequency of each (sub-)arc balanced on its radius
+/// history ([`balanced_omega`]). Every arc, burn or coast, also gets the
+/// [`CostateFlow`] of its trajectory: its costate is that of the inverse-square field
+/// (Eq. 4.7 with the gravity gradient along the path), so that at the fixed point the
+/// necessary conditions are those of the inverse-square problem.
 pub fn refine_gravity(
     problem: &Problem,
     z: &DVector<f64>,
@@ -353,22 +357,28 @@ pub fn refine_gravity(
             let omegas = (0..pieces)
                 .map(|j| balanced_omega(&samples, starts[j], d * (j + 1) as f64 / pieces as f64))
                 .collect();
+            let rv: Vec<_> = states
+                .iter()
+                .map(|(_, x)| {
+                    (
+                        x.fixed_rows::<3>(0).into_owned(),
+                        x.fixed_rows::<3>(3).into_owned(),
+                    )
+                })
+                .collect();
+            let whole = states.len() == SAMPLES + 1;
             let forcing = match problem.arcs[k] {
-                Arc::Burn { .. } if states.len() == SAMPLES + 1 => {
-                    let rv: Vec<_> = states
-                        .iter()
-                        .map(|(_, x)| {
-                            (
-                                x.fixed_rows::<3>(0).into_owned(),
-                                x.fixed_rows::<3>(3).into_owned(),
-                            )
-                        })
-                        .collect();
-                    Forcing::from_samples(d / SAMPLES as f64, &rv)
-                }
+                Arc::Burn { .. } if whole => Forcing::from_samples(d / SAMPLES as f64, &rv),
                 _ => None,
             };
-            ArcGravity::new(starts, omegas).with_forcing(forcing)
+            let flow = if whole {
+                CostateFlow::from_samples(d / SAMPLES as f64, &rv)
+            } else {
+                None
+            };
+            ArcGravity::new(starts, omegas)
+                .with_forcing(forcing)
+                .with_flow(flow)
         })
         .collect()
 }
@@ -400,7 +410,12 @@ fn gravity_change(a: &[ArcGravity], b: &[ArcGravity], durs: &[f64]) -> f64 {
                 (None, None) => 0.0,
                 _ => 1.0,
             };
-            w.max(s).max(f)
+            let c = match (ga.flow(), gb.flow()) {
+                (Some(x), Some(y)) => x.distance(y),
+                (None, None) => 0.0,
+                _ => 1.0,
+            };
+            w.max(s).max(f).max(c)
         })
         .fold(0.0, f64::max)
 }

@@ -419,6 +419,30 @@ mod tests {
     use super::*;
     use crate::mission::TargetKind;
 
+    /// 17 states every 0.05 on a circle of radius `a` (a reference trajectory).
+    fn circle(a: f64) -> Vec<(nalgebra::Vector3<f64>, nalgebra::Vector3<f64>)> {
+        (0..=16)
+            .map(|i| {
+                let t = 0.05 * i as f64;
+                let r = nalgebra::Vector3::new(t.cos(), 0.2, t.sin()) * a;
+                let v = nalgebra::Vector3::new(-t.sin(), 0.0, t.cos()) * a;
+                (r, v)
+            })
+            .collect()
+    }
+
+    /// [`bcb`] with the inverse-square costate flow on every arc (the `along_path`
+    /// costate), so that the Jacobian test covers its partials.
+    fn bcb_with_flow(kind: TargetKind) -> Problem {
+        use super::super::costate_flow::CostateFlow;
+        let mut pb = bcb(kind);
+        for (a, radius) in pb.arcs.iter_mut().zip([1.01, 1.02, 1.03]) {
+            let g = a.gravity().clone();
+            a.set_gravity(g.with_flow(CostateFlow::from_samples(0.05, &circle(radius))));
+        }
+        pb
+    }
+
     /// Burn-coast-burn from the Sec. 6.2 start state (nondimensional), 32 unknowns.
     fn bcb(kind: TargetKind) -> Problem {
         let thrust2 = BurnThrust {
@@ -452,19 +476,11 @@ mod tests {
                     // Two sub-arcs and a forcing (a reference circle of radius 1.03), so
                     // the Jacobian test covers the p_V . f terms of H(tau_f) and of the
                     // coast switching condition.
-                    gravity: ArcGravity::new(vec![0.0, 0.12], vec![0.96, 0.955]).with_forcing(
-                        super::super::gravity::Forcing::from_samples(
+                    gravity: ArcGravity::new(vec![0.0, 0.12], vec![0.96, 0.955])
+                        .with_forcing(super::super::gravity::Forcing::from_samples(
                             0.05,
-                            &(0..=16)
-                                .map(|i| {
-                                    let t = 0.05 * i as f64;
-                                    let r = nalgebra::Vector3::new(t.cos(), 0.2, t.sin()) * 1.03;
-                                    let v = nalgebra::Vector3::new(-t.sin(), 0.0, t.cos());
-                                    (r, v)
-                                })
-                                .collect::<Vec<_>>(),
-                        ),
-                    ),
+                            &circle(1.03),
+                        )),
                 },
             ],
             target: TerminalTarget::new(
@@ -495,8 +511,11 @@ mod tests {
                 C::ArgPerigee(0.5),
             ],
         );
-        for kind in [TargetKind::Four, TargetKind::Five, TargetKind::Elements] {
-            let mut pb = bcb(kind);
+        let cases = [TargetKind::Four, TargetKind::Five, TargetKind::Elements]
+            .into_iter()
+            .flat_map(|k| [(k, false), (k, true)]);
+        for (kind, flow) in cases {
+            let mut pb = if flow { bcb_with_flow(kind) } else { bcb(kind) };
             if kind == TargetKind::Elements {
                 pb.target = general.clone();
             }
