@@ -165,7 +165,7 @@ fn defaults_are_applied() {
     assert_eq!(m.atmosphere, Atmosphere::Us76);
     assert!(m.vacuum.coast);
     assert_eq!(m.vacuum.coast_method, CoastMethod::Universal);
-    assert_eq!(m.vacuum.gravity_reference, GravityReference::PerArc);
+    assert_eq!(m.vacuum.gravity_reference, GravityReference::AlongPath);
     assert_eq!(
         (
             m.vacuum.milne_panels,

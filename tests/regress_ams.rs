@@ -29,27 +29,30 @@ fn check_rows(name: &str, rows: &[(f64, f64, f64, f64, f64)]) -> Vec<(f64, f64, 
         let p = plan_at(name, alt, &[]);
         let s = &p.summary;
         assert!(s.converged);
-        // Final mass: the issue asks for 0.3 % of the optima; the per-arc linear gravity
-        // lands within 0.02 % (measured 0.004-0.008 %), so 0.02 % is asserted.
+        // Final mass: the issue asks for 0.3 % of the optima; the default model (the true
+        // field along the path, state and costate: docs/model.md Sec. 10) lands within
+        // 0.05 kg (the optima are given to 0.1 kg; per-arc linear gravity was +0.002 to
+        // +0.008 % above them), so 1e-5 (0.4 kg) is asserted.
         let dm = rel(s.final_mass_kg, m_ref);
         assert!(
-            dm.abs() < 2e-4,
+            dm.abs() < 1e-5,
             "{name} {alt} km: m = {:.2} vs optimum {m_ref} ({:+.4} %)",
             s.final_mass_kg,
             dm * 100.0
         );
-        // Stage-3 burn: 0.5 s is 6.9 kg of stage-3 propellant (13.75 kg/s), 0.02 % of
-        // m(tau_f): the same bound as the mass.
+        // Stage-3 burn: 0.03 s is 0.4 kg of stage-3 propellant (13.75 kg/s), the bound of
+        // the mass (measured within 0.005 s of the optimum's).
         assert!(
-            (s.stage3_burn_s - burn_ref).abs() < 0.5,
+            (s.stage3_burn_s - burn_ref).abs() < 0.03,
             "{name} {alt} km: burn {:.2} vs {burn_ref}",
             s.stage3_burn_s
         );
         // Coast: the final mass is flat in the coast time near the optimum
-        // (docs/reference-optima.md); a 10 s band is where the measured mass stays within the
-        // 0.02 % above. Measured offsets: +4.0 to +5.2 s.
+        // (docs/reference-optima.md), so the coast is the least determined number; measured
+        // within 0.06 s of the optimum's (per-arc linear gravity: +4.0 to +5.2 s). 0.5 s is
+        // asserted.
         assert!(
-            (s.coast_s - coast_ref).abs() < 10.0,
+            (s.coast_s - coast_ref).abs() < 0.5,
             "{name} {alt} km: coast {:.2} vs {coast_ref}",
             s.coast_s
         );
@@ -73,9 +76,9 @@ fn check_rows(name: &str, rows: &[(f64, f64, f64, f64, f64)]) -> Vec<(f64, f64, 
         }
         // Truth check: the plan flown open loop under inverse-square gravity. Same burn
         // times, so the same mass (1 kg: depletion located to 1e-12 s, cut-off at tau_f);
-        // the linear-gravity error shows in the insertion: measured 0.7-2.2 km low and
-        // 0.5-1.6 m/s fast, growing with altitude. Pinned at 3 km / 2 m/s / 0.002 deg so a
-        // change in the arcs or the truth model is noticed.
+        // the insertion lands on the orbit: measured within 0.2 m and 0.4 mm/s (per-arc
+        // linear gravity: 0.7-2.2 km low and 0.5-1.6 m/s fast). The 50 m / 0.05 m/s of
+        // issue 14 are asserted (tests/truth_check_accuracy.rs pins 1 m / 1 mm/s).
         let t = s.truth_check.as_ref().expect("plan runs the truth check");
         assert!(
             (t.final_mass_kg - s.final_mass_kg).abs() < 1.0,
@@ -83,8 +86,8 @@ fn check_rows(name: &str, rows: &[(f64, f64, f64, f64, f64)]) -> Vec<(f64, f64, 
             t.final_mass_kg
         );
         assert!(
-            t.errors.dr_m.expect("four/five target").abs() < 3000.0
-                && t.errors.dv_mps.expect("four/five target").abs() < 2.0,
+            t.errors.dr_m.expect("four/five target").abs() < 50.0
+                && t.errors.dv_mps.expect("four/five target").abs() < 0.05,
             "{name} {alt}: truth {:?}",
             t.errors
         );

@@ -1,7 +1,7 @@
 //! Plans whose truth flight lands on the orbit (issue 14, item 5) and the whole-second arc
 //! defect (item 6): the open-loop truth check (the planned steering flown by the truth
 //! simulator under inverse-square gravity) against the target, with the vacuum burns on
-//! `vacuum.gravity_reference = "along_path"` (README, "Sub-arcs and forcing").
+//! `vacuum.gravity_reference = "along_path"`, the default (docs/model.md, Sec. 10).
 
 mod common;
 use ascent::app::plan::plan;
@@ -13,7 +13,8 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The gravity model under test: `vacuum.gravity_reference = "along_path"`.
+/// The gravity model under test: `vacuum.gravity_reference = "along_path"` (the default,
+/// set explicitly so that this file keeps testing it if the default changes).
 const ALONG: &str = "vacuum.gravity_reference=\"along_path\"";
 
 fn load(path: &Path) -> Mission {
@@ -151,34 +152,48 @@ fn a_whole_second_vacuum_segment_plans_and_samples_each_instant_once() {
     check_within("whole-second", &m, &t.insertion, &t.errors);
 }
 
-/// README's vacuum regression tables with `along_path`: Missions 1 and 2 against the
-/// independent optima (direct method, true gravity, this model). The plan's state flies the
-/// inverse-square field, so it cannot beat the optimum: it sits at or below it (measured
-/// -0.002 % at 152 km to -0.034 % at 550 km, the gap growing with the coast: what remains
-/// is the costate's linear gravity, Eq. 4.7). Pinned: this solver's masses to 0.01 kg and
-/// burns to 0.01 s; at most the optimum's 0.1 kg rounding above it; the insertion of the
-/// truth flight within 1 m and 1 mm/s.
+/// README's vacuum regression tables with the default `along_path` model: Missions 1 and 2
+/// against the independent optima (direct method, true gravity, this model). The state
+/// flies the inverse-square field and the costate is that of the inverse-square field along
+/// the path (docs/model.md, Sec. 10), so the plan is the optimum of the same problem: every
+/// mass within 0.05 kg of the optimum (given to 0.1 kg), every stage-3 burn within 0.01 s and
+/// every coast within 0.06 s of the optimum's (given to 0.1 s). With the costate of linear
+/// gravity (Eq. 4.7) in its place the masses sat 0.9-12.6 kg below (-0.002 % at 152 km to
+/// -0.034 % at 550 km), the burns 0.07-0.92 s long. Pinned: this solver's masses to 0.01 kg,
+/// burns and coasts to 0.01 s; the truth flight's insertion within 1 m and 1 mm/s.
 #[test]
-fn vacuum_regression_rows_sit_at_or_just_below_the_optima() {
-    // (mission, altitude km, optimum m(tau_f) kg, optimum burn s, pinned m kg, pinned burn s)
-    let rows: [(&str, f64, f64, f64, f64, f64); 9] = [
-        ("ch6-m1", 152.383325, 38913.7, 151.73, 38912.809, 151.80),
-        ("ch6-m1", 251.883325, 38441.5, 186.07, 38438.852, 186.27),
-        ("ch6-m1", 351.383325, 37980.9, 219.57, 37975.759, 219.94),
-        ("ch6-m1", 450.883325, 37519.3, 253.14, 37510.939, 253.75),
-        ("ch6-m1", 550.383325, 37052.1, 287.12, 37039.487, 288.04),
-        ("ch6-m2", 185.2, 38768.2, 162.31, 38766.551, 162.43),
-        ("ch6-m2", 285.2, 38329.0, 194.25, 38325.457, 194.51),
-        ("ch6-m2", 385.2, 37877.8, 227.07, 37871.552, 227.52),
-        ("ch6-m2", 485.2, 37417.9, 260.51, 37408.260, 261.22),
+fn vacuum_regression_rows_sit_at_the_optima() {
+    // (mission, altitude km, optimum m kg, optimum burn s, optimum coast s, pinned m kg,
+    // pinned burn s, pinned coast s)
+    type Row = (&'static str, f64, f64, f64, f64, f64, f64, f64);
+    let rows: [Row; 9] = [
+        ("ch6-m1", 152.383325, 38913.7, 151.73, 236.8, 38913.691, 151.732, 236.814),
+        ("ch6-m1", 251.883325, 38441.5, 186.07, 374.2, 38441.523, 186.071, 374.169),
+        ("ch6-m1", 351.383325, 37980.9, 219.57, 446.6, 37980.921, 219.569, 446.547),
+        ("ch6-m1", 450.883325, 37519.3, 253.14, 490.5, 37519.344, 253.139, 490.447),
+        ("ch6-m1", 550.383325, 37052.1, 287.12, 517.9, 37052.059, 287.123, 517.871),
+        ("ch6-m2", 185.2, 38768.2, 162.31, 312.2, 38768.187, 162.314, 312.181),
+        ("ch6-m2", 285.2, 38329.0, 194.25, 408.4, 38329.025, 194.253, 408.369),
+        ("ch6-m2", 385.2, 37877.8, 227.07, 466.1, 37877.773, 227.071, 466.056),
+        ("ch6-m2", 485.2, 37417.9, 260.51, 502.4, 37417.927, 260.514, 502.346),
     ];
-    for (name, alt, m_opt, burn_opt, m_pin, burn_pin) in rows {
+    for (name, alt, m_opt, burn_opt, coast_opt, m_pin, burn_pin, coast_pin) in rows {
         let p = common::plan_at(name, alt, &[ALONG]);
         let s = &p.summary;
         assert!(
-            s.final_mass_kg < m_opt + 0.1,
-            "{name} {alt}: {} above optimum",
+            (s.final_mass_kg - m_opt).abs() < 0.05,
+            "{name} {alt}: m {:.3} vs optimum {m_opt}",
             s.final_mass_kg
+        );
+        assert!(
+            (s.stage3_burn_s - burn_opt).abs() < 0.01,
+            "{name} {alt}: burn {:.3} vs optimum {burn_opt}",
+            s.stage3_burn_s
+        );
+        assert!(
+            (s.coast_s - coast_opt).abs() < 0.06,
+            "{name} {alt}: coast {:.3} vs optimum {coast_opt}",
+            s.coast_s
         );
         assert!(
             (s.final_mass_kg - m_pin).abs() < 0.01,
@@ -186,13 +201,11 @@ fn vacuum_regression_rows_sit_at_or_just_below_the_optima() {
             s.final_mass_kg
         );
         assert!(
-            (s.stage3_burn_s - burn_pin).abs() < 0.01,
-            "{name} {alt}: burn {:.3} vs pinned {burn_pin}",
-            s.stage3_burn_s
+            (s.stage3_burn_s - burn_pin).abs() < 0.01 && (s.coast_s - coast_pin).abs() < 0.01,
+            "{name} {alt}: burn {:.3} coast {:.3} vs pinned {burn_pin} {coast_pin}",
+            s.stage3_burn_s,
+            s.coast_s
         );
-        // The longer burn is the propellant of the mass gap (13.75 kg/s).
-        let dm_burn = (s.stage3_burn_s - burn_opt) * 13.75;
-        assert!(dm_burn > 0.0 && dm_burn < 1.2 * (m_opt - s.final_mass_kg) + 1.0);
         let e = &s.truth_check.as_ref().expect("truth check").errors;
         let (dr, dv) = (e.dr_m.expect("four/five"), e.dv_mps.expect("four/five"));
         assert!(dr.abs() < 1.0 && dv.abs() < 1e-3, "{name} {alt}: {e:?}");

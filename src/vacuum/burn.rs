@@ -75,12 +75,15 @@ fn integrals(
     );
     edges.push(t);
     let last = edges.len() - 2;
+    // The p0-partials are summed in the coordinates q of the costate model and mapped
+    // back to p0 once (linear in q: d/dp0 = (d/dq) dq/dp0).
+    let q = cs.coordinates(p0);
     for (k, w) in edges.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
         let h = b - a;
         for (frac, wt) in rule.fractions.iter().zip(&rule.weights) {
             let z = a + frac * h;
-            let (pv, dpv_dz, dpv) = cs.primer(p0, z);
+            let (pv, dpv_dz, dpv) = cs.primer(&q, z);
             let n = pv.norm();
             let u = pv / n;
             let proj = (Matrix3::identity() - u * u.transpose()) / n;
@@ -90,9 +93,9 @@ fn integrals(
             let gs = u * (acc * sz);
             out.ic += gc * (wt * h);
             out.is += gs * (wt * h);
-            let du_dp0 = proj * dpv;
-            out.dic_dp0 += du_dp0 * (acc * cz * wt * h);
-            out.dis_dp0 += du_dp0 * (acc * sz * wt * h);
+            let du_dq = proj * dpv;
+            out.dic_dp0 += du_dq * (acc * cz * wt * h);
+            out.dis_dp0 += du_dq * (acc * sz * wt * h);
             // The known forcing (no dependence on p0).
             let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |f| {
                 f.at(t_off + z, omega)
@@ -113,6 +116,8 @@ fn integrals(
             }
         }
     }
+    out.dic_dp0 = cs.to_p0(&out.dic_dp0);
+    out.dis_dp0 = cs.to_p0(&out.dis_dp0);
     out
 }
 

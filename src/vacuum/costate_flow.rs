@@ -15,10 +15,10 @@
 //! Phi^T J Phi = J; for a coast on a Kepler orbit Phi is the inverse transpose of the
 //! state transition matrix (p . dx is constant along the flow). Both are tested below.
 
-use nalgebra::{Matrix3, Matrix6, Vector3};
+use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3};
 
 /// RK4 steps per stored sample of Phi.
-const STEPS_PER_SAMPLE: usize = 2;
+const STEPS_PER_SAMPLE: usize = 1;
 /// Stored samples of Phi per interval of the reference samples.
 const SAMPLES_PER_INTERVAL: usize = 4;
 
@@ -109,32 +109,58 @@ impl CostateFlow {
         out.phi.iter().all(|m| m.iter().all(|v| v.is_finite())).then_some(out)
     }
 
-    /// Phi(t) and Phi'(t) at local time t (cubic Hermite between samples; past the ends
-    /// the end cubics are extrapolated).
-    pub fn at(&self, t: f64) -> (Matrix6<f64>, Matrix6<f64>) {
+    /// The sample interval holding t and the cubic Hermite weights there: (i, value
+    /// weights of Phi_i, Phi'_i, Phi_i+1, Phi'_i+1, derivative weights of Phi_i - Phi_i+1,
+    /// Phi'_i, Phi'_i+1). Past the ends the end cubics are extrapolated.
+    fn weights(&self, t: f64) -> (usize, [f64; 4], [f64; 3]) {
         let n = self.phi.len() - 1;
         let x = (t - self.t0) / self.h;
         let i = (x.floor().max(0.0) as usize).min(n - 1);
         let s = x - i as f64;
         let h = self.h;
         let (s2, s3) = (s * s, s * s * s);
-        let (a0, b0, a1, b1) = (
-            2.0 * s3 - 3.0 * s2 + 1.0,
-            (s3 - 2.0 * s2 + s) * h,
-            -2.0 * s3 + 3.0 * s2,
-            (s3 - s2) * h,
-        );
-        let (da0, db0, db1) = (
-            (6.0 * s2 - 6.0 * s) / h,
-            3.0 * s2 - 4.0 * s + 1.0,
-            3.0 * s2 - 2.0 * s,
-        );
+        (
+            i,
+            [
+                2.0 * s3 - 3.0 * s2 + 1.0,
+                (s3 - 2.0 * s2 + s) * h,
+                -2.0 * s3 + 3.0 * s2,
+                (s3 - s2) * h,
+            ],
+            [
+                (6.0 * s2 - 6.0 * s) / h,
+                3.0 * s2 - 4.0 * s + 1.0,
+                3.0 * s2 - 2.0 * s,
+            ],
+        )
+    }
+
+    /// Phi(t) and Phi'(t) at local time t (cubic Hermite between samples; past the ends
+    /// the end cubics are extrapolated).
+    pub fn at(&self, t: f64) -> (Matrix6<f64>, Matrix6<f64>) {
+        let (i, [a0, b0, a1, b1], [da0, db0, db1]) = self.weights(t);
         let (p0, d0, p1, d1) = (&self.phi[i], &self.dphi[i], &self.phi[i + 1], &self.dphi[i + 1]);
         let mut v = Matrix6::zeros();
         let mut dv = Matrix6::zeros();
         for k in 0..36 {
             v[k] = a0 * p0[k] + b0 * d0[k] + a1 * p1[k] + b1 * d1[k];
             dv[k] = da0 * (p0[k] - p1[k]) + db0 * d0[k] + db1 * d1[k];
+        }
+        (v, dv)
+    }
+
+    /// The p_V rows of Phi(t) and Phi'(t) (3x6 each): [`Self::at`] for the primer alone.
+    pub fn primer_rows(&self, t: f64) -> (Matrix3x6<f64>, Matrix3x6<f64>) {
+        let (i, [a0, b0, a1, b1], [da0, db0, db1]) = self.weights(t);
+        let (p0, d0, p1, d1) = (&self.phi[i], &self.dphi[i], &self.phi[i + 1], &self.dphi[i + 1]);
+        let mut v = Matrix3x6::zeros();
+        let mut dv = Matrix3x6::zeros();
+        for c in 0..6 {
+            for r in 0..3 {
+                let k = (r + 3, c);
+                v[(r, c)] = a0 * p0[k] + b0 * d0[k] + a1 * p1[k] + b1 * d1[k];
+                dv[(r, c)] = da0 * (p0[k] - p1[k]) + db0 * d0[k] + db1 * d1[k];
+            }
         }
         (v, dv)
     }
@@ -147,8 +173,8 @@ impl CostateFlow {
         }
     }
 
-    /// Largest entry-wise difference of Phi at the samples of two flows sampled alike
-    /// (1 if they are not).
+    /// Largest entry-wise difference of Phi at the reference sample times of two flows
+    /// sampled alike (1 if they are not).
     pub fn distance(&self, other: &Self) -> f64 {
         if self.phi.len() != other.phi.len() || self.t0 != other.t0 {
             return 1.0;
@@ -156,6 +182,7 @@ impl CostateFlow {
         self.phi
             .iter()
             .zip(&other.phi)
+            .step_by(SAMPLES_PER_INTERVAL)
             .map(|(a, b)| (a - b).amax())
             .fold(0.0, f64::max)
     }
@@ -237,6 +264,10 @@ mod tests {
             assert!((a - d).amax() < 1e-7, "t {t}: {}", (a - d).amax());
         }
         assert_eq!(f.at(0.0).0, Matrix6::identity());
+        let (v, dv) = f.primer_rows(0.37);
+        let (p, d) = f.at(0.37);
+        assert_eq!(v, p.fixed_view::<3, 6>(3, 0).into_owned());
+        assert_eq!(dv, d.fixed_view::<3, 6>(3, 0).into_owned());
     }
 
     #[test]

@@ -160,23 +160,38 @@ impl SubArcCostate<'_> {
         }
     }
 
-    /// The primer p_V(z), its rate dp_V/dz and dp_V/dp0 (3x6) after z from p0.
-    pub fn primer(&self, p0: &Costate, z: f64) -> (Vector3<f64>, Vector3<f64>, Matrix3x6<f64>) {
+    /// The coordinates q of p0 in which [`Self::primer`] is linear with a cheap matrix:
+    /// p0 itself under Eq. 5.66, Phi(t_off)^-1 p0 under the flow.
+    pub fn coordinates(&self, p0: &Costate) -> Costate {
+        match self {
+            SubArcCostate::Linear(_) => *p0,
+            SubArcCostate::Flow { inv, .. } => inv * p0,
+        }
+    }
+
+    /// The primer p_V(z), its rate dp_V/dz and dp_V/dq (3x6) after z, from the
+    /// coordinates q = [`Self::coordinates`] of p0 (d/dp0 = [`Self::to_p0`] of d/dq).
+    pub fn primer(&self, q: &Costate, z: f64) -> (Vector3<f64>, Vector3<f64>, Matrix3x6<f64>) {
         match self {
             SubArcCostate::Linear(w) => {
-                let (pv, d) = costate::primer(*w, p0, z);
+                let (pv, d) = costate::primer(*w, q, z);
                 let (s, c) = (w * z).sin_cos();
                 // p_V' = -p_r (Eq. 4.7), p_r(z) from Eq. 5.66.
-                let pr = w * s * costate::p_v(p0) + c * costate::p_r(p0);
+                let pr = w * s * costate::p_v(q) + c * costate::p_r(q);
                 (pv, -pr, d)
             }
-            SubArcCostate::Flow { flow, t_off, inv } => {
-                let (phi, dphi) = flow.at(t_off + z);
-                let m = inv * p0;
-                let pv = phi.fixed_view::<3, 6>(3, 0) * m;
-                let dpv = dphi.fixed_view::<3, 6>(3, 0) * m;
-                (pv, dpv, phi.fixed_view::<3, 6>(3, 0) * inv)
+            SubArcCostate::Flow { flow, t_off, .. } => {
+                let (phi_v, dphi_v) = flow.primer_rows(t_off + z);
+                (phi_v * q, dphi_v * q, phi_v)
             }
+        }
+    }
+
+    /// A derivative with respect to the coordinates q turned into one with respect to p0.
+    pub fn to_p0(&self, d_dq: &Matrix3x6<f64>) -> Matrix3x6<f64> {
+        match self {
+            SubArcCostate::Linear(_) => *d_dq,
+            SubArcCostate::Flow { inv, .. } => d_dq * inv,
         }
     }
 }
