@@ -130,18 +130,20 @@ fn regress_table_6_3_mission_2() {
 /// burn-burn optimum lies 0.5 % (lowest) to 2.6 % (highest) below them, and the truth check
 /// shows these plans reach the orbit under inverse-square gravity (see README, "Tables 6.4
 /// and 6.5"). The assertion pins this solver's own values (0.05 %) and the sign and rough
-/// size of the saving.
+/// size of the saving. Re-measured with the true field along the path (state and costate,
+/// the default): 16.7-117.7 kg below the per-arc linear-gravity values, whose long
+/// low-thrust stage-3 burns were the most optimistic.
 #[test]
 fn regress_tables_6_4_and_6_5_coast_saves_propellant() {
     let cases: [(&str, f64, f64); 8] = [
-        ("ch6-m1", 152.383325, 38653.3),
-        ("ch6-m1", 251.883325, 37463.8),
-        ("ch6-m1", 351.383325, 36427.9),
-        ("ch6-m1", 450.883325, 35555.4),
-        ("ch6-m2", 185.2, 38167.1),
-        ("ch6-m2", 285.2, 37077.3),
-        ("ch6-m2", 385.2, 36124.4),
-        ("ch6-m2", 485.2, 35306.2),
+        ("ch6-m1", 152.383325, 38636.6),
+        ("ch6-m1", 251.883325, 37424.0),
+        ("ch6-m1", 351.383325, 36359.0),
+        ("ch6-m1", 450.883325, 35449.6),
+        ("ch6-m2", 185.2, 38145.0),
+        ("ch6-m2", 285.2, 37030.4),
+        ("ch6-m2", 385.2, 36045.6),
+        ("ch6-m2", 485.2, 35188.5),
     ];
     let mut last_saving = 0.0;
     for (i, &(name, alt, m_bb)) in cases.iter().enumerate() {

@@ -57,7 +57,8 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
         let out = plan(&m).unwrap_or_else(|e| panic!("{solver}: {e}"));
         let s = &out.summary;
         assert!(s.converged);
-        // Measured (100 nodes, both solvers): 7528.854 kg, 924.175 s.
+        // Measured (100 nodes, both solvers): 7529.343 kg, 924.155 s (7528.854 kg,
+        // 924.175 s with per-arc linear gravity in the vacuum arc).
         assert!(
             (s.final_mass_kg - PUBLISHED_MASS_KG).abs() < 1.0,
             "{solver}: m(t_f) {} kg",
@@ -78,6 +79,15 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
         assert!((ins.eccentricity - 0.7308).abs() < 1e-7, "{ins:?}");
         assert!((ins.inclination_deg - 28.5).abs() < 1e-6, "{ins:?}");
         assert!((ins.arg_perigee_deg - 130.5).abs() < 1e-5, "{ins:?}");
+        // The truth check's vacuum part (the planned stage-2 burn flown open loop from the
+        // planned x(tau_1) under inverse-square gravity) lands on the orbit: measured
+        // da 28.5 m (with per-arc linear gravity -4.2 km). The whole check (6.1 km at
+        // 100 nodes, 1.45 km at 200, 0.30 km at 400) is the atmospheric grid's
+        // second-order error at tau_1 (0.24, 0.055, 0.012 m/s), not the vacuum model's.
+        let t = s.truth_check.as_ref().expect("plan runs the truth check");
+        let v = t.vacuum_only.as_ref().expect("lift-off: the vacuum part alone");
+        let da = v.da_m.expect("a is constrained");
+        assert!(da.abs() < 50.0, "{solver}: vacuum part da {da:.1} m");
         // profile.csv has a row at each atmospheric staging, 75.2 s and 150.4 s.
         for t in [75.2, 150.4] {
             assert!(
@@ -91,7 +101,9 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
 #[test]
 fn the_final_mass_converges_with_the_node_count() {
     // Nodes on the staging events (75.2 s, 150.4 s): the midpoint rule keeps its second
-    // order. Measured (FD): 100 nodes 7528.854 kg, 200 7529.135 kg, 400 7529.204 kg.
+    // order. Measured (FD): 100 nodes 7529.343 kg, 200 7529.620 kg, 400 7529.688 kg (the
+    // Richardson extrapolation of the last two, 7529.711 kg, is the published optimum;
+    // with per-arc linear gravity: 7528.854, 7529.135, 7529.204 kg).
     let mass = |n: usize| {
         let set = format!("endo.nodes={n}");
         let m = common::mission("delta3", &["endo.solver=fd", &set]);
