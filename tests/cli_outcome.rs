@@ -119,11 +119,13 @@ fn the_plan_truth_check_records_and_warns_but_exits_0() {
         json(&out.join("summary.json"))["truth_check"]["within_tolerance"],
         true
     );
-    // The open-loop check leaves the insertion ~0.7 km low: outside a 100 m tolerance.
+    // The open-loop check leaves the insertion 0.07 m low (the vacuum model's quadrature
+    // and interpolation error; 0.7 km under per-arc linear gravity): outside a 1 cm
+    // tolerance.
     let st = ascent()
         .arg("plan")
         .arg(mission("ch6-m1.toml"))
-        .args(["--set", "truth.check_tolerance.radius_m=100", "-o"])
+        .args(["--set", "truth.check_tolerance.radius_m=0.01", "-o"])
         .arg(&out)
         .output()
         .unwrap();

@@ -105,10 +105,14 @@ fn without_any_re_plan_after_the_first_the_flight_is_open_loop_but_completes() {
     let s = &out.summary;
     assert_eq!(s.cycles.failures, s.cycles.count - 1);
     assert!(s.cycles.count > 500, "every cycle until the end game tried");
-    // The first plan flown open loop: the linear-gravity error of the plan remains
-    // (measured dr -688.9 m, dV +0.82 m/s, as the truth check of `ascent plan`: -689 m),
-    // but the energy cut-off still fixes a.
-    assert!(s.errors.delta_r_m.abs() > 10.0, "{:?}", s.errors);
+    // The first plan flown open loop: it lands as the truth check of `ascent plan` does
+    // (measured dr 0.010 m, dV -1.2e-5 m/s; with per-arc linear gravity the plan's error
+    // remained, dr -688.9 m, dV +0.82 m/s), and the energy cut-off fixes a.
+    assert!(
+        s.errors.delta_r_m.abs() < 50.0 && s.errors.delta_v_mps.abs() < 0.05,
+        "{:?}",
+        s.errors
+    );
     let c = ascent::fly::EnergyCutoff::for_mission(&m).unwrap();
     assert!(c.value(&out.flight.final_state).abs() < 1e-12);
 }

@@ -47,10 +47,11 @@ fn check(name: &str) -> ascent::app::fly::FlyOutput {
 
 #[test]
 fn mission_4_from_lift_off() {
-    // Measured: dr -5e-7 m, m(tau_f) 40833.62 kg (the open-loop plan: 40835.54 kg; 10 s
-    // vertical rise).
+    // Measured: dr -1.4e-8 m, m(tau_f) 40841.81 kg (the open-loop plan: 40841.90 kg; 10 s
+    // vertical rise; with per-arc linear gravity 40833.62 kg against a plan of
+    // 40835.54 kg).
     let out = check("ch6-m4");
-    assert!((out.summary.final_mass_kg - 40833.62).abs() < 1.0);
+    assert!((out.summary.final_mass_kg - 40841.81).abs() < 1.0);
 }
 
 #[test]

@@ -32,33 +32,36 @@ fn mission_1_reaches_its_orbit_and_cuts_off_on_the_target_energy() {
     let (m, out) = flown("ch6-m1", &[]);
     let s = &out.summary;
     assert_precise(&s.errors, "ch6-m1");
-    // Measured: every error below 1e-6 m, 1e-9 m/s, 1e-12 deg: the truth (inverse-square
-    // gravity) and the plan (per-arc linear gravity) differ little over the last 1-2 s.
+    // Measured: every error below 1e-6 m, 1e-9 m/s, 1e-10 deg: the truth (inverse-square
+    // gravity) and the plan (the same field along the path) differ little over the last
+    // 1-2 s.
     assert!(s.errors.delta_r_m.abs() < 1e-3, "{:?}", s.errors);
     assert_eq!(s.cutoff.reason, CutoffReason::Energy);
     assert_eq!(s.cutoff.rule, CutoffRule::Energy);
     // The cut-off is located on the energy condition to the event tolerance.
     let c = EnergyCutoff::for_mission(&m).unwrap();
     assert!(c.value(&out.flight.final_state).abs() < 1e-12);
-    // One cycle a second from 156.39 s until the end game 2 s before tau_f: 602 re-plans,
-    // the first cold (15 Newton iterations, as `ascent plan`), none failing.
+    // One cycle a second from 156.39 s until the end game 2 s before tau_f: 595 re-plans,
+    // the first cold (18 Newton iterations, as `ascent plan`), none failing. (With per-arc
+    // linear gravity: 602 re-plans, 15 iterations, the coast 6.4 s longer.)
     let cy = &s.cycles;
-    assert_eq!((cy.count, cy.failures), (602, 0), "{cy:?}");
-    assert_eq!(out.flight.cycles[0].iterations, 15);
+    assert_eq!((cy.count, cy.failures), (595, 0), "{cy:?}");
+    assert_eq!(out.flight.cycles[0].iterations, 18);
     let eg = cy.endgame_t_s.unwrap();
     assert!(s.events.final_s - eg > 1.0 && s.events.final_s - eg <= 2.0 + 1e-9);
     // Burn-coast-burn as planned: stage 2 to depletion (208.19 s), the optimal coast, the
-    // free stage-3 burn. The open-loop plan (linear gravity, 38915.89 kg) misses the orbit
-    // by 689 m in its truth check; closing the loop costs 3.1 kg of it (measured
-    // 38912.761 kg).
+    // free stage-3 burn. The open-loop plan (38913.691 kg, the independent optimum's
+    // 38913.7 kg) lands on the orbit in its truth check, and the closed loop flies it:
+    // measured 38913.691 kg, coast 236.81 s. (With per-arc linear gravity the plan,
+    // 38915.89 kg, missed by 689 m and the closed loop paid 3.1 kg: 38912.761 kg.)
     let ev = &s.events;
     assert!(
         (ev.meco_s.unwrap() - ev.tau1_s.unwrap() - 208.195).abs() < 0.01,
         "{ev:?}"
     );
-    assert!((s.coast_s - 243.22).abs() < 0.1, "coast {}", s.coast_s);
+    assert!((s.coast_s - 236.81).abs() < 0.1, "coast {}", s.coast_s);
     assert!(
-        (s.final_mass_kg - 38912.76).abs() < 0.05,
+        (s.final_mass_kg - 38913.69).abs() < 0.05,
         "{}",
         s.final_mass_kg
     );

@@ -278,15 +278,16 @@ mod tests {
         );
         // Nearly converged already: the burn's thrust integrals are Milne quadratures over
         // each arc (4 panels), so cutting arc 0 at 50 s moves them by ~1e-8 (measured
-        // |S(z0)| = 1.1e-8). The shorter arc 0 has another mean radius, so the per-arc
-        // Schuler frequencies move and Newton re-solves until they settle: 7 iterations in
-        // all (pinned; the closed loop takes 6 per cycle in stage 2).
+        // |S(z0)| = 1.1e-8). The arc in progress keeps its gravity model seen from the
+        // elapsed time on (forcing, costate flow and sub-arcs along the same path), so
+        // Newton and the re-taken model settle at once: 3 iterations in all (pinned; with
+        // per-arc linear gravity, whose shorter arc 0 had another mean radius, 7).
         let z0 = warm_start(&mut s, &old).unwrap();
         let (res, _) = s.problem.evaluate(&z0, false).unwrap();
         assert!(res.norm() < 1e-7, "|S(z0)| = {:e}", res.norm());
         let (new, ok) = solve_from(s, z0, &m);
         assert!(ok, "{:?}", new.report);
-        assert_eq!(new.report.iterations, 7);
+        assert_eq!(new.report.iterations, 3);
     }
 
     #[test]

@@ -83,12 +83,12 @@ fn integrals(
         let h = b - a;
         for (frac, wt) in rule.fractions.iter().zip(&rule.weights) {
             let z = a + frac * h;
-            let (pv, dpv_dz, dpv) = cs.primer(&q, z);
+            let (sz, cz) = (omega * z).sin_cos();
+            let (pv, dpv_dz, dpv) = cs.primer(&q, z, (sz, cz));
             let n = pv.norm();
             let u = pv / n;
             let proj = (Matrix3::identity() - u * u.transpose()) / n;
             let (acc, dacc) = thrust.accel(t_off + z);
-            let (sz, cz) = (omega * z).sin_cos();
             let gc = u * (acc * cz);
             let gs = u * (acc * sz);
             out.ic += gc * (wt * h);

@@ -45,18 +45,6 @@ pub fn rate(omega: f64, p: &Costate) -> Costate {
     join(&(omega * omega * p_v(p)), &(-p_r(p)))
 }
 
-/// Primer vector p_V after `t` and its derivative with respect to p0 (3x6).
-pub fn primer(omega: f64, p0: &Costate, t: f64) -> (Vector3<f64>, nalgebra::Matrix3x6<f64>) {
-    let (s, c) = (omega * t).sin_cos();
-    let pv = c * p_v(p0) - (s / omega) * p_r(p0);
-    let mut d = nalgebra::Matrix3x6::zeros();
-    for i in 0..3 {
-        d[(i, i)] = -s / omega;
-        d[(i, i + 3)] = c;
-    }
-    (pv, d)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -170,14 +170,25 @@ impl SubArcCostate<'_> {
     }
 
     /// The primer p_V(z), its rate dp_V/dz and dp_V/dq (3x6) after z, from the
-    /// coordinates q = [`Self::coordinates`] of p0 (d/dp0 = [`Self::to_p0`] of d/dq).
-    pub fn primer(&self, q: &Costate, z: f64) -> (Vector3<f64>, Vector3<f64>, Matrix3x6<f64>) {
+    /// coordinates q = [`Self::coordinates`] of p0 (d/dp0 = [`Self::to_p0`] of d/dq);
+    /// (s, c) = (sin, cos)(omega z) of the sub-arc's frequency, which the caller has.
+    pub fn primer(
+        &self,
+        q: &Costate,
+        z: f64,
+        (s, c): (f64, f64),
+    ) -> (Vector3<f64>, Vector3<f64>, Matrix3x6<f64>) {
         match self {
             SubArcCostate::Linear(w) => {
-                let (pv, d) = costate::primer(*w, q, z);
-                let (s, c) = (w * z).sin_cos();
-                // p_V' = -p_r (Eq. 4.7), p_r(z) from Eq. 5.66.
-                let pr = w * s * costate::p_v(q) + c * costate::p_r(q);
+                // Eq. 5.66 and its p0-partial; p_V' = -p_r (Eq. 4.7).
+                let (pr0, pv0) = (costate::p_r(q), costate::p_v(q));
+                let pv = c * pv0 - (s / w) * pr0;
+                let pr = w * s * pv0 + c * pr0;
+                let mut d = Matrix3x6::zeros();
+                for i in 0..3 {
+                    d[(i, i)] = -s / w;
+                    d[(i, i + 3)] = c;
+                }
                 (pv, -pr, d)
             }
             SubArcCostate::Flow { flow, t_off, .. } => {
