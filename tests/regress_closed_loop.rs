@@ -89,6 +89,12 @@ fn fly_row(row: &Row, solver: &str) -> FlightSummary {
     let e = &s.errors;
     common::assert_table_6_12_precision(e, &tag);
     let t = times(&s);
+    // The measured row in the form of the pins (`--nocapture`), so that a change meant to
+    // move them can be re-measured from one run.
+    eprintln!(
+        "{tag} measured: [{:.3}, {:.3}, {:.3}, {:.3}], {:.3}",
+        t[0], t[1], t[2], t[3], s.final_mass_kg
+    );
     assert!((164.1..164.4).contains(&t[0]), "{tag}: tau_1 {}", t[0]);
     let stage2 = s.events.meco_s.unwrap_or(f64::NAN) - t[0];
     assert!(

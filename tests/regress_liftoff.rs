@@ -5,15 +5,18 @@
 //! What is asserted and why:
 //! - tau_1 and tau_meco - tau_1 follow from the masses and flows alone: 0.01 s.
 //! - m(tau_f) is pinned to this model's own measured values (0.5 kg: the junction and
-//!   Newton tolerances move it by < 0.05 kg), so a change in the physics shows.
+//!   Newton tolerances move it by < 0.05 kg), so a change in the physics shows. (Re-measured
+//!   when the vacuum arcs moved to the true field along the path, state and costate: against
+//!   per-arc linear gravity Mission 3 +1.3..+16.0 kg, Mission 4 +6.4..+32.0 kg, Mission 5
+//!   +2.3..+16.1 kg, growing with altitude, coasts 16-27 s shorter.)
 //! - Against the dissertation: m(tau_f) lies 0.2-1.5 % above its FD column (measured:
-//!   Mission 3 +0.31..+0.46 %, Mission 4 +1.30..+1.44 %, Mission 5 +0.18..+0.40 %). The
+//!   Mission 3 +0.31..+0.50 %, Mission 4 +1.32..+1.52 %, Mission 5 +0.18..+0.45 %). The
 //!   model is the project's (docs/model.md), not the dissertation's (its aerodynamic-frame
 //!   convention, its launch-site state and any vertical rise are not given; ours has a 10 s
 //!   rise and the heads-up frame), and docs/reference-optima.md has no lift-off rows to
 //!   arbitrate, so the gap is reported, not tuned away. Asserted: within 1.6 %, and the
 //!   ordering and the altitude trend of the tables hold: m(tau_f) falls with altitude by
-//!   415-460 kg per 100 km (measured 423-454 kg; tables: 439-467 kg, so our gap to the
+//!   415-460 kg per 100 km (measured 420-450 kg; tables: 439-467 kg, so our gap to the
 //!   tables grows slowly with altitude), Mission 5 (node fixed) below Mission 3, Mission 4
 //!   (i = 28.5 deg) above both, and the coast and stage-3 burn grow with altitude.
 
@@ -22,18 +25,18 @@ use ascent::app::plan::plan;
 
 /// (mission, altitude km, dissertation FD m(tau_f) kg, this model's m(tau_f) kg).
 const ROWS: [(&str, f64, f64, f64); 12] = [
-    ("ch6-m3", 185.2, 40006.91, 40131.193),
-    ("ch6-m3", 285.2, 39539.75, 39677.631),
-    ("ch6-m3", 385.2, 39078.03, 39232.860),
-    ("ch6-m3", 485.2, 38612.95, 38790.997),
-    ("ch6-m4", 185.2, 40311.64, 40835.543),
-    ("ch6-m4", 285.2, 39868.57, 40402.874),
-    ("ch6-m4", 385.2, 39429.54, 39972.757),
-    ("ch6-m4", 485.2, 38981.87, 39542.181),
-    ("ch6-m5", 185.2, 39962.35, 40032.817),
-    ("ch6-m5", 285.2, 39506.75, 39609.069),
-    ("ch6-m5", 385.2, 39052.40, 39179.932),
-    ("ch6-m5", 485.2, 38592.15, 38747.994),
+    ("ch6-m3", 185.2, 40006.91, 40132.518),
+    ("ch6-m3", 285.2, 39539.75, 39682.781),
+    ("ch6-m3", 385.2, 39078.03, 39242.988),
+    ("ch6-m3", 485.2, 38612.95, 38807.002),
+    ("ch6-m4", 185.2, 40311.64, 40841.899),
+    ("ch6-m4", 285.2, 39868.57, 40416.834),
+    ("ch6-m4", 385.2, 39429.54, 39995.356),
+    ("ch6-m4", 485.2, 38981.87, 39574.223),
+    ("ch6-m5", 185.2, 39962.35, 40035.146),
+    ("ch6-m5", 285.2, 39506.75, 39614.898),
+    ("ch6-m5", 385.2, 39052.40, 39190.441),
+    ("ch6-m5", 485.2, 38592.15, 38764.132),
 ];
 
 #[test]

@@ -115,6 +115,19 @@ fn check_matrix(
     let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
     let rows = run_matrix(&cs, jobs, |c| run_case_guarded(&m, c), &|| {}).unwrap();
     let label = format!("{mission} {solver:?} {set:?}");
+    // The measured matrix in the form of the pins, so that a change meant to move them
+    // can be re-measured from one run (`--nocapture`).
+    for r in &rows {
+        eprintln!(
+            "{label} measured: ({}, {:?}, {:?}, {:?}, {:?}), m(tau_f) {:?} kg",
+            r.guess,
+            r.pass,
+            r.junction_iterations,
+            r.solver_iterations,
+            r.throttle_updates,
+            r.final_mass_kg
+        );
+    }
     for (r, &(id, pass, junction, iterations, updates)) in rows.iter().zip(pins) {
         assert_eq!(r.guess, id, "{label}");
         assert_eq!(
