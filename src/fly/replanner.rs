@@ -24,8 +24,8 @@ pub struct SolveStats {
     /// Atmospheric solver iterations (FD Newton, FPI outer), summed over the junction
     /// iterations; 0 for a vacuum re-plan.
     pub endo_iterations: usize,
-    /// AMS Newton iterations (summed over the junction iterations and the per-arc
-    /// reference-radius re-solves).
+    /// AMS Newton iterations (summed over the junction iterations and the gravity-model
+    /// re-solves).
     pub ams_iterations: usize,
 }
 

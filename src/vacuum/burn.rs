@@ -45,7 +45,8 @@ struct Integrals {
 
 /// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
 /// law and the forcing, if any, are read at t_off + z; the primer comes from the
-/// sub-arc's costate model `cs`).
+/// sub-arc's costate model `cs`). Without `partials` only I_c and I_s are formed (the
+/// same arithmetic, so the same numbers).
 #[allow(clippy::too_many_arguments)]
 fn integrals(
     omega: f64,
@@ -56,6 +57,7 @@ fn integrals(
     rule: &Milne,
     p0: &Costate,
     t: f64,
+    partials: bool,
 ) -> Integrals {
     let mut out = Integrals {
         ic: Vector3::zeros(),
@@ -93,16 +95,18 @@ fn integrals(
             let gs = u * (acc * sz);
             out.ic += gc * (wt * h);
             out.is += gs * (wt * h);
-            let du_dq = proj * dpv;
-            out.dic_dp0 += du_dq * (acc * cz * wt * h);
-            out.dis_dp0 += du_dq * (acc * sz * wt * h);
+            if partials {
+                let du_dq = proj * dpv;
+                out.dic_dp0 += du_dq * (acc * cz * wt * h);
+                out.dis_dp0 += du_dq * (acc * sz * wt * h);
+            }
             // The known forcing (no dependence on p0).
             let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |f| {
                 f.at(t_off + z, omega)
             });
             out.ic += fz * (cz * wt * h);
             out.is += fz * (sz * wt * h);
-            if k == last {
+            if partials && k == last {
                 // d/dt of h * sum w g(a + frac h) with b = t: sum w g + h sum w g'(z) frac.
                 let du_dz = proj * dpv_dz;
                 let dgc = du_dz * (acc * cz) + u * (dacc * cz - acc * omega * sz);
@@ -186,6 +190,43 @@ pub fn propagate_piecewise_from(
     acc.expect("at least one sub-arc")
 }
 
+/// [`propagate_piecewise_from`] without the partials: the state and costate only (the
+/// same numbers), for sampling a solution.
+pub fn advance_piecewise_from(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> (State, Costate) {
+    let (mut x, mut p) = (*x0, *p0);
+    for sp in gravity.spans_from(t_off, t) {
+        let (omega, dt) = (sp.omega, sp.end - sp.start);
+        let cs = gravity.sub_arc(&sp);
+        let (s, c) = (omega * dt).sin_cos();
+        let r0 = x.fixed_rows::<3>(0).into_owned();
+        let v0 = x.fixed_rows::<3>(3).into_owned();
+        let ig = integrals(
+            omega,
+            &cs,
+            thrust,
+            gravity.forcing(),
+            sp.start,
+            rule,
+            &p,
+            dt,
+            false,
+        );
+        let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
+        let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
+        x = costate::join(&r, &v);
+        p = cs.at(&p, dt).0;
+    }
+    (x, p)
+}
+
 /// A burn sub-arc of duration `t` starting `t_off` after ignition: the state under the
 /// linear field of frequency `omega` (plus the forcing), the costate by `cs`.
 #[allow(clippy::too_many_arguments)]
@@ -203,7 +244,7 @@ fn propagate_offset(
     let (s, c) = (omega * t).sin_cos();
     let r0 = x0.fixed_rows::<3>(0).into_owned();
     let v0 = x0.fixed_rows::<3>(3).into_owned();
-    let ig = integrals(omega, cs, thrust, forcing, t_off, rule, p0, t);
+    let ig = integrals(omega, cs, thrust, forcing, t_off, rule, p0, t, true);
     let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
     let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
     let mut dx_dx0 = Matrix6::zeros();
@@ -330,6 +371,12 @@ mod tests {
     fn piecewise_case(g: &ArcGravity, thrust: &BurnThrust, rule: &Milne, x0: &State, p0: &Costate) {
         let (x0, p0) = (*x0, *p0);
         let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(g, thrust, rule, x, p, t);
+        // Without the partials the same state and costate, bit for bit.
+        for t in [0.05, 0.26] {
+            let e = f(&x0, &p0, t);
+            let (x, p) = advance_piecewise_from(g, thrust, 0.0, rule, &x0, &p0, t);
+            assert_eq!((x, p), (e.x, e.p));
+        }
         for &t in &[0.05, 0.26, 0.35] {
             let e = f(&x0, &p0, t);
             let h = 1e-6;

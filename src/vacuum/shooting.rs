@@ -229,10 +229,9 @@ impl Problem {
         match &self.arcs[k] {
             Arc::Burn {
                 thrust, gravity, ..
-            } => {
-                let e = burn::propagate_piecewise_from(gravity, thrust, t_a, rule, x, p, h);
-                Ok((e.x, e.p))
-            }
+            } => Ok(burn::advance_piecewise_from(
+                gravity, thrust, t_a, rule, x, p, h,
+            )),
             Arc::Coast { gravity } => {
                 let r0 = nalgebra::Vector3::new(x[0], x[1], x[2]);
                 let v0 = nalgebra::Vector3::new(x[3], x[4], x[5]);
