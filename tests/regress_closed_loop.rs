@@ -21,8 +21,8 @@
 //!   from the flown state costs almost nothing when the truth differs from the plan only in
 //!   gravity and the exact atmosphere;
 //! - against the dissertation m(tau_f) is 2.5-4.3 % higher (measured against its FD column:
-//!   Mission 3 +2.7..+3.0 %, Mission 4 +3.8..+4.1 %, Mission 5 +2.5..+2.9 %; against its FPI
-//!   column: Mission 3 +2.8..+3.1 %, Mission 4 +3.8..+4.2 %, Mission 5 +2.6..+3.0 %). Our
+//!   Mission 3 +2.7..+3.1 %, Mission 4 +3.8..+4.2 %, Mission 5 +2.6..+3.0 %; against its FPI
+//!   column: Mission 3 +2.8..+3.2 %, Mission 4 +3.8..+4.3 %, Mission 5 +2.6..+3.1 %). Our
 //!   q-limited plans end ~100 kg heavier than the unthrottled ones, the dissertation's
 //!   closed-loop flights ~850 kg lighter than its open-loop plans; README ("From lift-off")
 //!   discusses what we can and cannot explain. The bounds document the gap; they are not
@@ -30,6 +30,12 @@
 //!
 //! One test per row (FD then FPI, ~10 s), so libtest's threads balance the 24 flights over
 //! the cores.
+//!
+//! The pinned rows were re-measured when the vacuum arcs moved to the true field along the
+//! path (state and costate, the default; `ascent fly` with FD): against per-arc linear
+//! gravity m(tau_f) +4.7..+41.9 kg, coasts 12-31 s shorter, stage-3 burns 0.3-3.0 s shorter,
+//! tau_1 within 0.004 s. The bands against the dissertation (documentation of the gap, not a
+//! match) moved with them: Mission 4 at 485.2 km is now +4.23 % (FD) and +4.29 % (FPI).
 
 mod common;
 
@@ -128,8 +134,8 @@ fn check(row: &Row) {
         assert!((a - b).abs() < AGREE_TIME_S, "{tag}: FPI {a} FD {b}");
     }
     for (solver, s, diss, band) in [
-        ("FD", &fd, row.diss_fd_kg, 0.025..0.042),
-        ("FPI", &fpi, row.diss_fpi_kg, 0.025..0.043),
+        ("FD", &fd, row.diss_fd_kg, 0.025..0.044),
+        ("FPI", &fpi, row.diss_fpi_kg, 0.025..0.045),
     ] {
         let rel = common::rel(s.final_mass_kg, diss);
         assert!(
@@ -159,27 +165,27 @@ macro_rules! rows {
 
 rows! {
     m3_185_table_6_13: "ch6-m3", 185.2, 39163.60, 39145.00,
-        [164.233, 387.868, 128.875, 883.716], 40227.969;
+        [164.234, 370.118, 128.530, 865.623], 40232.717;
     m3_285_table_6_13: "ch6-m3", 285.2, 38692.19, 38661.76,
-        [164.236, 493.187, 161.777, 1021.940], 39775.568;
+        [164.238, 477.082, 161.036, 1005.096], 39785.759;
     m3_385_table_6_13: "ch6-m3", 385.2, 38169.48, 38189.75,
-        [164.239, 551.360, 194.119, 1112.458], 39330.867;
+        [164.241, 536.843, 192.876, 1096.700], 39347.950;
     m3_485_table_6_13: "ch6-m3", 485.2, 37738.53, 37723.09,
-        [164.242, 587.051, 226.309, 1180.342], 38888.254;
+        [164.244, 574.224, 224.473, 1165.681], 38913.498;
     m4_185_table_6_14: "ch6-m4", 185.2, 39455.65, 39441.82,
-        [164.241, 612.985, 77.180, 1057.146], 40938.778;
+        [164.243, 582.340, 76.467, 1025.790], 40948.580;
     m4_285_table_6_14: "ch6-m4", 285.2, 38987.78, 38963.08,
-        [164.243, 700.710, 108.555, 1176.249], 40507.366;
+        [164.247, 676.463, 107.138, 1150.588], 40526.856;
     m4_385_table_6_14: "ch6-m4", 385.2, 38532.66, 38509.04,
-        [164.246, 740.432, 139.825, 1247.243], 40077.410;
+        [164.250, 721.034, 137.625, 1225.649], 40107.662;
     m4_485_table_6_14: "ch6-m4", 485.2, 38075.95, 38054.12,
-        [164.250, 760.316, 171.169, 1298.475], 39646.420;
+        [164.253, 744.897, 168.125, 1280.015], 39688.277;
     m5_185_table_6_15: "ch6-m5", 185.2, 39136.60, 39116.17,
-        [164.241, 399.090, 135.683, 901.755], 40134.353;
+        [164.243, 382.846, 135.296, 885.126], 40139.676;
     m5_285_table_6_15: "ch6-m5", 285.2, 38666.68, 38644.27,
-        [164.239, 495.921, 166.553, 1029.453], 39709.902;
+        [164.242, 480.749, 165.781, 1013.512], 39720.515;
     m5_385_table_6_15: "ch6-m5", 385.2, 38202.04, 38181.67,
-        [164.241, 551.563, 197.819, 1116.364], 39279.982;
+        [164.244, 537.769, 196.563, 1101.316], 39297.256;
     m5_485_table_6_15: "ch6-m5", 485.2, 37736.83, 37712.82,
-        [164.243, 586.274, 229.325, 1182.583], 38846.777;
+        [164.246, 574.027, 227.489, 1168.502], 38872.027;
 }

@@ -21,24 +21,24 @@ use Pass::{Ascending as A, Descending as D};
 /// Mission 1 (free node), as shipped (q-limit on). Every guess converges with either
 /// solver; Table 7.2 has FD working from 5 and 8 only, FPI from all but 6.
 const M1_FD: [Pin; 8] = [
-    (1, A, 7, 26, 4),
-    (2, A, 7, 38, 4),
-    (3, A, 8, 35, 4),
-    (4, A, 8, 33, 4),
-    (5, A, 8, 37, 4),
-    (6, A, 8, 34, 4),
-    (7, A, 8, 30, 4),
-    (8, A, 8, 37, 4),
+    (1, A, 7, 39, 4),
+    (2, A, 8, 44, 5),
+    (3, A, 7, 34, 4),
+    (4, A, 8, 31, 4),
+    (5, A, 8, 47, 4),
+    (6, A, 8, 32, 4),
+    (7, A, 7, 27, 4),
+    (8, A, 8, 54, 4),
 ];
 const M1_FPI: [Pin; 8] = [
-    (1, A, 9, 39, 4),
+    (1, A, 9, 42, 4),
     (2, A, 10, 38, 4),
     (3, A, 9, 39, 4),
-    (4, A, 10, 40, 4),
-    (5, A, 9, 50, 4),
-    (6, A, 9, 40, 4),
+    (4, A, 11, 43, 4),
+    (5, A, 10, 65, 4),
+    (6, A, 9, 44, 4),
     (7, A, 9, 37, 4),
-    (8, A, 9, 40, 4),
+    (8, A, 10, 42, 4),
 ];
 
 /// Mission 2 (node fixed at -104 deg, reached northbound): every guess converges on the
@@ -47,55 +47,60 @@ const M1_FPI: [Pin; 8] = [
 /// 5 and 6, FPI from all but 6.
 const M2_FD: [Pin; 8] = [
     (1, A, 7, 30, 4),
-    (2, A, 8, 46, 4),
-    (3, A, 8, 31, 4),
-    (4, A, 8, 54, 4),
+    (2, A, 8, 43, 4),
+    (3, A, 8, 42, 4),
+    (4, A, 8, 41, 4),
     (5, A, 8, 36, 4),
-    (6, A, 8, 33, 4),
-    (7, A, 8, 31, 4),
-    (8, A, 8, 32, 4),
+    (6, A, 7, 28, 4),
+    (7, A, 8, 34, 4),
+    (8, A, 8, 37, 4),
 ];
 const M2_FPI: [Pin; 8] = [
-    (1, A, 9, 39, 4),
-    (2, A, 11, 42, 5),
+    (1, A, 9, 41, 4),
+    (2, A, 10, 40, 4),
     (3, A, 11, 46, 4),
-    (4, A, 9, 39, 4),
-    (5, A, 10, 48, 4),
-    (6, A, 9, 39, 4),
+    (4, A, 11, 45, 4),
+    (5, A, 10, 53, 4),
+    (6, A, 9, 37, 4),
     (7, A, 10, 42, 4),
-    (8, A, 10, 41, 4),
+    (8, A, 9, 40, 4),
 ];
 
 /// Mission 3 (free node, guesses 9-16): every guess converges with either solver;
 /// Table 7.4 has FD working from 9 and 12 only, FPI from all eight.
 const M3_FD: [Pin; 8] = [
-    (9, A, 8, 41, 4),
-    (10, A, 8, 50, 4),
-    (11, A, 7, 31, 4),
-    (12, A, 8, 35, 4),
-    (13, A, 8, 39, 4),
+    (9, A, 7, 40, 4),
+    (10, A, 8, 34, 4),
+    (11, A, 7, 33, 4),
+    (12, A, 8, 30, 4),
+    (13, A, 8, 35, 4),
     (14, A, 9, 37, 4),
-    (15, A, 8, 37, 4),
-    (16, A, 8, 29, 4),
+    (15, A, 8, 42, 4),
+    (16, A, 8, 31, 4),
 ];
 const M3_FPI: [Pin; 8] = [
     (9, A, 9, 38, 4),
-    (10, A, 9, 40, 4),
-    (11, A, 9, 37, 4),
-    (12, A, 10, 41, 4),
-    (13, A, 10, 41, 4),
-    (14, A, 13, 49, 4),
-    (15, A, 9, 41, 4),
+    (10, A, 9, 38, 4),
+    (11, A, 9, 38, 4),
+    (12, A, 12, 46, 4),
+    (13, A, 9, 38, 4),
+    (14, A, 11, 44, 4),
+    (15, A, 9, 37, 4),
     (16, A, 9, 40, 4),
 ];
 
+/// The iteration counts and optima were re-measured when the vacuum arcs moved to the true
+/// field along the path (state and costate; `ascent robustness` on each mission): the
+/// optima rose 9.6-28.3 kg (Mission 1 +11.40 kg, without the q-limit +10.13 kg, Mission 2
+/// +9.63 kg, Mission 3 +28.32 kg), the counts moved by a few iterations either way.
+///
 /// m(tau_f) of the optimum (kg), FD and FPI alike, every guess on the ascending pass: a
 /// free node admits a northbound and a southbound launch, and the lift-off guess starts on
 /// the one `target.descending` names (northbound as shipped).
-const M1_KG: [(Pass, f64); 1] = [(A, 39334.5564)];
-const M1_NO_Q_KG: [(Pass, f64); 1] = [(A, 39232.8601)];
-const M2_KG: [(Pass, f64); 1] = [(A, 39090.6087)];
-const M3_KG: [(Pass, f64); 1] = [(A, 39002.3640)];
+const M1_KG: [(Pass, f64); 1] = [(A, 39345.9547)];
+const M1_NO_Q_KG: [(Pass, f64); 1] = [(A, 39242.9876)];
+const M2_KG: [(Pass, f64); 1] = [(A, 39100.2385)];
+const M3_KG: [(Pass, f64); 1] = [(A, 39030.6872)];
 
 /// Run one mission's matrix with one solver (the cases in parallel, as `ascent
 /// robustness` does) and check every row against `pins`, every m(tau_f) against its
