@@ -2,8 +2,9 @@
 //! the initial guesses 3, 5 and 8 of Table 7.2, FD, first stage in closed loop.
 //!
 //! Measured (`ascent fly missions/ch7-m1.toml --set endo.solver=fd --set guess.r1_km=...`):
-//! all three fly to one extremal, m(tau_f) 39330.87 kg (tau_1 164.24 s, coast 551.36 s,
-//! stage-3 burn 194.12 s, tau_f 1112.46 s; the Mission 3 385.2 km row), agreeing to 0.01 kg.
+//! all three fly to one extremal, m(tau_f) 39347.95 kg (tau_1 164.24 s, coast 536.84 s,
+//! stage-3 burn 192.88 s, tau_f 1096.70 s; the Mission 3 385.2 km row), agreeing to 0.01 kg.
+//! (With per-arc linear gravity in the vacuum arcs: 39330.87 kg, coast 551.36 s.)
 //! The dissertation's three FPI flights agree within 5 kg (38190.85-38195.69 kg).
 //!
 //! With the node free, the 51.6 deg orbit can be entered on its ascending (northeast
@@ -48,5 +49,5 @@ fn guesses_3_5_and_8_fly_to_one_extremal() {
             "coast: guess 3 {g3:?}, guess {id} {g:?}"
         );
     }
-    assert!((g3.0 - 39330.87).abs() < 0.5, "guess 3 {g3:?}");
+    assert!((g3.0 - 39347.95).abs() < 0.5, "guess 3 {g3:?}");
 }
