@@ -85,7 +85,10 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
         // 100 nodes, 1.45 km at 200, 0.30 km at 400) is the atmospheric grid's
         // second-order error at tau_1 (0.24, 0.055, 0.012 m/s), not the vacuum model's.
         let t = s.truth_check.as_ref().expect("plan runs the truth check");
-        let v = t.vacuum_only.as_ref().expect("lift-off: the vacuum part alone");
+        let v = t
+            .vacuum_only
+            .as_ref()
+            .expect("lift-off: the vacuum part alone");
         let da = v.da_m.expect("a is constrained");
         assert!(da.abs() < 50.0, "{solver}: vacuum part da {da:.1} m");
         // profile.csv has a row at each atmospheric staging, 75.2 s and 150.4 s.

@@ -547,7 +547,10 @@ fn validate_vacuum(raw: &RawVacuum, planet: &Planet) -> Checked<VacuumOptions> {
             )?,
         },
     };
-    let gravity_reference = match raw.gravity_reference.unwrap_or(RawGravityReference::AlongPath) {
+    let gravity_reference = match raw
+        .gravity_reference
+        .unwrap_or(RawGravityReference::AlongPath)
+    {
         RawGravityReference::PerArc => GravityReference::PerArc,
         RawGravityReference::AlongPath => GravityReference::AlongPath,
         RawGravityReference::Mean => GravityReference::Mean,

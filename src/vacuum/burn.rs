@@ -358,7 +358,9 @@ mod tests {
         // The same with the inverse-square costate flow along the reference.
         let flow = linear
             .clone()
-            .with_flow(super::super::costate_flow::CostateFlow::from_samples(0.025, &states));
+            .with_flow(super::super::costate_flow::CostateFlow::from_samples(
+                0.025, &states,
+            ));
         for g in [linear, flow] {
             piecewise_case(&g, &thrust, &rule, &x0, &p0);
         }

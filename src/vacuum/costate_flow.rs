@@ -17,9 +17,7 @@
 
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3};
 
-/// RK4 steps per stored sample of Phi.
-const STEPS_PER_SAMPLE: usize = 1;
-/// Stored samples of Phi per interval of the reference samples.
+/// RK4 steps per interval of the reference samples; Phi is stored at every step's end.
 const SAMPLES_PER_INTERVAL: usize = 2;
 
 /// The costate transition matrix Phi(t) of the inverse-square field along a reference
@@ -71,15 +69,14 @@ fn position(
 impl CostateFlow {
     /// From reference states (r, V) sampled every `h` from local time 0 (at least two):
     /// r_ref(t) is their cubic Hermite interpolant, Phi is integrated by RK4 with
-    /// `STEPS_PER_SAMPLE * SAMPLES_PER_INTERVAL` steps per interval and stored at
-    /// `SAMPLES_PER_INTERVAL` points per interval.
+    /// `SAMPLES_PER_INTERVAL` steps per interval and stored at every step's end.
     pub fn from_samples(h: f64, states: &[(Vector3<f64>, Vector3<f64>)]) -> Option<Self> {
         if states.len() < 2 || h <= 0.0 || !h.is_finite() {
             return None;
         }
         let n = states.len() - 1;
         let hs = h / SAMPLES_PER_INTERVAL as f64;
-        let dt = hs / STEPS_PER_SAMPLE as f64;
+        let dt = hs;
         let grad = |i: usize, s: f64| gradient(&position(s, h, &states[i], &states[i + 1]));
         let mut phi = Matrix6::identity();
         let mut out = Self {
@@ -92,7 +89,7 @@ impl CostateFlow {
         };
         out.phi.push(phi);
         out.dphi.push(rate(&grad(0, 0.0), &phi));
-        let m = SAMPLES_PER_INTERVAL * STEPS_PER_SAMPLE;
+        let m = SAMPLES_PER_INTERVAL;
         for i in 0..n {
             for j in 0..m {
                 let s0 = j as f64 / m as f64;
@@ -106,15 +103,24 @@ impl CostateFlow {
                 let k3 = rate(&gb, &(phi + k2 * (0.5 * dt)));
                 let k4 = rate(&gc, &(phi + k3 * dt));
                 phi += (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (dt / 6.0);
-                if (j + 1) % STEPS_PER_SAMPLE == 0 {
-                    out.phi.push(phi);
-                    out.dphi.push(rate(&gc, &phi));
-                }
+                out.phi.push(phi);
+                out.dphi.push(rate(&gc, &phi));
             }
         }
-        out.phi_v = out.phi.iter().map(|m| m.fixed_view::<3, 6>(3, 0).into_owned()).collect();
-        out.dphi_v = out.dphi.iter().map(|m| m.fixed_view::<3, 6>(3, 0).into_owned()).collect();
-        out.phi.iter().all(|m| m.iter().all(|v| v.is_finite())).then_some(out)
+        out.phi_v = out
+            .phi
+            .iter()
+            .map(|m| m.fixed_view::<3, 6>(3, 0).into_owned())
+            .collect();
+        out.dphi_v = out
+            .dphi
+            .iter()
+            .map(|m| m.fixed_view::<3, 6>(3, 0).into_owned())
+            .collect();
+        out.phi
+            .iter()
+            .all(|m| m.iter().all(|v| v.is_finite()))
+            .then_some(out)
     }
 
     /// The sample interval holding t and the cubic Hermite weights there: (i, value
@@ -147,7 +153,12 @@ impl CostateFlow {
     /// the end cubics are extrapolated).
     pub fn at(&self, t: f64) -> (Matrix6<f64>, Matrix6<f64>) {
         let (i, [a0, b0, a1, b1], [da0, db0, db1]) = self.weights(t);
-        let (p0, d0, p1, d1) = (&self.phi[i], &self.dphi[i], &self.phi[i + 1], &self.dphi[i + 1]);
+        let (p0, d0, p1, d1) = (
+            &self.phi[i],
+            &self.dphi[i],
+            &self.phi[i + 1],
+            &self.dphi[i + 1],
+        );
         let mut v = Matrix6::zeros();
         let mut dv = Matrix6::zeros();
         for k in 0..36 {
@@ -212,8 +223,10 @@ mod tests {
     use super::*;
     use crate::numerics::kepler;
 
+    type Samples = Vec<(Vector3<f64>, Vector3<f64>)>;
+
     /// Reference samples of a Kepler orbit (mu = 1), 17 states over `span`.
-    fn kepler_samples(span: f64) -> (f64, Vec<(Vector3<f64>, Vector3<f64>)>) {
+    fn kepler_samples(span: f64) -> (f64, Samples) {
         let r0 = Vector3::new(1.02, 0.1, 0.05);
         let v0 = Vector3::new(-0.05, 0.95, 0.2);
         let h = span / 16.0;

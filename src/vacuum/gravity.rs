@@ -133,6 +133,9 @@ pub struct ArcGravity {
 /// The costate model of one sub-arc, from p0 at the sub-arc's start: Eq. 5.66 with the
 /// sub-arc's frequency, or the inverse-square flow p(t_off + z) = Phi(t_off + z)
 /// Phi(t_off)^-1 p0 ([`CostateFlow`]).
+// One value lives on the stack per sub-arc propagation; boxing the 288-byte matrix would
+// allocate in the burns' hot loop instead.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum SubArcCostate<'a> {
     Linear(f64),

@@ -475,11 +475,9 @@ mod tests {
                     // Two sub-arcs and a forcing (a reference circle of radius 1.03), so
                     // the Jacobian test covers the p_V . f terms of H(tau_f) and of the
                     // coast switching condition.
-                    gravity: ArcGravity::new(vec![0.0, 0.12], vec![0.96, 0.955])
-                        .with_forcing(super::super::gravity::Forcing::from_samples(
-                            0.05,
-                            &circle(1.03),
-                        )),
+                    gravity: ArcGravity::new(vec![0.0, 0.12], vec![0.96, 0.955]).with_forcing(
+                        super::super::gravity::Forcing::from_samples(0.05, &circle(1.03)),
+                    ),
                 },
             ],
             target: TerminalTarget::new(
