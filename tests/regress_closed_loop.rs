@@ -21,19 +21,21 @@
 //!   from the flown state costs almost nothing when the truth differs from the plan only in
 //!   gravity and the exact atmosphere;
 //! - against the dissertation m(tau_f) is 2.5-4.3 % higher (measured against its FD column:
-//!   Mission 3 +2.7..+3.0 %, Mission 4 +3.8..+4.1 %, Mission 5 +2.5..+2.9 %; against its FPI
-//!   column: Mission 3 +2.8..+3.1 %, Mission 4 +3.8..+4.2 %, Mission 5 +2.6..+3.0 %). Our
+//!   Mission 3 +2.7..+3.1 %, Mission 4 +3.8..+4.2 %, Mission 5 +2.6..+3.0 %; against its FPI
+//!   column: Mission 3 +2.8..+3.2 %, Mission 4 +3.8..+4.3 %, Mission 5 +2.6..+3.1 %). Our
 //!   q-limited plans end ~100 kg heavier than the unthrottled ones, the dissertation's
 //!   closed-loop flights ~850 kg lighter than its open-loop plans; README ("From lift-off")
 //!   discusses what we can and cannot explain. The bounds document the gap; they are not
 //!   tolerances on a match.
 //!
-//! The pins were re-measured when the planner took each grid interval's mean throttle and
-//! the throttle flights sampled every 0.25 s (README, "Truth check"): m(tau_f) +0.06..+0.07
-//! kg, times by at most 0.031 s (tau_1 -0.003 s).
-//!
 //! One test per row (FD then FPI, ~10 s), so libtest's threads balance the 24 flights over
 //! the cores.
+//!
+//! The pinned rows were re-measured when the vacuum arcs moved to the true field along the
+//! path (state and costate, the default; `ascent fly` with FD): against per-arc linear
+//! gravity m(tau_f) +4.7..+41.9 kg, coasts 12-31 s shorter, stage-3 burns 0.3-3.0 s shorter,
+//! tau_1 within 0.004 s. The bands against the dissertation (documentation of the gap, not a
+//! match) moved with them: Mission 4 at 485.2 km is now +4.23 % (FD) and +4.29 % (FPI).
 
 mod common;
 
@@ -93,6 +95,12 @@ fn fly_row(row: &Row, solver: &str) -> FlightSummary {
     let e = &s.errors;
     common::assert_table_6_12_precision(e, &tag);
     let t = times(&s);
+    // The measured row in the form of the pins (`--nocapture`), so that a change meant to
+    // move them can be re-measured from one run.
+    eprintln!(
+        "{tag} measured: [{:.3}, {:.3}, {:.3}, {:.3}], {:.3}",
+        t[0], t[1], t[2], t[3], s.final_mass_kg
+    );
     assert!((164.1..164.4).contains(&t[0]), "{tag}: tau_1 {}", t[0]);
     let stage2 = s.events.meco_s.unwrap_or(f64::NAN) - t[0];
     assert!(
@@ -126,8 +134,8 @@ fn check(row: &Row) {
         assert!((a - b).abs() < AGREE_TIME_S, "{tag}: FPI {a} FD {b}");
     }
     for (solver, s, diss, band) in [
-        ("FD", &fd, row.diss_fd_kg, 0.025..0.042),
-        ("FPI", &fpi, row.diss_fpi_kg, 0.025..0.043),
+        ("FD", &fd, row.diss_fd_kg, 0.025..0.044),
+        ("FPI", &fpi, row.diss_fpi_kg, 0.025..0.045),
     ] {
         let rel = common::rel(s.final_mass_kg, diss);
         assert!(
@@ -157,27 +165,27 @@ macro_rules! rows {
 
 rows! {
     m3_185_table_6_13: "ch6-m3", 185.2, 39163.60, 39145.00,
-        [164.230, 387.881, 128.870, 883.722], 40228.034;
+        [164.234, 370.118, 128.530, 865.623], 40232.717;
     m3_285_table_6_13: "ch6-m3", 285.2, 38692.19, 38661.76,
-        [164.233, 493.200, 161.772, 1021.946], 39775.636;
+        [164.238, 477.082, 161.036, 1005.096], 39785.759;
     m3_385_table_6_13: "ch6-m3", 385.2, 38169.48, 38189.75,
-        [164.236, 551.373, 194.114, 1112.463], 39330.936;
+        [164.241, 536.843, 192.876, 1096.700], 39347.950;
     m3_485_table_6_13: "ch6-m3", 485.2, 37738.53, 37723.09,
-        [164.240, 587.063, 226.304, 1180.347], 38888.325;
+        [164.244, 574.224, 224.473, 1165.681], 38913.498;
     m4_185_table_6_14: "ch6-m4", 185.2, 39455.65, 39441.82,
-        [164.238, 613.016, 77.175, 1057.169], 40938.846;
+        [164.243, 582.340, 76.467, 1025.790], 40948.580;
     m4_285_table_6_14: "ch6-m4", 285.2, 38987.78, 38963.08,
-        [164.241, 700.736, 108.550, 1176.267], 40507.436;
+        [164.247, 676.463, 107.138, 1150.588], 40526.856;
     m4_385_table_6_14: "ch6-m4", 385.2, 38532.66, 38509.04,
-        [164.244, 740.454, 139.819, 1247.257], 40077.483;
+        [164.250, 721.034, 137.625, 1225.649], 40107.662;
     m4_485_table_6_14: "ch6-m4", 485.2, 38075.95, 38054.12,
-        [164.247, 760.336, 171.164, 1298.487], 39646.493;
+        [164.253, 744.897, 168.125, 1280.015], 39688.277;
     m5_185_table_6_15: "ch6-m5", 185.2, 39136.60, 39116.17,
-        [164.238, 399.103, 135.679, 901.760], 40134.415;
+        [164.243, 382.846, 135.296, 885.126], 40139.676;
     m5_285_table_6_15: "ch6-m5", 285.2, 38666.68, 38644.27,
-        [164.237, 495.934, 166.548, 1029.459], 39709.967;
+        [164.242, 480.749, 165.781, 1013.512], 39720.515;
     m5_385_table_6_15: "ch6-m5", 385.2, 38202.04, 38181.67,
-        [164.238, 551.576, 197.815, 1116.369], 39280.051;
+        [164.244, 537.769, 196.563, 1101.316], 39297.256;
     m5_485_table_6_15: "ch6-m5", 485.2, 37736.83, 37712.82,
-        [164.241, 586.286, 229.320, 1182.587], 38846.847;
+        [164.246, 574.027, 227.489, 1168.502], 38872.027;
 }

@@ -13,7 +13,7 @@
 //! vector; that is what is used here.)
 
 use super::costate::{self, Costate};
-use super::gravity::{ArcGravity, Forcing};
+use super::gravity::{ArcGravity, Forcing, SubArcCostate};
 use super::quadrature::Milne;
 use super::thrust::BurnThrust;
 use nalgebra::{Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
@@ -44,15 +44,20 @@ struct Integrals {
 }
 
 /// The integrals over [0, t] of a sub-arc that starts `t_off` after ignition (the thrust
-/// law and the forcing, if any, are read at t_off + z).
+/// law and the forcing, if any, are read at t_off + z; the primer comes from the
+/// sub-arc's costate model `cs`). Without `partials` only I_c and I_s are formed (the
+/// same arithmetic, so the same numbers).
+#[allow(clippy::too_many_arguments)]
 fn integrals(
     omega: f64,
+    cs: &SubArcCostate,
     thrust: &BurnThrust,
     forcing: Option<&Forcing>,
     t_off: f64,
     rule: &Milne,
     p0: &Costate,
     t: f64,
+    partials: bool,
 ) -> Integrals {
     let mut out = Integrals {
         ic: Vector3::zeros(),
@@ -72,34 +77,38 @@ fn integrals(
     );
     edges.push(t);
     let last = edges.len() - 2;
+    // The p0-partials are summed in the coordinates q of the costate model and mapped
+    // back to p0 once (linear in q: d/dp0 = (d/dq) dq/dp0).
+    let q = cs.coordinates(p0);
     for (k, w) in edges.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
         let h = b - a;
         for (frac, wt) in rule.fractions.iter().zip(&rule.weights) {
             let z = a + frac * h;
-            let (pv, dpv) = costate::primer(omega, p0, z);
+            let (sz, cz) = (omega * z).sin_cos();
+            let (pv, dpv_dz, dpv) = cs.primer(&q, z, (sz, cz));
             let n = pv.norm();
             let u = pv / n;
             let proj = (Matrix3::identity() - u * u.transpose()) / n;
             let (acc, dacc) = thrust.accel(t_off + z);
-            let (sz, cz) = (omega * z).sin_cos();
             let gc = u * (acc * cz);
             let gs = u * (acc * sz);
             out.ic += gc * (wt * h);
             out.is += gs * (wt * h);
-            let du_dp0 = proj * dpv;
-            out.dic_dp0 += du_dp0 * (acc * cz * wt * h);
-            out.dis_dp0 += du_dp0 * (acc * sz * wt * h);
+            if partials {
+                let du_dq = proj * dpv;
+                out.dic_dp0 += du_dq * (acc * cz * wt * h);
+                out.dis_dp0 += du_dq * (acc * sz * wt * h);
+            }
             // The known forcing (no dependence on p0).
             let (fz, dfz) = forcing.map_or((Vector3::zeros(), Vector3::zeros()), |f| {
                 f.at(t_off + z, omega)
             });
             out.ic += fz * (cz * wt * h);
             out.is += fz * (sz * wt * h);
-            if k == last {
+            if partials && k == last {
                 // d/dt of h * sum w g(a + frac h) with b = t: sum w g + h sum w g'(z) frac.
-                let prz = omega * sz * costate::p_v(p0) + cz * costate::p_r(p0);
-                let du_dz = proj * (-prz);
+                let du_dz = proj * dpv_dz;
                 let dgc = du_dz * (acc * cz) + u * (dacc * cz - acc * omega * sz);
                 let dgs = du_dz * (acc * sz) + u * (dacc * sz + acc * omega * cz);
                 out.dic_dt += gc * *wt + dgc * (wt * h * frac);
@@ -111,6 +120,8 @@ fn integrals(
             }
         }
     }
+    out.dic_dp0 = cs.to_p0(&out.dic_dp0);
+    out.dis_dp0 = cs.to_p0(&out.dis_dp0);
     out
 }
 
@@ -123,7 +134,8 @@ pub fn propagate(
     p0: &Costate,
     t: f64,
 ) -> ArcEnd {
-    propagate_offset(omega, thrust, None, 0.0, rule, x0, p0, t)
+    let cs = SubArcCostate::Linear(omega);
+    propagate_offset(omega, &cs, thrust, None, 0.0, rule, x0, p0, t)
 }
 
 /// Propagate a burn over its sub-arcs ([`ArcGravity`]): Eqs. 5.66-5.71 on each, the state
@@ -156,6 +168,7 @@ pub fn propagate_piecewise_from(
         let (x, p) = acc.as_ref().map_or((*x0, *p0), |a| (a.x, a.p));
         let e = propagate_offset(
             s.omega,
+            &gravity.sub_arc(&s),
             thrust,
             gravity.forcing(),
             s.start,
@@ -177,10 +190,49 @@ pub fn propagate_piecewise_from(
     acc.expect("at least one sub-arc")
 }
 
-/// A burn sub-arc of duration `t` starting `t_off` after ignition.
+/// [`propagate_piecewise_from`] without the partials: the state and costate only (the
+/// same numbers), for sampling a solution.
+pub fn advance_piecewise_from(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    p0: &Costate,
+    t: f64,
+) -> (State, Costate) {
+    let (mut x, mut p) = (*x0, *p0);
+    for sp in gravity.spans_from(t_off, t) {
+        let (omega, dt) = (sp.omega, sp.end - sp.start);
+        let cs = gravity.sub_arc(&sp);
+        let (s, c) = (omega * dt).sin_cos();
+        let r0 = x.fixed_rows::<3>(0).into_owned();
+        let v0 = x.fixed_rows::<3>(3).into_owned();
+        let ig = integrals(
+            omega,
+            &cs,
+            thrust,
+            gravity.forcing(),
+            sp.start,
+            rule,
+            &p,
+            dt,
+            false,
+        );
+        let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
+        let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
+        x = costate::join(&r, &v);
+        p = cs.at(&p, dt).0;
+    }
+    (x, p)
+}
+
+/// A burn sub-arc of duration `t` starting `t_off` after ignition: the state under the
+/// linear field of frequency `omega` (plus the forcing), the costate by `cs`.
 #[allow(clippy::too_many_arguments)]
 fn propagate_offset(
     omega: f64,
+    cs: &SubArcCostate,
     thrust: &BurnThrust,
     forcing: Option<&Forcing>,
     t_off: f64,
@@ -192,7 +244,7 @@ fn propagate_offset(
     let (s, c) = (omega * t).sin_cos();
     let r0 = x0.fixed_rows::<3>(0).into_owned();
     let v0 = x0.fixed_rows::<3>(3).into_owned();
-    let ig = integrals(omega, thrust, forcing, t_off, rule, p0, t);
+    let ig = integrals(omega, cs, thrust, forcing, t_off, rule, p0, t, true);
     let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
     let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
     let mut dx_dx0 = Matrix6::zeros();
@@ -215,14 +267,14 @@ fn propagate_offset(
         + omega * c * ig.is
         + c * ig.dic_dt
         + s * ig.dis_dt;
-    let p = costate::propagate(omega, p0, t);
+    let (p, dp_dt, dp_dp0) = cs.at(p0, t);
     ArcEnd {
         x: costate::join(&r, &v),
-        dp_dt: costate::rate(omega, &p),
+        dp_dt,
         p,
         dx_dx0,
         dx_dp0,
-        dp_dp0: costate::transition(omega, t),
+        dp_dp0,
         dx_dt: costate::join(&dr_dt, &dv_dt),
     }
 }
@@ -301,9 +353,32 @@ mod tests {
                 (r, v)
             })
             .collect();
-        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
+        let linear = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
             .with_forcing(Forcing::from_samples(0.025, &states));
-        let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(&g, &thrust, &rule, x, p, t);
+        // The same with the inverse-square costate flow along the reference.
+        let flow = linear
+            .clone()
+            .with_flow(super::super::costate_flow::CostateFlow::from_samples(
+                0.025, &states,
+            ));
+        for g in [linear, flow] {
+            piecewise_case(&g, &thrust, &rule, &x0, &p0);
+        }
+        // One sub-arc is the plain arc.
+        let u = ArcGravity::uniform(0.95);
+        let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
+        assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
+    }
+
+    fn piecewise_case(g: &ArcGravity, thrust: &BurnThrust, rule: &Milne, x0: &State, p0: &Costate) {
+        let (x0, p0) = (*x0, *p0);
+        let f = |x: &State, p: &Costate, t: f64| propagate_piecewise(g, thrust, rule, x, p, t);
+        // Without the partials the same state and costate, bit for bit.
+        for t in [0.05, 0.26] {
+            let e = f(&x0, &p0, t);
+            let (x, p) = advance_piecewise_from(g, thrust, 0.0, rule, &x0, &p0, t);
+            assert_eq!((x, p), (e.x, e.p));
+        }
         for &t in &[0.05, 0.26, 0.35] {
             let e = f(&x0, &p0, t);
             let h = 1e-6;
@@ -327,12 +402,8 @@ mod tests {
             );
             assert!(((ep.p - em.p) / (2.0 * h) - e.dp_dt).norm() < 1e-7);
             // The costate is the piecewise model's (continuous at the nodes).
-            assert!((e.p - g.costate(&p0, t)).norm() < 1e-13);
+            assert!((e.p - g.costate(&p0, t)).norm() < 1e-12);
         }
-        // One sub-arc is the plain arc.
-        let u = ArcGravity::uniform(0.95);
-        let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
-        assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
     }
 
     #[test]
