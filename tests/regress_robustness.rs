@@ -58,8 +58,8 @@ const M2_FD: [Pin; 8] = [
 const M2_FPI: [Pin; 8] = [
     (1, A, 9, 41, 4),
     (2, A, 10, 40, 4),
-    (3, A, 11, 46, 4),
-    (4, A, 11, 45, 4),
+    (3, A, 11, 46, 5),
+    (4, A, 11, 45, 5),
     (5, A, 10, 53, 4),
     (6, A, 9, 37, 4),
     (7, A, 10, 42, 4),
@@ -74,7 +74,7 @@ const M3_FD: [Pin; 8] = [
     (11, A, 7, 33, 4),
     (12, A, 8, 30, 4),
     (13, A, 8, 35, 4),
-    (14, A, 9, 37, 4),
+    (14, A, 9, 37, 5),
     (15, A, 8, 42, 4),
     (16, A, 8, 31, 4),
 ];
@@ -96,11 +96,14 @@ const M3_FPI: [Pin; 8] = [
 ///
 /// m(tau_f) of the optimum (kg), FD and FPI alike, every guess on the ascending pass: a
 /// free node admits a northbound and a southbound launch, and the lift-off guess starts on
-/// the one `target.descending` names (northbound as shipped).
-const M1_KG: [(Pass, f64); 1] = [(A, 39345.9547)];
+/// the one `target.descending` names (northbound as shipped). With the q limit re-measured
+/// again with the mean-throttle midpoints and 0.25 s throttle samples on top of the true
+/// field: +1.98 / +1.93 / +2.07 kg (M1 / M2 / M3; throttle updates 4 -> 5 for M2 FPI
+/// guesses 3 and 4 and M3 FD guess 14); without it unchanged.
+const M1_KG: [(Pass, f64); 1] = [(A, 39347.9332)];
 const M1_NO_Q_KG: [(Pass, f64); 1] = [(A, 39242.9876)];
-const M2_KG: [(Pass, f64); 1] = [(A, 39100.2385)];
-const M3_KG: [(Pass, f64); 1] = [(A, 39030.6872)];
+const M2_KG: [(Pass, f64); 1] = [(A, 39102.1690)];
+const M3_KG: [(Pass, f64); 1] = [(A, 39032.7596)];
 
 /// Run one mission's matrix with one solver (the cases in parallel, as `ascent
 /// robustness` does) and check every row against `pins`, every m(tau_f) against its

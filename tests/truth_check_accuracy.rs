@@ -56,8 +56,11 @@ fn check_within(tag: &str, m: &Mission, ins: &Insertion, e: &InsertionErrors) {
 /// limit) leaves the 100-node atmospheric grid's own second-order error at tau_1, 19 m and
 /// 0.24 m/s (200 nodes: 3.9 m, 0.055 m/s; 400: 0.36 m, 0.012 m/s), and on its orbit (e =
 /// 0.73) 1 mm/s at tau_1 is 29 m of semi-major axis: da 6.1 km (200 nodes 1.5 km, 400
-/// nodes 296 m). Its vacuum part is checked.
-const GRID_LIMITED: [&str; 1] = ["delta3.toml"];
+/// nodes 296 m). Its vacuum part is checked. The dog-leg (an elements target fixing a, e =
+/// 0.02) leaves 2.2 m and 0.040 m/s at tau_1 like the other q-limited missions, but its
+/// check is on a, where 1 mm/s is 1.8 m: da 59.5 m at 100 nodes, 29.8 m at 200 (its vacuum
+/// part -0.01 m).
+const GRID_LIMITED: [&str; 2] = ["delta3.toml", "dogleg.toml"];
 
 /// Every shipped mission's whole open-loop truth check: from a given state, and from
 /// lift-off the atmospheric part (the q-limited throttle flown by the truth's law) and the

@@ -86,12 +86,13 @@ fn the_dogleg_plans_from_the_defaults_with_fd_and_fpi_and_costs_its_plane_change
             inplane.summary.insertion.raan_deg,
             flat - dog
         );
-        // Measured (FD and FPI alike): dog-leg 38558.558 kg, in-plane 39141.222 kg,
-        // cost 582.66 kg, plane change 3.137 deg. Pinned to 0.05 kg: a change of the
-        // vacuum model moves them (re-measure then).
-        assert!((dog - 38558.558).abs() < 0.05, "{solver}: {dog}");
-        assert!((flat - 39141.222).abs() < 0.05, "{solver}: {flat}");
-        assert!((turn - 3.137).abs() < 2e-3, "{solver}: {turn}");
+        // Measured (FD and FPI alike): dog-leg 38576.929 kg, in-plane 39152.334 kg,
+        // cost 575.41 kg, plane change 3.132 deg. Pinned to 0.05 kg: a change of the
+        // vacuum model moves them (re-measured when the vacuum arcs moved to the true field
+        // along the path: 38558.558 / 39141.222 kg, 3.137 deg with linear gravity per arc).
+        assert!((dog - 38576.929).abs() < 0.05, "{solver}: {dog}");
+        assert!((flat - 39152.334).abs() < 0.05, "{solver}: {flat}");
+        assert!((turn - 3.132).abs() < 2e-3, "{solver}: {turn}");
         masses.push(dog);
     }
     assert!((masses[0] - masses[1]).abs() < 0.01, "FD vs FPI {masses:?}");
@@ -113,15 +114,15 @@ fn a_wide_dogleg_needs_the_continuation_on_the_node() {
     );
     let out = plan(&m).unwrap_or_else(|e| panic!("{e}"));
     assert_on_target("raan -94", &m, &out.summary.insertion);
-    // Measured: 36172.155 kg, 423.84 s of the 436.36 s of stage 3.
+    // Measured: 36265.598 kg (36172.155 kg with linear gravity per arc).
     assert!(
-        (out.summary.final_mass_kg - 36172.155).abs() < 0.05,
+        (out.summary.final_mass_kg - 36265.598).abs() < 0.05,
         "{}",
         out.summary.final_mass_kg
     );
 }
 
-/// Node 14.1 deg east: beyond the vehicle. The continuation stops just short of -94 deg,
+/// Node 14.1 deg east: beyond the vehicle. The continuation stops at -93.5 deg,
 /// and says why: the propellant shortfall there.
 #[test]
 fn a_dogleg_beyond_the_vehicle_says_how_far_it_got_and_why() {
@@ -132,7 +133,7 @@ fn a_dogleg_beyond_the_vehicle_says_how_far_it_got_and_why() {
         text.contains("continuation on the node (dog-leg)"),
         "{text}"
     );
-    assert!(text.contains("stopped at -93.9"), "{text}");
+    assert!(text.contains("stopped at -93.5"), "{text}");
     assert!(text.contains("out of reach"), "{text}");
     assert!(text.contains("kg short"), "{text}");
 }
