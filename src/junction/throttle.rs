@@ -92,17 +92,7 @@ impl ThrottleLaw {
             planet: mission.planet,
             atmosphere: mission.atmosphere,
             vehicle: mission.vehicle.clone(),
-            nominal: TruthOptions {
-                thrust_scale: 1.0,
-                mass_flow_scale: 1.0,
-                density_scale: 1.0,
-                aero_scale: 1.0,
-                axial_scale: 1.0,
-                normal_scale: 1.0,
-                density_factor: None,
-                wind: None,
-                ..mission.truth.clone()
-            },
+            nominal: mission.truth.nominal(),
             y_g: guidance_y_axis(mission),
             aero_frame: mission.aero_frame,
             start: start_state(mission),

@@ -339,6 +339,32 @@ pub struct TruthOptions {
     pub abs_tol: f64,
 }
 
+impl TruthOptions {
+    /// The same options on the nominal vehicle and air: every scale 1, no density profile,
+    /// no wind; the check tolerance and the integrator's tolerances kept. What the planner's
+    /// own flights (the throttle law) fly.
+    pub fn nominal(&self) -> Self {
+        Self::nominal_with(self.check_tolerance, self.rel_tol, self.abs_tol)
+    }
+
+    /// Nominal options with this check tolerance and these integrator tolerances.
+    pub fn nominal_with(check_tolerance: InsertionTolerance, rel_tol: f64, abs_tol: f64) -> Self {
+        Self {
+            thrust_scale: 1.0,
+            mass_flow_scale: 1.0,
+            density_scale: 1.0,
+            aero_scale: 1.0,
+            axial_scale: 1.0,
+            normal_scale: 1.0,
+            density_factor: None,
+            wind: None,
+            check_tolerance,
+            rel_tol,
+            abs_tol,
+        }
+    }
+}
+
 /// How the final burn of a closed-loop flight is cut off (`[guidance] cutoff`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]

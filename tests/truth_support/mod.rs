@@ -56,19 +56,11 @@ pub fn generic_vehicle(cd: f64) -> Vehicle {
 }
 
 pub fn nominal_truth() -> TruthOptions {
-    TruthOptions {
-        thrust_scale: 1.0,
-        mass_flow_scale: 1.0,
-        density_scale: 1.0,
-        aero_scale: 1.0,
-        axial_scale: 1.0,
-        normal_scale: 1.0,
-        density_factor: None,
-        wind: None,
-        check_tolerance: ascent::mission::validate::DEFAULT_CHECK_TOLERANCE,
-        rel_tol: 1e-10,
-        abs_tol: 1e-12,
-    }
+    TruthOptions::nominal_with(
+        ascent::mission::validate::DEFAULT_CHECK_TOLERANCE,
+        1e-10,
+        1e-12,
+    )
 }
 
 /// Y_G (Eq. 3.17) of a due-east launch (azimuth 90 deg) from the default site: minus the
