@@ -41,11 +41,12 @@ fn the_drag_table_mission_plans_with_fd_and_fpi() {
         masses.push(s.final_mass_kg);
     }
     assert!((masses[0] - masses[1]).abs() < 0.01, "FD vs FPI {masses:?}");
-    // Measured (FD and FPI, 100 nodes): 7531.865 kg at t_f 924.05 s, against 7529.343 kg
+    // Measured (FD and FPI, 100 nodes): 7532.230 kg at t_f 924.03 s, against 7529.711 kg
     // with the constant 0.5: the curve is above 0.5 only between Mach 0.87 and 2.3 (up
     // to 0.70 at 1.15) and below it elsewhere, 2.52 kg less drag loss in all. (Re-measured
-    // when the vacuum arcs moved to the true field along the path: 7531.774 kg before.)
-    assert!((masses[0] - 7531.865).abs() < 0.01, "{masses:?}");
+    // when the vacuum arcs moved to the flown junction state: 7531.865 kg from the grid's
+    // x(tau_1), against 7529.343 kg; 7531.774 kg before the true field along the path.)
+    assert!((masses[0] - 7532.230).abs() < 0.01, "{masses:?}");
 }
 
 /// A curve that is 0.5 at every Mach number is the constant drag-only model: same plan.

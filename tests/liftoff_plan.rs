@@ -75,11 +75,13 @@ fn split_stage_drag_only_vehicle_in_an_exponential_atmosphere_plans_and_flies() 
         seam[0].mass_kg - seam[1].mass_kg > 500.0,
         "jettison of 500 kg plus propellant"
     );
-    // Measured truth-check errors: dr -699 m, dV +0.49 m/s.
+    // Measured truth-check errors: dr -0.02 m, dV 4e-5 m/s (from the grid's x(tau_1),
+    // `endo.junction_state = "grid"`: dr -95 m, dV 0.069 m/s, the grid's 8.6 m and 0.089
+    // m/s at tau_1 carried through the vacuum flight).
     let t = s.truth_check.as_ref().unwrap();
     assert!(
-        t.errors.dr_m.expect("four/five target").abs() < 1500.0
-            && t.errors.dv_mps.expect("four/five target").abs() < 1.5,
+        t.errors.dr_m.expect("four/five target").abs() < 1.0
+            && t.errors.dv_mps.expect("four/five target").abs() < 1e-3,
         "{:?}",
         t.errors
     );

@@ -8,7 +8,9 @@
 //!   Newton tolerances move it by < 0.05 kg), so a change in the physics shows. (Re-measured
 //!   when the vacuum arcs moved to the true field along the path, state and costate: against
 //!   per-arc linear gravity Mission 3 +1.3..+16.0 kg, Mission 4 +6.4..+32.0 kg, Mission 5
-//!   +2.3..+16.1 kg, growing with altitude, coasts 16-27 s shorter.)
+//!   +2.3..+16.1 kg, growing with altitude, coasts 16-27 s shorter; and when the vacuum
+//!   arcs moved to the flown junction state, `endo.junction_state = "flown"`: -0.09..-0.16
+//!   kg against the grid's x(tau_1).)
 //! - Against the dissertation: m(tau_f) lies 0.2-1.5 % above its FD column (measured:
 //!   Mission 3 +0.31..+0.50 %, Mission 4 +1.32..+1.52 %, Mission 5 +0.18..+0.45 %). The
 //!   model is the project's (docs/model.md), not the dissertation's (its aerodynamic-frame
@@ -25,18 +27,18 @@ use ascent::app::plan::plan;
 
 /// (mission, altitude km, dissertation FD m(tau_f) kg, this model's m(tau_f) kg).
 const ROWS: [(&str, f64, f64, f64); 12] = [
-    ("ch6-m3", 185.2, 40006.91, 40132.518),
-    ("ch6-m3", 285.2, 39539.75, 39682.781),
-    ("ch6-m3", 385.2, 39078.03, 39242.988),
-    ("ch6-m3", 485.2, 38612.95, 38807.002),
-    ("ch6-m4", 185.2, 40311.64, 40841.899),
-    ("ch6-m4", 285.2, 39868.57, 40416.834),
-    ("ch6-m4", 385.2, 39429.54, 39995.356),
-    ("ch6-m4", 485.2, 38981.87, 39574.223),
-    ("ch6-m5", 185.2, 39962.35, 40035.146),
-    ("ch6-m5", 285.2, 39506.75, 39614.898),
-    ("ch6-m5", 385.2, 39052.40, 39190.441),
-    ("ch6-m5", 485.2, 38592.15, 38764.132),
+    ("ch6-m3", 185.2, 40006.91, 40132.417),
+    ("ch6-m3", 285.2, 39539.75, 39682.662),
+    ("ch6-m3", 385.2, 39078.03, 39242.850),
+    ("ch6-m3", 485.2, 38612.95, 38806.844),
+    ("ch6-m4", 185.2, 40311.64, 40841.812),
+    ("ch6-m4", 285.2, 39868.57, 40416.729),
+    ("ch6-m4", 385.2, 39429.54, 39995.233),
+    ("ch6-m4", 485.2, 38981.87, 39574.081),
+    ("ch6-m5", 185.2, 39962.35, 40035.050),
+    ("ch6-m5", 285.2, 39506.75, 39614.783),
+    ("ch6-m5", 385.2, 39052.40, 39190.306),
+    ("ch6-m5", 485.2, 38592.15, 38763.977),
 ];
 
 #[test]

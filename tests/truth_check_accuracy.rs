@@ -52,24 +52,19 @@ fn check_within(tag: &str, m: &Mission, ins: &Insertion, e: &InsertionErrors) {
     }
 }
 
-/// Lift-off missions whose whole truth flight is not yet checked, and why: Delta III (no q
-/// limit) leaves the 100-node atmospheric grid's own second-order error at tau_1, 19 m and
-/// 0.24 m/s (200 nodes: 3.9 m, 0.055 m/s; 400: 0.36 m, 0.012 m/s), and on its orbit (e =
-/// 0.73) 1 mm/s at tau_1 is 29 m of semi-major axis: da 6.1 km (200 nodes 1.5 km, 400
-/// nodes 296 m). Its vacuum part is checked. The dog-leg (an elements target fixing a, e =
-/// 0.02) leaves 2.2 m and 0.040 m/s at tau_1 like the other q-limited missions, but its
-/// check is on a, where 1 mm/s is 1.8 m: da 59.5 m at 100 nodes, 29.8 m at 200 (its vacuum
-/// part -0.01 m).
-const GRID_LIMITED: [&str; 2] = ["delta3.toml", "dogleg.toml"];
-
 /// Every shipped mission's whole open-loop truth check: from a given state, and from
 /// lift-off the atmospheric part (the q-limited throttle flown by the truth's law) and the
-/// vacuum part together; for the [`GRID_LIMITED`] missions the vacuum part flown alone from
-/// the planned x(tau_1). Measured (FPI as shipped): vacuum missions dr -0.2 m, dV 3e-4 m/s;
-/// the q-limited lift-off missions dr 1.1 to 25.6 m, dV 1e-3 to 0.032 m/s, at tau_1 2.4 to
-/// 2.9 m and 0.035 to 0.057 m/s (with the throttle at the midpoints and sampled every 1 s
-/// they were 137-381 m and up to 0.23 m/s, at tau_1 36-38 m and 0.37-0.40 m/s); the vacuum
-/// parts alone -0.14 to -0.20 m, 2.4e-4 to 3.1e-4 m/s.
+/// vacuum part together. From lift-off the vacuum arcs start at the flown junction state
+/// (`endo.junction_state = "flown"`, the default; docs/model.md, Sec. 11), so the whole
+/// check flies the vacuum part from the state it was planned from and equals the vacuum
+/// part flown alone (same start, same steering: asserted to 0.5 m and 1 mm/s). Measured (as
+/// shipped, 100 nodes): vacuum missions dr -0.07 m, dV 1e-4 m/s; the lift-off missions dr
+/// -0.05 to -0.00 m, dV up to 1e-4 m/s, Delta III da 28.5 m, the dog-leg da -0.01 m; at
+/// tau_1 the truth is 2.1-2.6 m and 0.03-0.05 m/s from the atmospheric grid's x(tau_1)
+/// (Delta III 18.6 m, 0.24 m/s), which `at_tau1` reports. With `"grid"` (the vacuum arcs
+/// from the grid's x(tau_1)) the whole checks were dr -0.5 to 17.7 m on the circular
+/// targets, da 59.5 m on the dog-leg and 6.1 km on Delta III (e = 0.73: 1 mm/s at tau_1 is
+/// 29 m of a): [`the_grid_junction_state_leaves_the_grid_error_in_the_truth_check`].
 #[test]
 fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
     let mut names: Vec<PathBuf> = std::fs::read_dir(root().join("missions"))
@@ -90,10 +85,10 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
             t.final_mass_kg,
             out.summary.final_mass_kg
         );
+        check_within(&tag, &m, &t.insertion, &t.errors);
         match m.start {
             Start::State(_) => {
                 assert!(t.at_tau1.is_none() && t.vacuum_only.is_none());
-                check_within(&tag, &m, &t.insertion, &t.errors);
             }
             Start::Liftoff => {
                 let at = t.at_tau1.as_ref().expect("lift-off: truth at tau_1");
@@ -102,24 +97,108 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
                     "{at:?}"
                 );
                 let v = t.vacuum_only.as_ref().expect("lift-off: vacuum part alone");
-                if GRID_LIMITED.contains(&tag.as_str()) {
-                    // The vacuum part's insertion errors: dr and dV for four/five targets,
-                    // da (and dV where the flight-path angle is constrained) for elements.
-                    let dr = if m.target.kind == TargetKind::Elements {
-                        v.da_m.expect("a is constrained")
-                    } else {
-                        v.dr_m.expect("four/five")
-                    };
-                    assert!(dr.abs() < 50.0, "{tag}: radius/a error {dr:.2} m ({v:?})");
-                    if let Some(dv) = speed_error(&m, v) {
-                        assert!(dv.abs() < 0.05, "{tag}: speed error {dv:.4} m/s ({v:?})");
-                    }
-                } else {
-                    check_within(&tag, &m, &t.insertion, &t.errors);
+                let (whole, alone) = (
+                    size_error_m(&m, &t.insertion, &t.errors),
+                    v.da_m.or(v.dr_m).expect("a or r constrained"),
+                );
+                assert!(
+                    (whole - alone).abs() < 0.5,
+                    "{tag}: whole {whole:.3} m, vacuum part alone {alone:.3} m"
+                );
+                if let (Some(a), Some(b)) = (t.errors.dv_mps, v.dv_mps) {
+                    assert!((a - b).abs() < 1e-3, "{tag}: dV whole {a}, alone {b}");
                 }
             }
         }
     }
+}
+
+/// With `endo.junction_state = "grid"` the vacuum arcs start at the atmospheric grid's
+/// x(tau_1), as in the dissertation, and the whole truth check carries the grid's
+/// second-order error at tau_1 through the vacuum flight. Delta III at 100 nodes: 18.6 m
+/// and 0.24 m/s at tau_1, da 6076 m (1452 m at 200 nodes, 298 m at 400), the vacuum part
+/// alone 28.5 m; the flown state ("flown", the default) lands the same plan within the
+/// vacuum part's 28.5 m and moves m(t_f) from 7529.343 kg to 7529.711 kg.
+#[test]
+fn the_grid_junction_state_leaves_the_grid_error_in_the_truth_check() {
+    let path = root().join("missions/delta3.toml");
+    let run = |state: &str| {
+        let set = [
+            ALONG.to_string(),
+            format!("endo.junction_state=\"{state}\""),
+        ];
+        let m = load_mission(&path, &set).expect("delta3 loads");
+        let out = plan(&m).expect("delta3 plans");
+        let t = out.summary.truth_check.expect("truth check");
+        let at = t.at_tau1.expect("lift-off");
+        let alone = t.vacuum_only.expect("lift-off").da_m.expect("a fixed");
+        (
+            out.summary.final_mass_kg,
+            t.errors.da_m.expect("a fixed"),
+            alone,
+            at,
+        )
+    };
+    let (m_grid, da_grid, alone_grid, at_grid) = run("grid");
+    let (m_flown, da_flown, alone_flown, at_flown) = run("flown");
+    // The grid's error at tau_1 is the same in both (it is the planner's atmospheric arc).
+    assert!((at_grid.dvelocity_mps - 0.238).abs() < 0.005, "{at_grid:?}");
+    assert!((at_flown.dvelocity_mps - at_grid.dvelocity_mps).abs() < 1e-3);
+    assert!(
+        da_grid > 5000.0 && da_grid < 7000.0,
+        "grid: da {da_grid:.1} m"
+    );
+    assert!(alone_grid.abs() < 50.0 && alone_flown.abs() < 50.0);
+    assert!(da_flown.abs() < 50.0, "flown: da {da_flown:.1} m");
+    assert!((m_grid - 7529.343).abs() < 0.01, "grid: {m_grid} kg");
+    assert!((m_flown - 7529.711).abs() < 0.01, "flown: {m_flown} kg");
+}
+
+/// The flown junction state is the truth's state at the end of the atmospheric phase: the
+/// vacuum arcs of the `"flown"` plan start where those of the `"grid"` plan start plus the
+/// truth-minus-grid difference the truth check reports at tau_1 (Mission 3: 2.6 m, 0.046
+/// m/s), and the profile's last atmospheric row before tau_1 is the truth's state there.
+#[test]
+fn the_flown_junction_state_is_the_truths_state_at_tau_1() {
+    let path = root().join("missions/ch6-m3.toml");
+    let run = |state: &str| {
+        let set = [
+            ALONG.to_string(),
+            format!("endo.junction_state=\"{state}\""),
+        ];
+        plan(&load_mission(&path, &set).expect("loads")).expect("plans")
+    };
+    let (grid, flown) = (run("grid"), run("flown"));
+    let (g, f) = (&grid.vacuum.setup.start, &flown.vacuum.setup.start);
+    let at = flown
+        .summary
+        .truth_check
+        .as_ref()
+        .and_then(|t| t.at_tau1.clone())
+        .expect("lift-off");
+    let dr = (f.position_m - g.position_m).norm();
+    let dv = (f.velocity_mps - g.velocity_mps).norm();
+    assert!(dr > 1.0, "the flown state differs from the grid's: {dr} m");
+    assert!((dr - at.dposition_m).abs() < 1e-3, "{dr} m vs {at:?}");
+    assert!((dv - at.dvelocity_mps).abs() < 1e-6, "{dv} m/s vs {at:?}");
+    assert!((f.time_s - g.time_s).abs() < 0.01 && f.mass_kg == g.mass_kg);
+    assert_eq!(flown.summary.events.tau1_s, Some(f.time_s));
+    // The vacuum profile starts at the flown state, the atmospheric rows are flown states.
+    let first_vacuum = flown
+        .rows
+        .iter()
+        .find(|r| r.t_s >= f.time_s - 1e-9)
+        .expect("a row at tau_1");
+    assert!((first_vacuum.x_m - f.position_m.x).abs() < 1e-6);
+    let row_at = |rows: &[ascent::truth::observables::ProfileRow], t: f64| {
+        let r = rows.iter().find(|r| (r.t_s - t).abs() < 1e-9).expect("row");
+        nalgebra::Vector3::new(r.x_m, r.y_m, r.z_m)
+    };
+    let d100 = (row_at(&flown.rows, 100.0) - row_at(&grid.rows, 100.0)).norm();
+    assert!(
+        d100 > 0.0 && d100 < dr,
+        "at 100 s the rows differ by {d100} m"
+    );
 }
 
 /// A Delta-III-like long single burn (about 670 s, 131 km of radius) to a highly

@@ -57,8 +57,9 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
         let out = plan(&m).unwrap_or_else(|e| panic!("{solver}: {e}"));
         let s = &out.summary;
         assert!(s.converged);
-        // Measured (100 nodes, both solvers): 7529.343 kg, 924.155 s (7528.854 kg,
-        // 924.175 s with per-arc linear gravity in the vacuum arc).
+        // Measured (100 nodes, both solvers): 7529.711 kg, 924.139 s with the vacuum arc
+        // from the flown junction state (the default; 7529.343 kg, 924.155 s from the
+        // grid's x(tau_1); 7528.854 kg, 924.175 s with per-arc linear gravity there).
         assert!(
             (s.final_mass_kg - PUBLISHED_MASS_KG).abs() < 1.0,
             "{solver}: m(t_f) {} kg",
@@ -79,12 +80,15 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
         assert!((ins.eccentricity - 0.7308).abs() < 1e-7, "{ins:?}");
         assert!((ins.inclination_deg - 28.5).abs() < 1e-6, "{ins:?}");
         assert!((ins.arg_perigee_deg - 130.5).abs() < 1e-5, "{ins:?}");
-        // The truth check's vacuum part (the planned stage-2 burn flown open loop from the
-        // planned x(tau_1) under inverse-square gravity) lands on the orbit: measured
-        // da 28.5 m (with per-arc linear gravity -4.2 km). The whole check (6.1 km at
-        // 100 nodes, 1.45 km at 200, 0.30 km at 400) is the atmospheric grid's
-        // second-order error at tau_1 (0.24, 0.055, 0.012 m/s), not the vacuum model's.
+        // The whole truth check (the plan's steering flown open loop from lift-off under
+        // inverse-square gravity) lands on the orbit: measured da 28.5 m, the vacuum
+        // model's share (the vacuum part alone gives the same; with per-arc linear gravity
+        // -4.2 km). From the grid's x(tau_1) it was 6.1 km at 100 nodes, 1.45 km at 200,
+        // 0.30 km at 400: the atmospheric grid's error at tau_1 (0.24, 0.055, 0.012 m/s),
+        // which the flown junction state takes out (docs/model.md, Sec. 11).
         let t = s.truth_check.as_ref().expect("plan runs the truth check");
+        let da = t.errors.da_m.expect("a is constrained");
+        assert!(da.abs() < 50.0, "{solver}: whole check da {da:.1} m");
         let v = t
             .vacuum_only
             .as_ref()
@@ -103,13 +107,17 @@ fn planned_from_the_defaults_with_fd_and_fpi_reaches_the_published_optimum() {
 
 #[test]
 fn the_final_mass_converges_with_the_node_count() {
-    // Nodes on the staging events (75.2 s, 150.4 s): the midpoint rule keeps its second
-    // order. Measured (FD): 100 nodes 7529.343 kg, 200 7529.620 kg, 400 7529.688 kg (the
-    // Richardson extrapolation of the last two, 7529.711 kg, is the published optimum;
-    // with per-arc linear gravity: 7528.854, 7529.135, 7529.204 kg).
+    // The junction's own solution (`endo.junction_state = "grid"`). Nodes on the staging
+    // events (75.2 s, 150.4 s): the midpoint rule keeps its second order. Measured (FD):
+    // 100 nodes 7529.343 kg, 200 7529.620 kg, 400 7529.688 kg (the Richardson
+    // extrapolation of the last two, 7529.711 kg, is the published optimum; with per-arc
+    // linear gravity: 7528.854, 7529.135, 7529.204 kg).
     let mass = |n: usize| {
         let set = format!("endo.nodes={n}");
-        let m = common::mission("delta3", &["endo.solver=fd", &set]);
+        let m = common::mission(
+            "delta3",
+            &["endo.solver=fd", &set, "endo.junction_state=\"grid\""],
+        );
         plan(&m).expect("converges").summary.final_mass_kg
     };
     let (m100, m200, m400) = (mass(100), mass(200), mass(400));
@@ -123,4 +131,28 @@ fn the_final_mass_converges_with_the_node_count() {
         (m400 - m200).abs() < 0.5 * (m200 - m100).abs(),
         "{m100} {m200} {m400}"
     );
+}
+
+/// From the flown junction state (the default) the final mass hardly depends on the node
+/// count: the vacuum arc starts where the atmospheric steering really takes the vehicle, so
+/// the grid's error at tau_1 no longer enters m(t_f), and the steering's own departure from
+/// the optimum costs mass only to second order. Measured (FD): 7529.7114 kg at 100, 200 and
+/// 400 nodes (3.7e-5 kg apart), t_f 924.1392 s.
+#[test]
+fn from_the_flown_junction_state_the_final_mass_is_the_same_at_every_node_count() {
+    let run = |n: usize| {
+        let set = format!("endo.nodes={n}");
+        let m = common::mission("delta3", &["endo.solver=fd", &set]);
+        plan(&m).expect("converges").summary
+    };
+    let runs: Vec<_> = [100, 200, 400].into_iter().map(run).collect();
+    let masses: Vec<f64> = runs.iter().map(|s| s.final_mass_kg).collect();
+    let spread = masses.iter().cloned().fold(f64::MIN, f64::max)
+        - masses.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(spread < 1e-3, "{masses:?}");
+    assert!((masses[0] - 7529.711).abs() < 0.01, "{masses:?}");
+    for s in &runs {
+        let da = s.truth_check.as_ref().unwrap().errors.da_m.unwrap();
+        assert!(da.abs() < 50.0, "da {da:.1} m");
+    }
 }

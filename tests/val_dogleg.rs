@@ -86,12 +86,14 @@ fn the_dogleg_plans_from_the_defaults_with_fd_and_fpi_and_costs_its_plane_change
             inplane.summary.insertion.raan_deg,
             flat - dog
         );
-        // Measured (FD and FPI alike): dog-leg 38576.929 kg, in-plane 39152.334 kg,
-        // cost 575.41 kg, plane change 3.132 deg. Pinned to 0.05 kg: a change of the
-        // vacuum model moves them (re-measured when the vacuum arcs moved to the true field
-        // along the path: 38558.558 / 39141.222 kg, 3.137 deg with linear gravity per arc).
-        assert!((dog - 38576.929).abs() < 0.05, "{solver}: {dog}");
-        assert!((flat - 39152.334).abs() < 0.05, "{solver}: {flat}");
+        // Measured (FD and FPI alike): dog-leg 38577.097 kg, in-plane 39152.466 kg,
+        // cost 575.37 kg, plane change 3.132 deg. Pinned to 0.05 kg: a change of the
+        // vacuum model moves them (re-measured when the vacuum arcs moved to the flown
+        // junction state: 38576.929 / 39152.334 kg from the grid's x(tau_1); and when they
+        // moved to the true field along the path: 38558.558 / 39141.222 kg, 3.137 deg with
+        // linear gravity per arc).
+        assert!((dog - 38577.097).abs() < 0.05, "{solver}: {dog}");
+        assert!((flat - 39152.466).abs() < 0.05, "{solver}: {flat}");
         assert!((turn - 3.132).abs() < 2e-3, "{solver}: {turn}");
         masses.push(dog);
     }
@@ -114,9 +116,10 @@ fn a_wide_dogleg_needs_the_continuation_on_the_node() {
     );
     let out = plan(&m).unwrap_or_else(|e| panic!("{e}"));
     assert_on_target("raan -94", &m, &out.summary.insertion);
-    // Measured: 36265.598 kg (36172.155 kg with linear gravity per arc).
+    // Measured: 36265.800 kg (36265.598 kg from the grid's x(tau_1), 36172.155 kg with
+    // linear gravity per arc).
     assert!(
-        (out.summary.final_mass_kg - 36265.598).abs() < 0.05,
+        (out.summary.final_mass_kg - 36265.800).abs() < 0.05,
         "{}",
         out.summary.final_mass_kg
     );

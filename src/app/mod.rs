@@ -1,6 +1,7 @@
 //! The jobs behind the subcommands, as library functions (the CLI only parses and maps
 //! errors to exit codes).
 
+pub mod anchor;
 pub mod export;
 pub mod fly;
 pub mod isolate;
@@ -11,5 +12,6 @@ pub mod robustness;
 pub mod robustness_row;
 pub mod robustness_table;
 pub mod schema;
+pub mod steering_flight;
 pub mod sweep;
 pub mod truth_check;

@@ -1,7 +1,7 @@
 //! `ascent plan`: solve the ascent, write summary.json and profile.csv.
 
 use crate::error::Error;
-use crate::mission::{Mission, Start};
+use crate::mission::{JunctionState, Mission, Start};
 use crate::output::dir::write_unit;
 use crate::output::profile;
 use crate::output::summary::{Events, FrameInfo, Insertion, Peaks, SolverStats, Summary};
@@ -59,7 +59,13 @@ fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
     })?;
     let (rows, steering) = sample(&vac, &input, PROFILE_STEP_S);
     let mut summary = summarize(mission, &vac, &rows);
-    summary.truth_check = Some(super::truth_check::truth_check(mission, &vac, &steering)?);
+    summary.truth_check = Some(super::truth_check::truth_check(
+        mission,
+        &vac,
+        &[],
+        &steering,
+        None,
+    )?);
     Ok(PlanOutput {
         summary,
         rows,
@@ -80,18 +86,32 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
             },
         )?;
     let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, &input, PROFILE_STEP_S);
-    let (vrows, vsteer) = sample(&ap.vacuum, &input.vacuum, PROFILE_STEP_S);
+    let grid_tau1 = ap.vacuum.setup.start.clone();
+    let sc = ap.model.scales();
+    let mut staging_s: Vec<f64> = crate::junction::staging_events(&ap.model)
+        .iter()
+        .map(|&tau| sc.time_s(tau))
+        .collect();
+    let vacuum = match mission.endo.junction_state {
+        JunctionState::Flown => {
+            let anchored =
+                super::anchor::anchor(mission, &input.vacuum, &ap.vacuum, &rows, &steering)?;
+            rows = anchored.rows;
+            staging_s = anchored.staging_s;
+            anchored.vacuum
+        }
+        JunctionState::Grid => ap.vacuum.clone(),
+    };
+    let (vrows, vsteer) = sample(&vacuum, &input.vacuum, PROFILE_STEP_S);
+    // The truth check flies each part's own steering up to tau_1.
+    let atmospheric_steering = steering.clone();
     // The vacuum profile starts at tau_1, which the atmospheric profile already holds.
     rows.pop();
     steering.pop();
     rows.extend(vrows);
-    steering.extend(vsteer);
-    let mut summary = summarize(mission, &ap.vacuum, &rows);
-    let sc = ap.model.scales();
-    summary.events.staging_s = crate::junction::staging_events(&ap.model)
-        .iter()
-        .map(|&tau| sc.time_s(tau))
-        .collect();
+    steering.extend(vsteer.iter().cloned());
+    let mut summary = summarize(mission, &vacuum, &rows);
+    summary.events.staging_s = staging_s;
     // A returned plan converged: each solver's last solve did (their reports sum the work of
     // every junction iteration, whose intermediate solves may stop early by design).
     let converged = |r: &crate::solver::SolveReport| SolverStats {
@@ -107,13 +127,17 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
         },
     ];
     summary.truth_check = Some(super::truth_check::truth_check(
-        mission, &ap.vacuum, &steering,
+        mission,
+        &vacuum,
+        &atmospheric_steering,
+        &vsteer,
+        Some(&grid_tau1),
     )?);
     Ok(PlanOutput {
         summary,
         rows,
         steering,
-        vacuum: ap.vacuum,
+        vacuum,
     })
 }
 

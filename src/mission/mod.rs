@@ -217,6 +217,19 @@ pub struct EndoOptions {
     /// ECI, before guidance steers (a project choice, docs/model.md). Default 10 s; 0 gives the
     /// unconstrained optimum, which pitches over on the pad and skims the ground.
     pub vertical_rise_s: f64,
+    /// Where a lift-off plan's vacuum arcs start ([`JunctionState`]).
+    pub junction_state: JunctionState,
+}
+
+/// Where the vacuum arcs of a lift-off plan start (`endo.junction_state`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum JunctionState {
+    /// From the state the plan's atmospheric steering reaches in the truth flight, the
+    /// vacuum arcs re-solved there (`app::anchor`; the default).
+    Flown,
+    /// From the atmospheric grid's x(tau_1), the junction iteration's own (Sec. 5.1).
+    Grid,
 }
 
 /// Initial guess of Sec. 7.3: a vacuum solution from lift-off to (r1, v1, gamma1, i).

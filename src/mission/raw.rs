@@ -350,6 +350,15 @@ pub struct RawEndo {
     pub junction_anderson_depth: Option<usize>,
     pub aero_continuation: Option<bool>,
     pub vertical_rise_s: Option<f64>,
+    pub junction_state: Option<RawJunctionState>,
+}
+
+/// `junction_state = "flown" | "grid"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RawJunctionState {
+    Flown,
+    Grid,
 }
 
 /// `algorithm = "f1" | "f2"`.

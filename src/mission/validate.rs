@@ -639,6 +639,10 @@ fn validate_endo(raw: &RawEndo) -> Checked<EndoOptions> {
         junction_anderson_depth: count("endo.junction_anderson_depth", raw.junction_anderson_depth.unwrap_or(4), 0, 20)?,
         fpi_acceleration: raw.fpi_acceleration.unwrap_or(true),
         aero_continuation: raw.aero_continuation.unwrap_or(true),
+        junction_state: match raw.junction_state {
+            Some(RawJunctionState::Grid) => JunctionState::Grid,
+            Some(RawJunctionState::Flown) | None => JunctionState::Flown,
+        },
         vertical_rise_s: {
             let t = raw.vertical_rise_s.unwrap_or(10.0);
             if !(t.is_finite() && (0.0..=60.0).contains(&t)) {

@@ -5,12 +5,17 @@ use crate::mission::load_mission;
 use crate::model::frames::AeroFrame;
 use std::path::Path;
 
-/// Final mass (kg) of Mission 4 planned with FD, no q limit, and `set`.
+/// Final mass (kg) of Mission 4 planned with FD, no q limit, and `set`. The vacuum arcs
+/// start at the junction's own x(tau_1) (`endo.junction_state = "grid"`): these tests are of
+/// the atmospheric problem, and the re-solve from the truth-flown state (the default) adds
+/// the truth flight of each plan's steering to what they compare (the two frames' flown
+/// plans are 2.1e-4 kg apart, 38 720.052 kg).
 fn final_mass_kg(frame: AeroFrame, set: &[&str]) -> f64 {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/ch6-m4.toml");
     let mut over = vec![
         "endo.q_limit=false".to_string(),
         "endo.solver=fd".to_string(),
+        "endo.junction_state=\"grid\"".to_string(),
     ];
     over.extend(set.iter().map(|s| s.to_string()));
     let mut m = load_mission(&path, &over).expect("mission loads");
