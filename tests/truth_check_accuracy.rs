@@ -113,6 +113,17 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
     }
 }
 
+/// The shipped mission `name` planned with `endo.junction_state = state`.
+fn plan_with_junction_state(name: &str, state: &str) -> ascent::app::plan::PlanOutput {
+    let path = root().join(format!("missions/{name}.toml"));
+    let set = [
+        ALONG.to_string(),
+        format!("endo.junction_state=\"{state}\""),
+    ];
+    let m = load_mission(&path, &set).unwrap_or_else(|e| panic!("{name}: {e}"));
+    plan(&m).unwrap_or_else(|e| panic!("{name} ({state}): {e}"))
+}
+
 /// With `endo.junction_state = "grid"` the vacuum arcs start at the atmospheric grid's
 /// x(tau_1), as in the dissertation, and the whole truth check carries the grid's
 /// second-order error at tau_1 through the vacuum flight. Delta III at 100 nodes: 18.6 m
@@ -121,14 +132,8 @@ fn every_shipped_missions_truth_check_within_50_m_and_0_05_mps() {
 /// vacuum part's 28.5 m and moves m(t_f) from 7529.343 kg to 7529.711 kg.
 #[test]
 fn the_grid_junction_state_leaves_the_grid_error_in_the_truth_check() {
-    let path = root().join("missions/delta3.toml");
     let run = |state: &str| {
-        let set = [
-            ALONG.to_string(),
-            format!("endo.junction_state=\"{state}\""),
-        ];
-        let m = load_mission(&path, &set).expect("delta3 loads");
-        let out = plan(&m).expect("delta3 plans");
+        let out = plan_with_junction_state("delta3", state);
         let t = out.summary.truth_check.expect("truth check");
         let at = t.at_tau1.expect("lift-off");
         let alone = t.vacuum_only.expect("lift-off").da_m.expect("a fixed");
@@ -160,15 +165,10 @@ fn the_grid_junction_state_leaves_the_grid_error_in_the_truth_check() {
 /// m/s), and the profile's last atmospheric row before tau_1 is the truth's state there.
 #[test]
 fn the_flown_junction_state_is_the_truths_state_at_tau_1() {
-    let path = root().join("missions/ch6-m3.toml");
-    let run = |state: &str| {
-        let set = [
-            ALONG.to_string(),
-            format!("endo.junction_state=\"{state}\""),
-        ];
-        plan(&load_mission(&path, &set).expect("loads")).expect("plans")
-    };
-    let (grid, flown) = (run("grid"), run("flown"));
+    let (grid, flown) = (
+        plan_with_junction_state("ch6-m3", "grid"),
+        plan_with_junction_state("ch6-m3", "flown"),
+    );
     let (g, f) = (&grid.vacuum.setup.start, &flown.vacuum.setup.start);
     let at = flown
         .summary
