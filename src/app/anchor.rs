@@ -53,15 +53,7 @@ pub fn anchor(
             f.segment, f.t_s, planned.segment, planned.time_s
         )));
     }
-    let start = VacuumStart {
-        time_s: f.t_s,
-        position_m: f.position_m,
-        velocity_mps: f.velocity_mps,
-        mass_kg: f.mass_kg,
-        segment: f.segment,
-        segment_propellant_used_kg: 0.0,
-    };
-    let vacuum = resolve(mission, input, junction, &start)?;
+    let vacuum = resolve(mission, input, junction, &f.to_start())?;
     let segments = &flight.model().vehicle.segments;
     let name = |k: usize| segments[k].name.as_str();
     let rows = rows

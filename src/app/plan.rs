@@ -86,32 +86,35 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
             },
         )?;
     let (mut rows, mut steering) = crate::junction::sampling::sample(&ap, &input, PROFILE_STEP_S);
-    let grid_tau1 = ap.vacuum.setup.start.clone();
-    let sc = ap.model.scales();
-    let mut staging_s: Vec<f64> = crate::junction::staging_events(&ap.model)
-        .iter()
-        .map(|&tau| sc.time_s(tau))
-        .collect();
-    let vacuum = match mission.endo.junction_state {
+    let grid_tau1 = &ap.vacuum.setup.start;
+    let (vacuum, staging_s) = match mission.endo.junction_state {
         JunctionState::Flown => {
             let anchored =
                 super::anchor::anchor(mission, &input.vacuum, &ap.vacuum, &rows, &steering)?;
             rows = anchored.rows;
-            staging_s = anchored.staging_s;
-            anchored.vacuum
+            (anchored.vacuum, anchored.staging_s)
         }
-        JunctionState::Grid => ap.vacuum.clone(),
+        JunctionState::Grid => {
+            let sc = ap.model.scales();
+            let staging_s = crate::junction::staging_events(&ap.model)
+                .iter()
+                .map(|&tau| sc.time_s(tau))
+                .collect();
+            (ap.vacuum.clone(), staging_s)
+        }
     };
     let (vrows, vsteer) = sample(&vacuum, &input.vacuum, PROFILE_STEP_S);
     // The truth check flies each part's own steering up to tau_1.
-    let atmospheric_steering = steering.clone();
+    let truth_check =
+        super::truth_check::truth_check(mission, &vacuum, &steering, &vsteer, Some(grid_tau1))?;
     // The vacuum profile starts at tau_1, which the atmospheric profile already holds.
     rows.pop();
     steering.pop();
     rows.extend(vrows);
-    steering.extend(vsteer.iter().cloned());
+    steering.extend(vsteer);
     let mut summary = summarize(mission, &vacuum, &rows);
     summary.events.staging_s = staging_s;
+    summary.truth_check = Some(truth_check);
     // A returned plan converged: each solver's last solve did (their reports sum the work of
     // every junction iteration, whose intermediate solves may stop early by design).
     let converged = |r: &crate::solver::SolveReport| SolverStats {
@@ -126,13 +129,6 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
             ..converged(&ap.junction_work)
         },
     ];
-    summary.truth_check = Some(super::truth_check::truth_check(
-        mission,
-        &vacuum,
-        &atmospheric_steering,
-        &vsteer,
-        Some(&grid_tau1),
-    )?);
     Ok(PlanOutput {
         summary,
         rows,

@@ -16,15 +16,17 @@ use crate::vacuum::profile::SteeringPoint;
 /// The truth model and steering tables of one open-loop flight.
 pub struct SteeringFlight {
     model: TruthModel,
-    atmospheric: Option<SteeringTable>,
-    vacuum: Option<SteeringTable>,
+    /// Flown in the atmospheric segments.
+    atmospheric: SteeringTable,
+    /// Flown in the vacuum segments and coasts.
+    vacuum: SteeringTable,
     first_vacuum_segment: usize,
     nominal_throttle: f64,
 }
 
 impl SteeringFlight {
     /// The flight of the `atmospheric` and `vacuum` steering (each time-ordered; either
-    /// may be empty, not both) under the mission's truth.
+    /// may be empty, not both: the other then steers throughout) under the mission's truth.
     pub fn new(
         mission: &Mission,
         atmospheric: &[SteeringPoint],
@@ -41,17 +43,26 @@ impl SteeringFlight {
         let model = TruthModel::from_mission(mission, settings)
             .map_err(Error::Truth)?
             .with_breakpoints(knots);
-        let table = |points: &[SteeringPoint]| -> Result<Option<SteeringTable>, Error> {
-            if points.is_empty() {
-                return Ok(None);
-            }
+        let table = |points: &[SteeringPoint]| {
             let rows: Vec<_> = points.iter().map(|p| (p.t_s, p.body_axis, 1.0)).collect();
-            SteeringTable::new(&rows).map(Some).map_err(Error::Truth)
+            SteeringTable::new(&rows).map_err(Error::Truth)
+        };
+        let (atmospheric, vacuum) = match (atmospheric.is_empty(), vacuum.is_empty()) {
+            (false, false) => (table(atmospheric)?, table(vacuum)?),
+            (false, true) => {
+                let t = table(atmospheric)?;
+                (t.clone(), t)
+            }
+            // Both empty: SteeringTable::new says so.
+            (true, _) => {
+                let t = table(vacuum)?;
+                (t.clone(), t)
+            }
         };
         Ok(Self {
             model,
-            atmospheric: table(atmospheric)?,
-            vacuum: table(vacuum)?,
+            atmospheric,
+            vacuum,
             first_vacuum_segment: mission.vehicle.first_vacuum_segment(),
             nominal_throttle: mission.vehicle.limits.nominal,
         })
@@ -60,19 +71,11 @@ impl SteeringFlight {
     /// Fly `schedule` from `start`.
     pub fn fly(&self, start: &TruthState, schedule: &[Phase]) -> Result<Trajectory, Error> {
         let nominal = self.nominal_throttle;
-        let atmospheric = self.atmospheric.as_ref().or(self.vacuum.as_ref());
-        let vacuum = self.vacuum.as_ref().or(self.atmospheric.as_ref());
-        let (Some(atmospheric), Some(vacuum)) = (atmospheric, vacuum) else {
-            return Err(Error::Other(
-                "a steering flight needs at least one steering point".to_string(),
-            ));
-        };
-        let first_vacuum = self.first_vacuum_segment;
         let mut law = |t: f64, s: &TruthState| {
-            let table = if s.segment < first_vacuum {
-                atmospheric
+            let table = if s.segment < self.first_vacuum_segment {
+                &self.atmospheric
             } else {
-                vacuum
+                &self.vacuum
             };
             Command {
                 throttle: nominal,

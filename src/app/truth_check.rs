@@ -7,7 +7,7 @@ use crate::error::Error;
 use crate::mission::Mission;
 use crate::output::outcome::{insertion_checks, largest};
 use crate::output::summary::{Insertion, JunctionDifference, TruthCheck};
-use crate::truth::{start_state, Phase};
+use crate::truth::{start_state, Phase, TruthState};
 use crate::vacuum::plan::{VacuumPlan, VacuumStart};
 use crate::vacuum::profile::SteeringPoint;
 use crate::vacuum::shooting::{Arc, Duration};
@@ -81,9 +81,10 @@ pub fn truth_check(
                 dspeed_mps: s.v_mps.norm() - planned.velocity_mps.norm(),
                 dmass_kg: s.mass_kg - planned.mass_kg,
             });
-        let mut vac_mission = mission.clone();
-        vac_mission.start = crate::mission::Start::State(plan.setup.start.clone());
-        let vt = flight.fly(&start_state(&vac_mission), &schedule[n_atmospheric..])?;
+        let vt = flight.fly(
+            &TruthState::from_start(&plan.setup.start),
+            &schedule[n_atmospheric..],
+        )?;
         let vf = &vt.final_state;
         let vi = Insertion::from_rv(&vf.position_m, &vf.velocity_mps, &mission.planet);
         (at, Some(vi.errors(&mission.target, &mission.planet)))

@@ -23,16 +23,7 @@ use nalgebra::DVector;
 
 /// The vacuum problem from a flight state.
 pub fn setup_from(input: &VacuumInput, now: &FlightState) -> Result<VacuumSetup, PlanError> {
-    let st = &now.state;
-    let start = crate::vacuum::plan::VacuumStart {
-        time_s: st.t_s,
-        position_m: st.position_m,
-        velocity_mps: st.velocity_mps,
-        mass_kg: st.mass_kg,
-        segment: st.segment,
-        segment_propellant_used_kg: st.segment_propellant_used_kg,
-    };
-    let mut s = setup(input, &start, input.options.coast)?;
+    let mut s = setup(input, &now.state.to_start(), input.options.coast)?;
     if now.coasting {
         let gravity = s.problem.arcs[0].gravity().clone();
         s.problem.arcs.insert(0, Arc::Coast { gravity });

@@ -25,14 +25,7 @@ pub fn start_state(mission: &Mission) -> TruthState {
             segment: 0,
             segment_propellant_used_kg: 0.0,
         },
-        Start::State(s) => TruthState {
-            t_s: s.time_s,
-            position_m: s.position_m,
-            velocity_mps: s.velocity_mps,
-            mass_kg: s.mass_kg,
-            segment: s.segment,
-            segment_propellant_used_kg: s.segment_propellant_used_kg,
-        },
+        Start::State(s) => TruthState::from_start(s),
     }
 }
 

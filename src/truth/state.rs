@@ -19,6 +19,30 @@ pub struct TruthState {
 }
 
 impl TruthState {
+    /// A mission start state as a truth state.
+    pub fn from_start(s: &crate::mission::StartState) -> Self {
+        Self {
+            t_s: s.time_s,
+            position_m: s.position_m,
+            velocity_mps: s.velocity_mps,
+            mass_kg: s.mass_kg,
+            segment: s.segment,
+            segment_propellant_used_kg: s.segment_propellant_used_kg,
+        }
+    }
+
+    /// The same state as a mission start state (what a vacuum plan starts from).
+    pub fn to_start(&self) -> crate::mission::StartState {
+        crate::mission::StartState {
+            time_s: self.t_s,
+            position_m: self.position_m,
+            velocity_mps: self.velocity_mps,
+            mass_kg: self.mass_kg,
+            segment: self.segment,
+            segment_propellant_used_kg: self.segment_propellant_used_kg,
+        }
+    }
+
     /// Inertial flight-path angle asin(r . V / (|r| |V|)) in degrees (0 at V = 0).
     pub fn flight_path_angle_deg(&self) -> f64 {
         let rv = self.position_m.norm() * self.velocity_mps.norm();

@@ -113,3 +113,17 @@ fn non_planar_table_flight_does_not_chatter() {
         Err(e) => assert!(e.to_string().contains("steps"), "{e}"),
     }
 }
+
+/// A truth state and a mission start state carry the same fields: the round trip is exact.
+#[test]
+fn truth_state_and_start_state_round_trip() {
+    let s = TruthState {
+        t_s: 164.25,
+        position_m: Vector3::new(5.6e6, -9.2e5, 3.03e6),
+        velocity_mps: Vector3::new(1.0e3, 2.0e3, 5.0e2),
+        mass_kg: 41_000.0,
+        segment: 1,
+        segment_propellant_used_kg: 12.5,
+    };
+    assert_eq!(TruthState::from_start(&s.to_start()), s);
+}
