@@ -26,6 +26,12 @@ pub enum Error {
         mission: String,
         source: Box<crate::junction::JunctionError>,
     },
+    /// Placing the drops at a flight condition (a fairing): the planner's fixed point.
+    #[error("{mission}: {source}")]
+    Drop {
+        mission: String,
+        source: Box<crate::model::vehicle_drops::DropError>,
+    },
     /// The closed loop (Sec. 6.3).
     #[error("{mission}: {source}")]
     Fly {

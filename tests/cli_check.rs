@@ -6,10 +6,11 @@ use common::cli::{run as ascent, shipped as mission};
 use std::path::Path;
 use std::process::Output;
 
-const MISSIONS: [&str; 14] = [
+const MISSIONS: [&str; 15] = [
     "ch6-m1",
     "ch6-m2",
     "ch6-m3",
+    "ch6-m3-fairing",
     "ch6-m4",
     "ch6-m5",
     "ch6-m6",
@@ -54,10 +55,10 @@ fn check_accepts_every_shipped_mission() {
             text.starts_with(&format!("mission \"{name}\"")),
             "{name}: {text}"
         );
-        let vehicle = if name == "delta3" {
-            "Delta III"
-        } else {
-            "generic"
+        let vehicle = match name {
+            "delta3" => "Delta III",
+            "ch6-m3-fairing" => "generic with fairing",
+            _ => "generic",
         };
         assert!(text.contains(&format!("vehicle \"{vehicle}\"")), "{name}");
         assert!(text.contains("launch azimuth"), "{name}");

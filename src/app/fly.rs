@@ -20,13 +20,17 @@ pub struct FlyOutput {
 }
 
 /// Fly a mission in closed loop with its own re-planners ([`crate::fly::replanners`]).
+/// A vehicle with condition drops (a fairing at an altitude) flies them where the pad plan
+/// places them ([`crate::app::plan::placed`]).
 pub fn fly(mission: &Mission) -> Result<FlyOutput, Error> {
+    let mission = &super::plan::placed(mission)?;
     fly_with(mission, &mut crate::fly::replanners(mission))
 }
 
 /// [`fly`] with a progress bar of the guidance cycles on stderr (a terminal only, not with
 /// `quiet`; [`crate::app::progress`]): its length is the newest plan's time to go in cycles.
 pub fn fly_with_progress(mission: &Mission, quiet: bool) -> Result<FlyOutput, Error> {
+    let mission = &super::plan::placed(mission)?;
     let bar = crate::app::progress::progress_in(0, quiet, "cycles");
     let mut wrapped: Vec<Box<dyn Replanner>> = crate::fly::replanners(mission)
         .into_iter()
@@ -85,16 +89,41 @@ pub fn fly_with(
         source: Box::new(source),
     })?;
     let ctx = RowContext::new(mission);
-    let rows = flight
+    let rows: Vec<ProfileRow> = flight
         .samples
         .iter()
         .map(|s| row(&ctx, mission, s))
         .collect();
+    let mut summary = FlightSummary::new(mission, &flight);
+    summary.events.condition_drops = flown_drops(mission, &flight, &rows);
     Ok(FlyOutput {
-        summary: FlightSummary::new(mission, &flight),
+        summary,
         rows,
         flight,
     })
+}
+
+/// The condition drops where the flight dropped them (the jettison at the end of each
+/// one's placed segment).
+fn flown_drops(
+    mission: &Mission,
+    flight: &Flight,
+    rows: &[ProfileRow],
+) -> Vec<crate::output::summary::DropEvent> {
+    use crate::fly::FlightEventKind;
+    mission
+        .vehicle
+        .condition_drops
+        .iter()
+        .filter_map(|d| {
+            let k = d.placed_segment?;
+            let t = flight.events.iter().find_map(|e| match e.kind {
+                FlightEventKind::Jettison { segment, .. } if segment == k => Some(e.t_s),
+                _ => None,
+            })?;
+            Some(super::drops::drop_event(rows, d, t))
+        })
+        .collect()
 }
 
 /// A profile row from a truth sample: the planner's row of that state, with the

@@ -2,6 +2,7 @@
 //! errors to exit codes).
 
 pub mod anchor;
+pub mod drops;
 pub mod export;
 pub mod fly;
 pub mod isolate;

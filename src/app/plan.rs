@@ -23,6 +23,8 @@ pub struct PlanOutput {
     pub rows: Vec<profile::ProfileRow>,
     pub steering: Vec<SteeringPoint>,
     pub vacuum: VacuumPlan,
+    /// The mission as planned: with its condition drops placed ([`super::drops`]).
+    pub placed_mission: Mission,
 }
 
 /// The vacuum start of a mission that starts from a given state.
@@ -40,13 +42,43 @@ pub fn vacuum_start(mission: &Mission) -> Result<VacuumStart, Error> {
 /// Solve a mission and build its outputs (nothing is written).
 pub fn plan(mission: &Mission) -> Result<PlanOutput, Error> {
     let started = std::time::Instant::now();
-    let mut out = if mission.start == Start::Liftoff {
-        plan_liftoff(mission)?
-    } else {
-        plan_vacuum(mission)?
-    };
+    let placed = super::drops::plan_with_condition_drops(
+        mission,
+        |m| {
+            if m.start == Start::Liftoff {
+                plan_liftoff(m)
+            } else {
+                plan_vacuum(m)
+            }
+        },
+        |out| &out.rows,
+    )?;
+    let mut out = placed.out;
+    if !placed.drops.is_empty() {
+        out.summary.solvers.push(SolverStats {
+            name: "condition drops".into(),
+            converged: true,
+            iterations: placed.plans,
+            residual_norm: placed.gap_s,
+            wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        });
+    }
+    out.summary.events.condition_drops = placed.drops;
+    out.placed_mission = placed.mission;
     out.summary.total_wall_ms = started.elapsed().as_secs_f64() * 1e3;
     Ok(out)
+}
+
+/// `mission` with its condition drops placed by the fixed point on its plan ([`plan`],
+/// [`super::drops`]);
+/// the mission itself when it has none. `fly`, `robustness` and `montecarlo` fly the
+/// placed vehicle: in a closed-loop flight the drop happens where the pad plan placed it
+/// (its segment's propellant), and the flight summary reports where that was.
+pub fn placed(mission: &Mission) -> Result<Mission, Error> {
+    if !mission.vehicle.has_unplaced_drops() {
+        return Ok(mission.clone());
+    }
+    Ok(plan(mission)?.placed_mission)
 }
 
 /// A vacuum-only plan from the mission's `[start]` state (AMS, Sec. 5.3).
@@ -71,6 +103,7 @@ fn plan_vacuum(mission: &Mission) -> Result<PlanOutput, Error> {
         rows,
         steering,
         vacuum: vac,
+        placed_mission: mission.clone(),
     })
 }
 
@@ -134,6 +167,7 @@ pub fn plan_liftoff(mission: &Mission) -> Result<PlanOutput, Error> {
         rows,
         steering,
         vacuum,
+        placed_mission: mission.clone(),
     })
 }
 
@@ -162,11 +196,16 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
         .unwrap_or((Vector3::zeros(), Vector3::zeros(), f64::NAN));
     let insertion = Insertion::from_rv(&r, &v, &mission.planet);
     let errors = insertion.errors(&mission.target, &mission.planet);
-    let meco = if n >= 2 {
-        Some(ends[n - 2 - usize::from(coast_idx.is_some())])
-    } else {
-        None
-    };
+    // The last burn: its arcs, when a drop split it (`continues_previous`).
+    let segs = &vac.setup.arc_segments;
+    let mut first_last = n - 1;
+    while first_last > 0
+        && segs[first_last].is_some_and(|k| mission.vehicle.segments[k].continues_previous)
+    {
+        first_last -= 1;
+    }
+    let before = first_last.checked_sub(1 + usize::from(coast_idx.is_some()));
+    let meco = before.map(|k| ends[k]);
     Summary {
         mission: mission.name.clone(),
         converged: vac.report.converged(),
@@ -177,9 +216,10 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
             oms_s: coast_idx.map(|k| ends[k]),
             final_s: ends[n - 1],
             staging_s: Vec::new(),
+            condition_drops: Vec::new(),
         },
         coast_s: coast_idx.map_or(0.0, |k| durs[k]),
-        stage3_burn_s: durs[n - 1],
+        stage3_burn_s: durs[first_last..].iter().sum(),
         final_mass_kg: mass,
         insertion,
         errors,

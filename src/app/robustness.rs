@@ -139,9 +139,21 @@ fn pass_of(plan: &AscentPlan) -> Pass {
 }
 
 /// Plan one case in this process (no time cap; see [`run_case_in_child`]).
+/// A vehicle with condition drops (a fairing at an altitude) has them placed by the
+/// default plan first ([`crate::app::plan::placed`]); the case then plans the placed
+/// vehicle from its own guess.
 pub fn run_case(mission: &Mission, case: &Case) -> MatrixRow {
     let t0 = Instant::now();
-    let mut m = mission.clone();
+    let mut m = match super::plan::placed(mission) {
+        Ok(m) => m,
+        Err(e) => {
+            return MatrixRow::blank(&mission.name, case, Status::Failed, t0.elapsed()).failed(
+                Status::Failed,
+                "placing the condition drops".into(),
+                e.to_string(),
+            )
+        }
+    };
     m.guess = Some(case.guess.guess.clone());
     m.endo.solver = case.solver;
     let input = JunctionInput::from_mission(&m);

@@ -255,6 +255,13 @@ fn write_vehicle(s: &mut String, v: &Vehicle) -> std::fmt::Result {
             )?;
         }
     }
+    for d in &v.condition_drops {
+        writeln!(
+            s,
+            "  part \"{}\" ({} kg) drops at {}: the planner finds the time and splits the segment burning then; until then it is aboard",
+            d.part, d.mass_kg, d.condition
+        )?;
+    }
     Ok(())
 }
 

@@ -28,11 +28,18 @@ pub struct PlanArgs {
 
 /// Each solver's iterations and final residual under its own name: AMS's |S| of
 /// Eq. 5.86, the atmospheric solver's (FD or FPI) residual, the junction's last jump
-/// |x(tau_1)| of Eq. 5.1; then the plan's total wall time.
+/// |x(tau_1)| of Eq. 5.1, the condition drops' plans and their last miss in time
+/// ([`crate::app::drops`]); then the plan's total wall time.
 pub fn solver_statistics(solvers: &[crate::output::summary::SolverStats], total_ms: f64) -> String {
     let mut parts: Vec<String> = solvers
         .iter()
         .map(|w| {
+            if w.name == "condition drops" {
+                return format!(
+                    "condition drops placed in {} plans, |t_c - t_f| = {:.2e} s",
+                    w.iterations, w.residual_norm
+                );
+            }
             let (label, residual) = match w.name.as_str() {
                 "ams" => ("AMS".to_string(), "|S|"),
                 "junction" => ("junction".to_string(), "jump |dx(tau_1)|"),

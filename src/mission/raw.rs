@@ -60,7 +60,8 @@ pub struct RawEngine {
 }
 
 /// `ignite` / `drop`: a word (`"liftoff"`, `"burnout"`, `"never"`) or a table
-/// (`{ time_s = ... }`, `{ after = "part" }`: at that part's burnout).
+/// (`{ time_s = ... }`, `{ after = "part" }`: at that part's burnout; for the drop of a part
+/// without propellant also `{ altitude_m = ... }` or `{ dynamic_pressure_pa = ... }`).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(untagged)]
 pub enum RawEvent {
@@ -74,6 +75,8 @@ pub enum RawEvent {
 pub struct RawEventAt {
     pub time_s: Option<f64>,
     pub after: Option<String>,
+    pub altitude_m: Option<f64>,
+    pub dynamic_pressure_pa: Option<f64>,
 }
 
 /// `epoch_utc`: a string, or a TOML date-time written without quotes.

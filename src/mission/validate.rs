@@ -462,6 +462,19 @@ fn apply_propellant(
 }
 
 fn validate_start(raw: &RawStart, v: &Vehicle, planet: &Planet) -> Checked<StartState> {
+    if let Some(d) = v
+        .condition_drops
+        .iter()
+        .find(|d| d.placed_segment.is_none())
+    {
+        return Err(issue(
+            "start",
+            format!(
+                "part \"{}\" of the vehicle drops at {}, whose time the planner finds only from lift-off; with a [start] state give its drop as {{ time_s = ... }} or {{ after = \"part\" }}",
+                d.part, d.condition
+            ),
+        ));
+    }
     let time_s = closed("start.time_s", raw.time_s, 0.0, MAX_START_TIME_S, "s")?;
     let position_m = Vector3::from(vector::<3>("start.position_m", &raw.position_m)?);
     let velocity_mps = Vector3::from(vector::<3>("start.velocity_mps", &raw.velocity_mps)?);

@@ -33,7 +33,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Check
         "m^2",
     )?;
     let limits = validate_limits(&raw.limits)?;
-    let (liftoff_mass_kg, segments) = match (&raw.segments, &raw.parts) {
+    let (liftoff_mass_kg, segments, condition_drops) = match (&raw.segments, &raw.parts) {
         (Some(raw_segments), None) => {
             let m = raw.liftoff_mass_kg.ok_or_else(|| {
                 issue(
@@ -44,6 +44,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Check
             (
                 above_upto("liftoff_mass_kg", m, 0.0, MAX_MASS_KG, "kg")?,
                 validate_segments(raw_segments)?,
+                Vec::new(),
             )
         }
         (None, Some(parts)) => {
@@ -53,7 +54,8 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Check
                     "with [[parts]] the lift-off mass is the sum of the parts; leave liftoff_mass_kg out",
                 ));
             }
-            super::vehicle_parts::segments_from_parts(parts)?
+            let d = super::vehicle_parts::segments_from_parts(parts)?;
+            (d.liftoff_mass_kg, d.segments, d.condition_drops)
         }
         (Some(_), Some(_)) => {
             return Err(issue(
@@ -77,6 +79,7 @@ pub(crate) fn validate_vehicle(raw: &RawVehicle, dir: &std::path::Path) -> Check
         segments,
         aero,
         limits,
+        condition_drops,
     };
     if let Err(message) = mass_budget(&vehicle) {
         return Err(issue("liftoff_mass_kg", message));
@@ -265,6 +268,7 @@ fn validate_segment(p: &str, s: &RawSegment) -> Checked<ThrustSegment> {
         burn,
         atmospheric: s.atmospheric,
         back_pressure,
+        continues_previous: false,
     })
 }
 

@@ -16,7 +16,9 @@
 use super::checks::{issue, join, non_negative, positive, table, Checked};
 use super::raw::{RawBurn, RawEvent, RawPart};
 use crate::model::units::G_STD_MPS2;
-use crate::model::vehicle::{BackPressure, BurnLength, ThrustSegment};
+use crate::model::vehicle::{
+    BackPressure, BurnLength, ConditionDrop, DropCondition, ThrustSegment,
+};
 
 /// Two event times closer than this (s) are one event.
 const SAME_TIME_S: f64 = 1e-6;
@@ -31,6 +33,8 @@ enum When {
     /// At this part's own burnout.
     Burnout,
     Never,
+    /// When a flight condition is met (a part without propellant): placed by the planner.
+    Condition(DropCondition),
 }
 
 /// A checked part: totals over its `count` units.
@@ -56,8 +60,18 @@ impl Part {
     }
 }
 
-/// The lift-off mass (kg) and the thrust segments of `parts` (field paths `parts[k]...`).
-pub(crate) fn segments_from_parts(parts: &[RawPart]) -> Checked<(f64, Vec<ThrustSegment>)> {
+/// What a part list turns into: the lift-off mass, the thrust segments and the drops left
+/// to the planner.
+pub(crate) struct Derived {
+    pub liftoff_mass_kg: f64,
+    pub segments: Vec<ThrustSegment>,
+    /// Parts dropped at a flight condition, not in `segments` (the planner places them).
+    pub condition_drops: Vec<ConditionDrop>,
+}
+
+/// The lift-off mass (kg), the thrust segments and the condition drops of `parts` (field
+/// paths `parts[k]...`).
+pub(crate) fn segments_from_parts(parts: &[RawPart]) -> Checked<Derived> {
     if parts.is_empty() {
         return Err(issue("parts", "expected at least one [[parts]] entry"));
     }
@@ -78,12 +92,28 @@ pub(crate) fn segments_from_parts(parts: &[RawPart]) -> Checked<(f64, Vec<Thrust
     }
     let timeline = Timeline::lay(&checked)?;
     let liftoff_mass_kg = checked.iter().map(|p| p.dry_kg + p.propellant_kg).sum();
-    Ok((liftoff_mass_kg, timeline.segments(&checked)?))
+    let condition_drops = checked
+        .iter()
+        .filter_map(|p| match p.drop {
+            When::Condition(condition) => Some(ConditionDrop {
+                part: p.name.clone(),
+                mass_kg: p.dry_kg,
+                condition,
+                placed_segment: None,
+            }),
+            _ => None,
+        })
+        .collect();
+    Ok(Derived {
+        liftoff_mass_kg,
+        segments: timeline.segments(&checked)?,
+        condition_drops,
+    })
 }
 
 fn event(path: &str, raw: &Option<RawEvent>, names: &[&str], own: usize) -> Checked<Option<When>> {
     let Some(raw) = raw else { return Ok(None) };
-    let expected = "expected \"liftoff\", \"burnout\", \"never\", { time_s = ... } or { after = \"part name\" }";
+    let expected = "expected \"liftoff\", \"burnout\", \"never\", { time_s = ... }, { after = \"part name\" }, { altitude_m = ... } or { dynamic_pressure_pa = ... }";
     match raw {
         RawEvent::Word(w) => match w.as_str() {
             "liftoff" => Ok(Some(When::Liftoff)),
@@ -91,13 +121,40 @@ fn event(path: &str, raw: &Option<RawEvent>, names: &[&str], own: usize) -> Chec
             "never" => Ok(Some(When::Never)),
             other => Err(issue(path, format!("{expected}, got \"{other}\""))),
         },
-        RawEvent::At(at) => match (at.time_s, &at.after) {
-            (Some(t), None) => Ok(Some(When::Time(non_negative(
-                &join(path, "time_s"),
-                t,
-                "s",
-            )?))),
-            (None, Some(name)) => match names.iter().position(|n| n == name) {
+        RawEvent::At(at) => {
+            let given = [
+                at.time_s.is_some(),
+                at.after.is_some(),
+                at.altitude_m.is_some(),
+                at.dynamic_pressure_pa.is_some(),
+            ];
+            if given.iter().filter(|g| **g).count() != 1 {
+                return Err(issue(
+                    path,
+                    "give exactly one of time_s (s after lift-off), after (a part's name), altitude_m (m) and dynamic_pressure_pa (Pa)",
+                ));
+            }
+            if let Some(t) = at.time_s {
+                return Ok(Some(When::Time(non_negative(
+                    &join(path, "time_s"),
+                    t,
+                    "s",
+                )?)));
+            }
+            if let Some(h) = at.altitude_m {
+                let h = positive(&join(path, "altitude_m"), h, "m")?;
+                return Ok(Some(When::Condition(DropCondition::Altitude {
+                    altitude_m: h,
+                })));
+            }
+            if let Some(q) = at.dynamic_pressure_pa {
+                let q = positive(&join(path, "dynamic_pressure_pa"), q, "Pa")?;
+                return Ok(Some(When::Condition(DropCondition::DynamicPressure {
+                    dynamic_pressure_pa: q,
+                })));
+            }
+            let name = at.after.as_deref().unwrap_or_default();
+            match names.iter().position(|n| *n == name) {
                 Some(j) if j != own => Ok(Some(When::After(j))),
                 Some(_) => Err(issue(
                     join(path, "after"),
@@ -107,12 +164,8 @@ fn event(path: &str, raw: &Option<RawEvent>, names: &[&str], own: usize) -> Chec
                     join(path, "after"),
                     format!("expected the name of a part, got \"{name}\""),
                 )),
-            },
-            _ => Err(issue(
-                path,
-                "give exactly one of time_s (s after lift-off) and after (a part's name)",
-            )),
-        },
+            }
+        }
     }
 }
 
@@ -150,11 +203,11 @@ fn check_part(path: &str, p: &RawPart, names: &[&str]) -> Checked<Part> {
         }
         let drop = match drop {
             None | Some(When::Never) => When::Never,
-            Some(w @ (When::Time(_) | When::After(_))) => w,
+            Some(w @ (When::Time(_) | When::After(_) | When::Condition(_))) => w,
             Some(_) => {
                 return Err(issue(
                     join(path, "drop"),
-                    "a part without propellant drops \"never\", at { time_s = ... } or { after = \"part name\" }",
+                    "a part without propellant drops \"never\", at { time_s = ... }, { after = \"part name\" }, { altitude_m = ... } or { dynamic_pressure_pa = ... }",
                 ))
             }
         };
@@ -245,6 +298,12 @@ fn check_part(path: &str, p: &RawPart, names: &[&str]) -> Checked<Part> {
                 "a part ignites at \"liftoff\", at { time_s = ... } or { after = \"part name\" }",
             )),
         };
+    if let Some(When::Condition(_)) = drop {
+        return Err(issue(
+            join(path, "drop"),
+            "a drop at an altitude or dynamic pressure is for a part without propellant (a fairing); a part with propellant drops at \"burnout\", { time_s = ... } or { after = \"part name\" }",
+        ));
+    }
     let free = matches!(p.burn, Some(RawBurn::Free));
     let atmospheric = p.atmospheric.ok_or_else(|| {
         issue(
@@ -361,7 +420,8 @@ impl Timeline {
             When::Burnout => Some(self.burnout_s[k]),
             When::After(j) => Some(self.burnout_s[j]),
             When::Time(t) => Some(t),
-            When::Liftoff | When::Never => None,
+            // A condition drop is placed by the planner (`Vehicle::with_drops_at`).
+            When::Liftoff | When::Never | When::Condition(_) => None,
         }
     }
 
@@ -478,6 +538,7 @@ impl Timeline {
                 },
                 atmospheric: burning.iter().any(|&k| parts[k].atmospheric),
                 back_pressure: bp,
+                continues_previous: false,
             });
         }
         Ok(segments)

@@ -10,3 +10,4 @@ pub mod planet;
 pub mod propulsion;
 pub mod units;
 pub mod vehicle;
+pub mod vehicle_drops;

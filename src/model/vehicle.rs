@@ -39,6 +39,10 @@ pub struct ThrustSegment {
     /// True for the segments flown in the atmospheric portion [0, tau_1].
     pub atmospheric: bool,
     pub back_pressure: Option<BackPressure>,
+    /// The same burn as the previous segment, split from it by a drop (a fairing's
+    /// condition drop, [`super::vehicle_drops`]): no optimal coast goes between the two.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub continues_previous: bool,
 }
 
 impl ThrustSegment {
@@ -71,6 +75,10 @@ pub struct Vehicle {
     pub segments: Vec<ThrustSegment>,
     pub aero: AeroModel,
     pub limits: ThrottleLimits,
+    /// Parts dropped when a flight condition is met (a fairing at an altitude or a dynamic
+    /// pressure), not yet in `segments`: the planner finds their times and places them with
+    /// [`Vehicle::with_drops_at`]. Empty for most vehicles.
+    pub condition_drops: Vec<ConditionDrop>,
 }
 
 impl Vehicle {
@@ -90,4 +98,50 @@ impl Vehicle {
                 .map(|s| s.propellant_kg + s.jettison_kg)
                 .sum::<f64>()
     }
+}
+
+/// The flight condition that drops a part.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DropCondition {
+    /// The first time the altitude above the planet's radius rises through `altitude_m`.
+    Altitude { altitude_m: f64 },
+    /// The first time the dynamic pressure falls through `dynamic_pressure_pa` after it
+    /// has risen above it (after max-q).
+    DynamicPressure { dynamic_pressure_pa: f64 },
+}
+
+impl std::fmt::Display for DropCondition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Altitude { altitude_m } => write!(f, "altitude {} km", altitude_m / 1e3),
+            Self::DynamicPressure {
+                dynamic_pressure_pa,
+            } => write!(f, "dynamic pressure falling below {dynamic_pressure_pa} Pa"),
+        }
+    }
+}
+
+/// A part (without propellant) dropped when `condition` is met.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConditionDrop {
+    /// The part's name in the vehicle file.
+    pub part: String,
+    /// What it leaves behind (kg): its whole mass.
+    pub mass_kg: f64,
+    pub condition: DropCondition,
+    /// The segment whose end drops it, once placed (`Vehicle::with_drops_at` (`super::vehicle_drops`)); None
+    /// while its time is unknown (the part is then not in `segments`' jettison masses).
+    pub placed_segment: Option<usize>,
+}
+
+/// Why a drop could not be placed at a time.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DropPlacementError {
+    #[error(
+        "the drop of \"{part}\" at {t_s:.3} s is not inside the powered flight (0, {end_s:.3}] s"
+    )]
+    OutsidePoweredFlight { part: String, t_s: f64, end_s: f64 },
+    #[error("{given} drop times for {expected} condition drops")]
+    Count { given: usize, expected: usize },
 }

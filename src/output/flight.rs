@@ -115,7 +115,11 @@ impl FlightSummary {
         };
         let errors = InsertionPrecision::from(&raw_errors);
         let veh = &mission.vehicle;
-        let last = veh.segments.len().saturating_sub(1);
+        // The last burn: its first segment, when a drop split it (`continues_previous`).
+        let mut last = veh.segments.len().saturating_sub(1);
+        while last > 0 && veh.segments[last].continues_previous {
+            last -= 1;
+        }
         let first_vac = veh.first_vacuum_segment();
         let find = |want: &dyn Fn(&FlightEventKind) -> bool| {
             flight.events.iter().find(|e| want(&e.kind)).map(|e| e.t_s)
@@ -158,6 +162,7 @@ impl FlightSummary {
                 oms_s,
                 final_s,
                 staging_s: Vec::new(),
+                condition_drops: Vec::new(),
             },
             coast_s: match (coast_start, oms_s) {
                 (Some(a), Some(b)) => b - a,

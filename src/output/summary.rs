@@ -39,6 +39,24 @@ pub struct Events {
     /// Stagings inside the atmospheric portion (boosters, a first stage burning out before
     /// tau_1), s from lift-off; empty when there are none.
     pub staging_s: Vec<f64>,
+    /// Parts dropped at a flight condition (a fairing at an altitude or dynamic pressure),
+    /// where the flight drops them; empty when the vehicle has none.
+    pub condition_drops: Vec<DropEvent>,
+}
+
+/// A part dropped at a flight condition, where the flight dropped it.
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
+pub struct DropEvent {
+    pub part: String,
+    /// The condition, in words ("altitude 110 km").
+    pub condition: String,
+    pub mass_kg: f64,
+    /// When it is dropped (s from lift-off).
+    pub t_s: f64,
+    /// Altitude at the drop (m).
+    pub altitude_m: f64,
+    /// Dynamic pressure at the drop (Pa).
+    pub q_pa: f64,
 }
 
 /// An insertion state as orbital elements.

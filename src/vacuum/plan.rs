@@ -113,6 +113,12 @@ pub fn setup(
     }
     let g0 = scales.accel_mps2;
     let accel_max = veh.limits.max_axial_accel_mps2.map(|a| scales.accel_nd(a));
+    // The optimal coast goes before the last burn: its first segment, when a drop split it
+    // (`continues_previous`).
+    let last_burn = (0..=last)
+        .rev()
+        .find(|&j| !segs[j].continues_previous)
+        .unwrap_or(0);
     let mut arcs = Vec::new();
     let mut arc_segments = Vec::new();
     let mut mass = start.mass_kg;
@@ -136,13 +142,13 @@ pub fn setup(
             mass_kg: mass,
         };
         let t = thrust.time_to_burn(propellant).ok_or_else(infeasible)?;
+        if k == last_burn && coast && !arcs.is_empty() {
+            arcs.push(Arc::Coast {
+                gravity: ArcGravity::uniform(1.0),
+            });
+            arc_segments.push(None);
+        }
         if k == last {
-            if coast && !arcs.is_empty() {
-                arcs.push(Arc::Coast {
-                    gravity: ArcGravity::uniform(1.0),
-                });
-                arc_segments.push(None);
-            }
             arcs.push(Arc::Burn {
                 thrust,
                 duration: Duration::Free { max: t },

@@ -28,6 +28,7 @@ pub fn segment(
         burn: BurnLength::Depletion,
         atmospheric,
         back_pressure: None,
+        continues_previous: false,
     }
 }
 
@@ -52,6 +53,7 @@ pub fn generic_vehicle(cd: f64) -> Vehicle {
             max_dynamic_pressure_pa: Some(18_194.0),
             max_axial_accel_mps2: Some(4.0 * G_STD_MPS2),
         },
+        condition_drops: Vec::new(),
     }
 }
 

@@ -192,6 +192,8 @@ pub fn run_campaign(
     dir: &Path,
 ) -> Result<CampaignSummary, Error> {
     let clock = Instant::now();
+    // Condition drops (a fairing at an altitude) are placed once, by the nominal plan.
+    let mission = &crate::app::plan::placed(mission)?;
     let names = value_names(&mission.dispersions, mission);
     let manifest = Manifest {
         version: env!("CARGO_PKG_VERSION").to_string(),

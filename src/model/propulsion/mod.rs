@@ -98,6 +98,7 @@ pub(crate) mod tests {
             burn: BurnLength::Depletion,
             atmospheric: false,
             back_pressure: None,
+            continues_previous: false,
         }
     }
 
