@@ -213,3 +213,26 @@ fn a_closed_loop_flight_drops_the_fairing_and_reaches_the_orbit() {
     // first stage flies a little differently, so the altitude is near, not on, 90 km.
     assert!((d[0].altitude_m - 90_000.0).abs() < 500.0, "{d:?}");
 }
+
+#[test]
+fn a_drop_inside_the_q_limited_first_stage_with_both_solvers() {
+    // ch6-m3-fairing with the fairing at 40 km: inside the throttled first stage, where
+    // the grid's staging time and the truth's differ (the flown junction state maps the
+    // grid's end-of-segment row onto the truth's).
+    let path = common::mission_path("ch6-m3-fairing");
+    let mut masses = Vec::new();
+    for solver in ["fd", "fpi"] {
+        let set = format!("endo.solver=\"{solver}\"");
+        let out = plan(&load(
+            &path,
+            &[&set, "vehicle.parts[3].drop={ altitude_m = 40000.0 }"],
+        ))
+        .unwrap_or_else(|e| panic!("{solver}: {e}"));
+        let d = &out.summary.events.condition_drops[0];
+        assert!((d.altitude_m - 40_000.0).abs() < 1.0, "{solver}: {d:?}");
+        assert!(d.t_s < out.summary.events.tau1_s.unwrap());
+        assert!(out.summary.truth_check.as_ref().unwrap().within_tolerance);
+        masses.push(out.summary.final_mass_kg);
+    }
+    assert!((masses[0] - masses[1]).abs() < 0.01, "{masses:?}");
+}

@@ -109,7 +109,9 @@ fn resolve(
 /// The truth sample of profile row `i`. A segment that burns to depletion ends at a
 /// slightly different time in the truth (it flies its own throttle law, not the grid's),
 /// so the first row of each later phase (the grid's staging row) takes the segment's first
-/// flown sample and the last row (tau_1) the flight's last, at the flown times. Any other
+/// flown sample and the last row (tau_1) the flight's last, at the flown times; a row
+/// ending a phase at the grid's staging time, where the truth has no sample, takes the
+/// segment's last flown sample. Any other
 /// row takes the sample at its time: of the samples at that instant (a phase boundary has
 /// two), the one in the row's segment, else the first.
 fn flown_sample<'a>(
@@ -132,7 +134,17 @@ fn flown_sample<'a>(
         .iter()
         .filter(|s| (s.t_s - row.t_s).abs() <= SAME_INSTANT_S)
         .collect();
-    at.iter().copied().find(in_phase).or(at.first().copied())
+    at.iter()
+        .copied()
+        .find(in_phase)
+        .or(at.first().copied())
+        .or_else(|| {
+            // The grid's own end of a segment (its staging time, under a throttle not the
+            // truth's): the segment's last flown sample.
+            (rows[i + 1].phase != row.phase)
+                .then(|| samples.iter().rev().find(in_phase))
+                .flatten()
+        })
 }
 
 /// The times at which the flight leaves each burning segment for the next one.
