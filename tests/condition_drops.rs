@@ -172,6 +172,21 @@ fn condition_drops_that_cannot_be_placed_are_named_errors() {
             "parts[4].drop.altitude_m",
             "m",
         ),
+        (
+            "vehicle.parts[4].drop={ altitude_m = \"high\" }",
+            "parts[4].drop.altitude_m",
+            "expected a number, got the string \"high\"",
+        ),
+        (
+            "vehicle.parts[4].drop={ altitude = 5.0 }",
+            "parts[4].drop.altitude",
+            "unknown field `altitude`",
+        ),
+        (
+            "vehicle.parts[4].drop=5.0",
+            "parts[4].drop",
+            "expected \"liftoff\", \"burnout\", \"never\" or a table",
+        ),
     ];
     let good = delta3_with_fairing(&dir, "{ altitude_m = 110000.0 }");
     for (set, field, words) in cases {

@@ -62,11 +62,34 @@ pub struct RawEngine {
 /// `ignite` / `drop`: a word (`"liftoff"`, `"burnout"`, `"never"`) or a table
 /// (`{ time_s = ... }`, `{ after = "part" }`: at that part's burnout; for the drop of a part
 /// without propellant also `{ altitude_m = ... }` or `{ dynamic_pressure_pa = ... }`).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug, Clone)]
 pub enum RawEvent {
     Word(String),
     At(RawEventAt),
+}
+
+/// A word, or the table read key by key (so that a bad key or value inside it is named,
+/// not reported as "no variant matched").
+impl<'de> Deserialize<'de> for RawEvent {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct EventVisitor;
+        impl<'de> Visitor<'de> for EventVisitor {
+            type Value = RawEvent;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(
+                    "\"liftoff\", \"burnout\", \"never\" or a table such as { time_s = ... }",
+                )
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<RawEvent, E> {
+                Ok(RawEvent::Word(v.to_string()))
+            }
+            fn visit_map<M: MapAccess<'de>>(self, map: M) -> Result<RawEvent, M::Error> {
+                RawEventAt::deserialize(de::value::MapAccessDeserializer::new(map))
+                    .map(RawEvent::At)
+            }
+        }
+        d.deserialize_any(EventVisitor)
+    }
 }
 
 /// The table form of [`RawEvent`].
