@@ -78,7 +78,10 @@ pub fn solve(
         r.wall_ms = start.elapsed().as_secs_f64() * 1e3;
         (z, r)
     };
-    let Ok((mut s, mut jac)) = problem.evaluate(&z, true) else {
+    // The Jacobian is formed only where a step is taken: the residual alone (the same
+    // numbers, [`Problem::evaluate`] without partials) decides convergence, at the start
+    // and at each accepted trial point, whose residual the step search already has.
+    let Ok((mut s, _)) = problem.evaluate(&z, false) else {
         return finish(report, Termination::PropagationFailed, z);
     };
     let mut norm2 = s.norm_squared();
@@ -93,7 +96,10 @@ pub fn solve(
             };
             return finish(report, term, z);
         }
-        let Some(dz) = jac.take().and_then(|j| j.lu().solve(&(-&s))) else {
+        let Ok((_, jac)) = problem.evaluate(&z, true) else {
+            return finish(report, Termination::PropagationFailed, z);
+        };
+        let Some(dz) = jac.and_then(|j| j.lu().solve(&(-&s))) else {
             return finish(report, Termination::SingularJacobian, z);
         };
         report.iterations += 1;
@@ -104,21 +110,17 @@ pub fn solve(
             if feasible(&trial) {
                 if let Ok((st, _)) = problem.evaluate(&trial, false) {
                     if st.norm_squared() < norm2 {
-                        accepted = Some(trial);
+                        accepted = Some((trial, st));
                         break;
                     }
                 }
             }
             sigma *= 0.5;
         }
-        let Some(trial) = accepted else {
+        let Some((trial, st)) = accepted else {
             return finish(report, Termination::LineSearchFailed, z);
         };
-        z = trial;
-        let Ok((s2, j2)) = problem.evaluate(&z, true) else {
-            return finish(report, Termination::PropagationFailed, z);
-        };
-        (s, jac) = (s2, j2);
+        (z, s) = (trial, st);
         norm2 = s.norm_squared();
         report.residual_norm = norm2.sqrt();
         report.history.push(report.residual_norm);

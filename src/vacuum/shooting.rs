@@ -23,7 +23,7 @@ use super::terminal::{self, TerminalTarget};
 use super::thrust::BurnThrust;
 use crate::mission::CoastMethod;
 use crate::numerics::kepler::KeplerError;
-use nalgebra::{DMatrix, DVector, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
 
 /// Duration of an arc.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -223,6 +223,37 @@ impl Problem {
         }
     }
 
+    /// The end of arc k from (x, p) over t without the partials (they are left zero): a
+    /// burn by [`burn::advance_piecewise_from`], the same arithmetic as
+    /// [`Self::propagate_arc`] and so the same x and p to the bit, for the residual alone
+    /// (Eqs. 5.76-5.81 need only the end's state and costate).
+    fn arc_end_only(
+        &self,
+        k: usize,
+        x: &State,
+        p: &Costate,
+        t: f64,
+    ) -> Result<ArcEnd, KeplerError> {
+        match &self.arcs[k] {
+            Arc::Burn {
+                thrust, gravity, ..
+            } => {
+                let (xe, pe) =
+                    burn::advance_piecewise_from(gravity, thrust, 0.0, &self.rule, x, p, t);
+                Ok(ArcEnd {
+                    x: xe,
+                    p: pe,
+                    dx_dx0: Matrix6::zeros(),
+                    dx_dp0: Matrix6::zeros(),
+                    dp_dp0: Matrix6::zeros(),
+                    dx_dt: State::zeros(),
+                    dp_dt: Costate::zeros(),
+                })
+            }
+            Arc::Coast { .. } => self.propagate_arc(k, x, p, t),
+        }
+    }
+
     /// State and costate of arc k at local time t_a + h from those at t_a (`rule`: the
     /// quadrature of a burn's thrust integrals over h).
     pub fn propagate_arc_between(
@@ -269,7 +300,11 @@ impl Problem {
         let free = self.free_arcs();
         for (k, &dur) in durs.iter().enumerate() {
             let (x, p) = self.arc_start(z, k);
-            let end = self.propagate_arc(k, &x, &p, dur)?;
+            let end = if want_jacobian {
+                self.propagate_arc(k, &x, &p, dur)?
+            } else {
+                self.arc_end_only(k, &x, &p, dur)?
+            };
             let cols = ArcColumns {
                 p: if k == 0 { 0 } else { Self::node_offset(k) + 6 },
                 x: (k > 0).then(|| Self::node_offset(k)),
