@@ -33,6 +33,10 @@ pub struct CostateFlow {
     /// loop) reads 18 contiguous numbers of each.
     phi_v: Vec<Matrix3x6<f64>>,
     dphi_v: Vec<Matrix3x6<f64>>,
+    /// The reference states (r, V) the flow was taken along, one every
+    /// `SAMPLES_PER_INTERVAL` steps of `h` from `t0` (to tell whether a trajectory still
+    /// flies it, [`super::reference`]).
+    reference: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 /// The gravity gradient G(r) = (3 u u^T - I)/|r|^3 (mu = 1), the Jacobian of -r/|r|^3.
@@ -86,6 +90,7 @@ impl CostateFlow {
             dphi: Vec::with_capacity(n * SAMPLES_PER_INTERVAL + 1),
             phi_v: Vec::new(),
             dphi_v: Vec::new(),
+            reference: states.to_vec(),
         };
         out.phi.push(phi);
         out.dphi.push(rate(&grad(0, 0.0), &phi));
@@ -176,6 +181,15 @@ impl CostateFlow {
         let v = p0 * a0 + d0 * b0 + p1 * a1 + d1 * b1;
         let dv = (p0 - p1) * da0 + d0 * db0 + d1 * db1;
         (v, dv)
+    }
+
+    /// The reference states and their local times (t, r, V).
+    pub fn reference(&self) -> impl Iterator<Item = (f64, &Vector3<f64>, &Vector3<f64>)> {
+        let step = self.h * SAMPLES_PER_INTERVAL as f64;
+        self.reference
+            .iter()
+            .enumerate()
+            .map(move |(i, (r, v))| (self.t0 + i as f64 * step, r, v))
     }
 
     /// The same flow seen from local time `t0` on (local times shifted by -t0).

@@ -16,6 +16,8 @@
 //! - [`shooting`]: unknowns and residuals of Eqs. 5.76-5.83 for any arc sequence, and
 //!   their analytical Jacobian.
 //! - [`newton`]: the modified Newton method with step halving, Eqs. 5.85-5.87.
+//! - [`reference`]: whether a solution still flies the reference trajectories of its
+//!   gravity models.
 //! - [`guess`]: initial guesses built from the mission alone.
 //! - [`input`]: what the solver knows of a mission ([`VacuumInput`], built once from it).
 //! - [`plan`]: from a [`VacuumInput`] to a solved vacuum plan.
@@ -34,6 +36,7 @@ pub mod pitch_program;
 pub mod plan;
 pub mod profile;
 pub mod quadrature;
+pub mod reference;
 pub mod shooting;
 pub mod terminal;
 pub mod thrust;

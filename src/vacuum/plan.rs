@@ -10,6 +10,7 @@ use super::guess;
 use super::input::VacuumInput;
 use super::newton::{self, NewtonReport};
 use super::quadrature::Milne;
+use super::reference::off_reference;
 use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
@@ -454,12 +455,19 @@ pub fn mean_radii(problem: &Problem, z: &DVector<f64>) -> Vec<f64> {
 /// Most re-solves of the per-arc linear-gravity models.
 pub const MAX_RADIUS_UPDATES: usize = 12;
 
+/// The gravity models are settled once a re-take moves them by less than this (relative
+/// frequencies and sub-arc nodes, reference positions and costate transition entries in
+/// solver units), and a solution flies its models' paths when it passes within this of
+/// their reference states ([`off_reference`]).
+pub const REFERENCE_TOLERANCE: f64 = 1e-10;
+
 /// Newton from z0; with [`GravityReference::PerArc`], then re-solve with each arc's
 /// Schuler frequency set from its mean radius ([`mean_radii`]), with
 /// [`GravityReference::AlongPath`] with each arc's gravity refined on the solution
 /// ([`refine_gravity`]), until the frequencies (and sub-arc nodes and forcing) change by
-/// less than 1e-10 (relative). The report sums the Newton
-/// iterations of every re-solve.
+/// less than [`REFERENCE_TOLERANCE`] (relative). The report sums the Newton
+/// iterations of every re-solve. A warm start (`along_path`) that solves as it is and
+/// passes through its models' reference states ([`off_reference`]) keeps its models.
 pub fn newton_with_references(
     setup: &mut VacuumSetup,
     z0: DVector<f64>,
@@ -472,6 +480,15 @@ pub fn newton_with_references(
         GravityReference::AlongPath => true,
         _ => return (z, report),
     };
+    // A warm start that Newton accepts as it is and that still flies the paths its models
+    // were taken along is at the fixed point already ([`super::reference`]).
+    if along
+        && report.converged()
+        && report.iterations == 0
+        && off_reference(&setup.problem, &z).is_some_and(|d| d < REFERENCE_TOLERANCE)
+    {
+        return (z, report);
+    }
     for _ in 0..MAX_RADIUS_UPDATES {
         if !report.converged() {
             break;
@@ -510,7 +527,7 @@ pub fn newton_with_references(
             wall_ms: ms + r2.wall_ms,
             ..r2
         };
-        if change < 1e-10 {
+        if change < REFERENCE_TOLERANCE {
             break;
         }
     }
