@@ -192,6 +192,28 @@ impl CostateFlow {
             .map(move |(i, (r, v))| (self.t0 + i as f64 * step, r, v))
     }
 
+    /// Whether the flow is seen from inside its arc (an arc re-planned after its start,
+    /// [`Self::after`]): its reference starts before local time 0.
+    pub fn seen_from_inside(&self) -> bool {
+        self.t0 < 0.0
+    }
+
+    /// Largest distance, in position and in velocity, between `states` and the reference
+    /// states at the same sample indices; None unless the flow is seen from its own start
+    /// (t0 = 0) and has as many reference states.
+    pub fn reference_distance(&self, states: &[(Vector3<f64>, Vector3<f64>)]) -> Option<f64> {
+        if self.t0 != 0.0 || states.len() != self.reference.len() {
+            return None;
+        }
+        Some(
+            self.reference
+                .iter()
+                .zip(states)
+                .map(|((r0, v0), (r, v))| (r - r0).norm().max((v - v0).norm()))
+                .fold(0.0, f64::max),
+        )
+    }
+
     /// The same flow seen from local time `t0` on (local times shifted by -t0).
     pub fn after(&self, t0: f64) -> Self {
         Self {

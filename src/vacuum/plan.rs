@@ -326,7 +326,9 @@ fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
 /// history ([`balanced_omega`]). Every arc, burn or coast, also gets the
 /// [`CostateFlow`] of its trajectory: its costate is that of the inverse-square field
 /// (Eq. 4.7 with the gravity gradient along the path), so that at the fixed point the
-/// necessary conditions are those of the inverse-square problem.
+/// necessary conditions are those of the inverse-square problem. An arc whose path
+/// passes within [`REFERENCE_TOLERANCE`] of its costate flow's reference states (the
+/// same sample times: the model was taken along this path) keeps its model.
 pub fn refine_gravity(
     problem: &Problem,
     z: &DVector<f64>,
@@ -348,6 +350,25 @@ pub fn refine_gravity(
             if d <= 0.0 {
                 return problem.arcs[k].gravity().clone();
             }
+            let rv: Vec<_> = states
+                .iter()
+                .map(|(_, x)| {
+                    (
+                        x.fixed_rows::<3>(0).into_owned(),
+                        x.fixed_rows::<3>(3).into_owned(),
+                    )
+                })
+                .collect();
+            // The path has not moved off the model's reference: re-taking it would give
+            // the same model.
+            let current = problem.arcs[k].gravity();
+            if current
+                .flow()
+                .and_then(|f| f.reference_distance(&rv))
+                .is_some_and(|dist| dist < REFERENCE_TOLERANCE)
+            {
+                return current.clone();
+            }
             let pieces = match problem.arcs[k] {
                 Arc::Coast { .. } => 1,
                 Arc::Burn { .. } => {
@@ -359,15 +380,6 @@ pub fn refine_gravity(
             let starts: Vec<f64> = (0..pieces).map(|j| d * j as f64 / pieces as f64).collect();
             let omegas = (0..pieces)
                 .map(|j| balanced_omega(&samples, starts[j], d * (j + 1) as f64 / pieces as f64))
-                .collect();
-            let rv: Vec<_> = states
-                .iter()
-                .map(|(_, x)| {
-                    (
-                        x.fixed_rows::<3>(0).into_owned(),
-                        x.fixed_rows::<3>(3).into_owned(),
-                    )
-                })
                 .collect();
             let whole = states.len() == SAMPLES + 1;
             let forcing = match problem.arcs[k] {
@@ -481,10 +493,16 @@ pub fn newton_with_references(
         _ => return (z, report),
     };
     // A warm start that Newton accepts as it is and that still flies the paths its models
-    // were taken along is at the fixed point already ([`super::reference`]).
+    // were taken along is at the fixed point already ([`super::reference`]). (Models seen
+    // from their own start are checked by `refine_gravity` on its samples, at no extra
+    // cost; those of an arc in progress are sampled at other times.)
     if along
         && report.converged()
         && report.iterations == 0
+        && setup.problem.arcs[0]
+            .gravity()
+            .flow()
+            .is_some_and(|f| f.seen_from_inside())
         && off_reference(&setup.problem, &z).is_some_and(|d| d < REFERENCE_TOLERANCE)
     {
         return (z, report);
@@ -504,6 +522,10 @@ pub fn newton_with_references(
             let change = gravity_change(&new, &old, &setup.problem.durations(&z));
             for (a, g) in setup.problem.arcs.iter_mut().zip(new) {
                 a.set_gravity(g);
+            }
+            if change == 0.0 {
+                // Every arc kept its model: z solves it already.
+                break;
             }
             change
         } else {
