@@ -27,8 +27,13 @@ pub const VERTICAL_S: f64 = 5.0;
 pub const KICK_HOLD_S: f64 = 5.0;
 /// The flight-path angle at tau_1 the kick is chosen for (deg).
 pub const BURNOUT_FPA_DEG: f64 = 10.0;
-/// Integration step of the quick flight (s, classical Runge-Kutta).
-const STEP_S: f64 = 0.1;
+/// Integration step of the quick flight (s, classical Runge-Kutta; the kick's switches at
+/// [`VERTICAL_S`] and [`VERTICAL_S`] + [`KICK_HOLD_S`] fall on steps). The guess only
+/// starts the junction iteration: 0.5 s moves it from the 0.1 s one by 0.18 m in r_1 and
+/// 4.8e-3 m/s in v_1 (Mission 3; Delta III 0.25 m, 3.6e-3 m/s), and the plans it starts
+/// converge to the same fixed point (m(tau_f) within 2e-5 kg) at a fifth of the flights'
+/// cost (0.1 s: 57M of a 486M-instruction FD plan of Mission 3).
+const STEP_S: f64 = 0.5;
 /// The guess when the pitch program finds no kick: 55 km, 2300 m/s, 20 deg (the middle
 /// of the dissertation's guesses, Tables 7.2-7.4).
 pub const FALLBACK: (f64, f64, f64) = (55.0, 2300.0, 20.0);
