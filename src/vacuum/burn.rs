@@ -227,6 +227,52 @@ pub fn advance_piecewise_from(
     (x, p)
 }
 
+/// The state after `t` from `x0` at local time `t_off` of a burn whose costate is the
+/// inverse-square flow Phi of its gravity model, given by its coordinates `q`: p(s) =
+/// Phi(s) q at every local time s of the arc (q = Phi(0)^-1 p(0) is constant along it),
+/// so that no sub-arc needs Phi^-1 at its start. Eqs. 5.67-5.71 on each sub-arc, as
+/// [`advance_piecewise_from`] (the same numbers but for the rounding of the costate
+/// chained over the steps). None without a flow.
+pub fn advance_state_in_flow(
+    gravity: &ArcGravity,
+    thrust: &BurnThrust,
+    t_off: f64,
+    rule: &Milne,
+    x0: &State,
+    q: &Costate,
+    t: f64,
+) -> Option<State> {
+    let flow = gravity.flow()?;
+    let mut x = *x0;
+    for sp in gravity.spans_from(t_off, t) {
+        let (omega, dt) = (sp.omega, sp.end - sp.start);
+        // In the coordinates q the sub-arc's own map to them is the identity.
+        let cs = SubArcCostate::Flow {
+            flow,
+            t_off: sp.start,
+            inv: Matrix6::identity(),
+        };
+        let (s, c) = (omega * dt).sin_cos();
+        let r0 = x.fixed_rows::<3>(0).into_owned();
+        let v0 = x.fixed_rows::<3>(3).into_owned();
+        let ig = integrals(
+            omega,
+            &cs,
+            thrust,
+            gravity.forcing(),
+            sp.start,
+            rule,
+            q,
+            dt,
+            false,
+        );
+        let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
+        let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
+        x = costate::join(&r, &v);
+    }
+    Some(x)
+}
+
 /// A burn sub-arc of duration `t` starting `t_off` after ignition: the state under the
 /// linear field of frequency `omega` (plus the forcing), the costate by `cs`.
 #[allow(clippy::too_many_arguments)]
@@ -368,6 +414,48 @@ mod tests {
         let u = ArcGravity::uniform(0.95);
         let a = propagate_piecewise(&u, &thrust, &rule, &x0, &p0, 0.3);
         assert_eq!(a, propagate(0.95, &thrust, &rule, &x0, &p0, 0.3));
+    }
+
+    /// Under the costate flow the state run in the flow's coordinates of p (no Phi^-1 per
+    /// step) is the state of the steps chained with the costate carried, to rounding.
+    #[test]
+    fn the_state_in_flow_coordinates_is_the_chained_state() {
+        let (_, thrust, x0, p0) = case();
+        let states: Vec<_> = (0..=16)
+            .map(|i| {
+                let t = 0.025 * i as f64;
+                let r = nalgebra::Vector3::new(t.cos(), t.sin(), 0.1) * 1.05;
+                let v = nalgebra::Vector3::new(-t.sin(), t.cos(), 0.0) * 1.05;
+                (r, v)
+            })
+            .collect();
+        let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
+            .with_forcing(Forcing::from_samples(0.025, &states))
+            .with_flow(super::super::costate_flow::CostateFlow::from_samples(
+                0.025, &states,
+            ));
+        let flow = g.flow().unwrap();
+        let q = super::super::costate_flow::inverse_at(flow, 0.0) * p0;
+        let rule = Milne::new(1);
+        let (mut x, mut p, mut xq) = (x0, p0, x0);
+        for i in 0..16 {
+            let t = 0.025 * i as f64;
+            (x, p) = advance_piecewise_from(&g, &thrust, t, &rule, &x, &p, 0.025);
+            xq = advance_state_in_flow(&g, &thrust, t, &rule, &xq, &q, 0.025).unwrap();
+            assert!((x - xq).amax() < 1e-14, "step {i}: {:e}", (x - xq).amax());
+        }
+        assert_eq!(
+            advance_state_in_flow(
+                &ArcGravity::uniform(0.95),
+                &thrust,
+                0.0,
+                &rule,
+                &x0,
+                &p0,
+                0.1
+            ),
+            None
+        );
     }
 
     fn piecewise_case(g: &ArcGravity, thrust: &BurnThrust, rule: &Milne, x0: &State, p0: &Costate) {

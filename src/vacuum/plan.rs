@@ -251,20 +251,14 @@ const SAMPLES: usize = 16;
 
 fn state_samples(problem: &Problem, z: &DVector<f64>, k: usize) -> Vec<(f64, State)> {
     let d = problem.durations(z)[k];
-    let (mut x, mut p) = problem.arc_start(z, k);
+    let (x, p) = problem.arc_start(z, k);
     let h = d / SAMPLES as f64;
-    let rule = Milne::new(1);
-    let mut out = Vec::with_capacity(SAMPLES + 1);
-    out.push((0.0, x));
-    for i in 0..SAMPLES {
-        let t = i as f64 * h;
-        match problem.propagate_arc_between(k, t, &x, &p, h, &rule) {
-            Ok((xn, pn)) => (x, p) = (xn, pn),
-            Err(_) => break,
-        }
-        out.push((t + h, x));
-    }
-    out
+    let times: Vec<f64> = (0..=SAMPLES).map(|i| i as f64 * h).collect();
+    times
+        .iter()
+        .copied()
+        .zip(problem.states_at(k, &x, &p, &times))
+        .collect()
 }
 
 fn radial(x: &State) -> (f64, f64) {

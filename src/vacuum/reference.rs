@@ -11,35 +11,32 @@
 //! then the solution passes through the reference states it was taken from, which
 //! [`off_reference`] measures, and re-taking the models would only re-sample the same path.
 
-use super::quadrature::Milne;
 use super::shooting::Problem;
 use nalgebra::DVector;
 
 /// Largest distance, in position and in velocity (solver units), between the trajectory
 /// of `z` and the reference states of its arcs' costate flows, at the reference samples
-/// inside each arc (the state run from the arc's start to each sample time with one
-/// Milne panel per step, as the samples themselves were made). None when an arc has no
+/// inside each arc (the state run from the arc's start to each sample time by
+/// [`Problem::states_at`], as the samples themselves were made). None when an arc has no
 /// flow or a propagation fails.
 pub fn off_reference(problem: &Problem, z: &DVector<f64>) -> Option<f64> {
-    let rule = Milne::new(1);
     let durs = problem.durations(z);
     let mut worst: f64 = 0.0;
     for (k, &d) in durs.iter().enumerate() {
         let flow = problem.arcs[k].gravity().flow()?;
-        let (mut x, mut p) = problem.arc_start(z, k);
-        let mut t = 0.0;
+        let (x, p) = problem.arc_start(z, k);
         // The end may sit a rounding error past the last sample time.
         let end = d * (1.0 + 1e-12);
-        for (ts, r, v) in flow
+        let (times, refs): (Vec<f64>, Vec<_>) = flow
             .reference()
             .filter(|(ts, _, _)| *ts >= 0.0 && *ts <= end)
-        {
-            if ts > t {
-                (x, p) = problem
-                    .propagate_arc_between(k, t, &x, &p, ts - t, &rule)
-                    .ok()?;
-                t = ts;
-            }
+            .map(|(ts, r, v)| (ts, (r, v)))
+            .unzip();
+        let states = problem.states_at(k, &x, &p, &times);
+        if states.len() < times.len() {
+            return None;
+        }
+        for (x, (r, v)) in states.iter().zip(refs) {
             let dr = (x.fixed_rows::<3>(0) - r).norm();
             let dv = (x.fixed_rows::<3>(3) - v).norm();
             worst = worst.max(dr).max(dv);

@@ -254,33 +254,55 @@ impl Problem {
         }
     }
 
-    /// State and costate of arc k at local time t_a + h from those at t_a (`rule`: the
-    /// quadrature of a burn's thrust integrals over h).
-    pub fn propagate_arc_between(
-        &self,
-        k: usize,
-        t_a: f64,
-        x: &State,
-        p: &Costate,
-        h: f64,
-        rule: &Milne,
-    ) -> Result<(State, Costate), KeplerError> {
-        match &self.arcs[k] {
-            Arc::Burn {
-                thrust, gravity, ..
-            } => Ok(burn::advance_piecewise_from(
-                gravity, thrust, t_a, rule, x, p, h,
-            )),
-            Arc::Coast { gravity } => {
-                let r0 = nalgebra::Vector3::new(x[0], x[1], x[2]);
-                let v0 = nalgebra::Vector3::new(x[3], x[4], x[5]);
-                let s = crate::numerics::kepler::propagate_universal(&r0, &v0, h, 1.0)?;
-                Ok((
-                    costate::join(&s.r, &s.v),
-                    gravity.costate_between(p, t_a, h),
-                ))
+    /// The states of arc k at the local times `times` (increasing, none before 0) from
+    /// (x, p) at its start, each step with one Milne panel (Eq. 5.71) for a burn's thrust
+    /// integrals: a burn under the costate flow with the flow's constant coordinates of p
+    /// ([`burn::advance_state_in_flow`]), one under Eq. 5.66 with its costate carried
+    /// step by step; a coast by Kepler's f and g (Eq. 5.72; the costate is not needed).
+    /// Stops at the first step that fails (fewer states than times).
+    pub fn states_at(&self, k: usize, x: &State, p: &Costate, times: &[f64]) -> Vec<State> {
+        let rule = Milne::new(1);
+        let mut out = Vec::with_capacity(times.len());
+        let (mut x, mut p) = (*x, *p);
+        let mut t = 0.0;
+        let q = match &self.arcs[k] {
+            Arc::Burn { gravity, .. } => gravity
+                .flow()
+                .map(|f| crate::vacuum::costate_flow::inverse_at(f, 0.0) * p),
+            Arc::Coast { .. } => None,
+        };
+        for &ts in times {
+            let h = ts - t;
+            if h > 0.0 {
+                let next = match &self.arcs[k] {
+                    Arc::Burn {
+                        thrust, gravity, ..
+                    } => match &q {
+                        Some(q) => burn::advance_state_in_flow(gravity, thrust, t, &rule, &x, q, h),
+                        None => {
+                            let (xn, pn) =
+                                burn::advance_piecewise_from(gravity, thrust, t, &rule, &x, &p, h);
+                            p = pn;
+                            Some(xn)
+                        }
+                    },
+                    Arc::Coast { .. } => {
+                        let r0 = nalgebra::Vector3::new(x[0], x[1], x[2]);
+                        let v0 = nalgebra::Vector3::new(x[3], x[4], x[5]);
+                        crate::numerics::kepler::propagate_universal(&r0, &v0, h, 1.0)
+                            .ok()
+                            .map(|s| costate::join(&s.r, &s.v))
+                    }
+                };
+                match next {
+                    Some(xn) => x = xn,
+                    None => break,
+                }
+                t = ts;
             }
+            out.push(x);
         }
+        out
     }
 
     /// Residuals S(z) and, if asked, the analytical Jacobian dS/dz (Appendix A): each arc
