@@ -15,7 +15,9 @@
 //! [`CHORD_STEP`] the next iteration reuses the Jacobian blocks and their factorisation in
 //! the block elimination ([`Staircase::resolve`]; the Jacobian then moves by
 //! O(|dy|), the convergence stays superlinear in practice); on the lift-off plans this saves
-//! 6-14 % of the work at the cost of an occasional extra iteration.
+//! 6-14 % of the work at the cost of an occasional extra iteration. The blocks also carry
+//! over to the next solve of the same model on the same grid ([`solve_fd_carried`]: the
+//! next junction iteration, whose first iteration is then a chord iteration).
 //! Stall: an iteration whose accepted lambda is below [`STALL_LAMBDA`] is stalled; after
 //! `max_stalled_iterations` stalled iterations in a row the solve gives up
 //! ([`FdError::Stalled`]; off by default).
@@ -233,11 +235,48 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     guess: &[Y],
     opts: &FdOptions,
 ) -> Result<(Vec<Y>, FdReport), FdError> {
+    solve_fd_carried(rhs, bc, guess, opts, &mut None)
+}
+
+/// The factored Jacobian blocks of an FD solve's last Newton correction, carried to the
+/// next solve of the same right-hand side on the same grid ([`solve_fd_carried`]).
+#[derive(Debug, Clone)]
+pub struct FdCarry {
+    ws: Staircase,
+    grid: (f64, f64, usize, Vec<f64>),
+}
+
+fn grid_key(bc: &Boundary) -> (f64, f64, usize, Vec<f64>) {
+    (bc.tau0, bc.tau1, bc.n, bc.events.clone())
+}
+
+/// [`solve_fd`] with the factorisation of the last solve of the same right-hand side
+/// (`carry`, the caller keeps it to one model): the Jacobian of Eqs. 5.3-5.5 does not
+/// depend on the boundary values x0 and p1 (constants in E_0 and E_{N+1}), so a solve that
+/// changes only them and starts from the last solve's profile (the next junction
+/// iteration of Sec. 5.1, a new p(tau_1)) has that Jacobian at its start to O(|dy|) of the
+/// last correction: its first iteration is a chord iteration on the carried blocks. On a
+/// grid other than the carry's it starts afresh. On success `carry` holds this solve's
+/// blocks, on failure nothing.
+pub fn solve_fd_carried<R: Rhs + ?Sized>(
+    rhs: &R,
+    bc: &Boundary,
+    guess: &[Y],
+    opts: &FdOptions,
+    carry: &mut Option<FdCarry>,
+) -> Result<(Vec<Y>, FdReport), FdError> {
     let start = Instant::now();
+    let carried = carry.take();
     opts.validate()?;
     grid::check(bc, guess)?;
     let rhs = Counted::new(rhs);
     let mut nw = Newton::new(guess, bc.n);
+    let key = grid_key(bc);
+    let mut chord_first = false;
+    if let Some(c) = carried.filter(|c| c.grid == key) {
+        nw.ws = c.ws;
+        chord_first = true;
+    }
     let (mut phi, mut res) =
         residual(&rhs, bc, &nw.y, &mut nw.e, &mut nw.memo).map_err(|interval| {
             let report = rhs.report("fd", Termination::NonFinite, (0, f64::NAN), start, vec![]);
@@ -249,9 +288,12 @@ pub fn solve_fd<R: Rhs + ?Sized>(
     let mut history = vec![res];
     let (mut halvings, mut step, mut stalled) = (0, f64::INFINITY, 0);
     for iteration in 1..=opts.max_iterations {
-        if let Err(SingularBlock { interval }) =
-            newton_correction(&rhs, bc, &mut nw, step <= CHORD_STEP)
-        {
+        if let Err(SingularBlock { interval }) = newton_correction(
+            &rhs,
+            bc,
+            &mut nw,
+            step <= CHORD_STEP || (iteration == 1 && chord_first),
+        ) {
             let done = (iteration - 1, res);
             let report = rhs.report("fd", Termination::SingularJacobian, done, start, history);
             return Err(FdError::SingularBlock {
@@ -290,6 +332,10 @@ pub fn solve_fd<R: Rhs + ?Sized>(
                 wall_ms: start.elapsed().as_secs_f64() * 1e3,
                 history,
             };
+            *carry = Some(FdCarry {
+                ws: nw.ws,
+                grid: key,
+            });
             return Ok((nw.y, report));
         }
         if stalled >= opts.max_stalled_iterations {

@@ -24,7 +24,7 @@ mod start;
 pub mod throttle;
 
 use crate::endo::bvp::{join, split, Boundary, Half, Y};
-use crate::endo::fd::{solve_fd, FdOptions};
+use crate::endo::fd::{solve_fd, solve_fd_carried, FdCarry, FdOptions};
 use crate::endo::fpi::{solve_fpi_with, FpiOptions, FpiWorkspace};
 use crate::endo::problem::{EndoModel, EndoModelError, ThrustHistory};
 use crate::endo::EndoError;
@@ -289,6 +289,7 @@ fn run_solver(
     accuracy: Accuracy,
     floor: f64,
     work: &mut FpiWorkspace,
+    carry: Option<&mut Option<FdCarry>>,
 ) -> crate::junction::homotopy::SolveResult {
     let base = input.fpi;
     let (outer_tol, outer_reduction) = match accuracy {
@@ -318,7 +319,10 @@ fn run_solver(
     match solver {
         EndoSolver::Fd => {
             let t = Instant::now();
-            let out = solve_fd(model, bc, guess, &fd);
+            let out = match carry {
+                Some(c) => solve_fd_carried(model, bc, guess, &fd, c),
+                None => solve_fd(model, bc, guess, &fd),
+            };
             let observer = diagnostics();
             match &out {
                 Ok((_, r)) => observer.event(
@@ -389,7 +393,9 @@ pub const COLD_START_MAX_STALLED: usize = 3;
 /// The atmospheric solve of one junction iteration: directly from `guess` (FD with
 /// `direct_fd`), and where that fails and `endo.aero_continuation` is on, by the
 /// continuation of [`crate::junction::homotopy`] from the same guess (FD with the default
-/// options). FPI solves to `accuracy` and starts from (and updates) `work`.
+/// options). FPI solves to `accuracy` and starts from (and updates) `work`; the direct FD
+/// solve starts from (and updates) the blocks `carry` of the last direct solve on this
+/// model (the continuations run without).
 #[allow(clippy::too_many_arguments)]
 fn solve_endo(
     input: &JunctionInput,
@@ -402,16 +408,26 @@ fn solve_endo(
     accuracy: Accuracy,
     floor: f64,
     work: &mut FpiWorkspace,
+    carry: &mut Option<FdCarry>,
 ) -> Result<(Vec<Y>, SolveReport), JunctionError> {
     let fd = FdOptions::default();
     let name = solver.name();
     match run_solver(
-        input, model, solver, bc, guess, direct_fd, accuracy, floor, work,
+        input,
+        model,
+        solver,
+        bc,
+        guess,
+        direct_fd,
+        accuracy,
+        floor,
+        work,
+        Some(carry),
     ) {
         Ok(done) => Ok(done),
         Err(direct) if input.aero_continuation => {
             let mesh = crate::junction::homotopy::continue_in_mesh(model, bc, guess, |m, b, g| {
-                run_solver(input, m, solver, b, g, &fd, accuracy, floor, work)
+                run_solver(input, m, solver, b, g, &fd, accuracy, floor, work, None)
             });
             let mesh_error = match mesh {
                 Ok(done) => return Ok(done),
@@ -423,7 +439,7 @@ fn solve_endo(
             );
             let (result, record) =
                 crate::junction::homotopy::continue_in_air(model, bc, guess, |m, b, g| {
-                    run_solver(input, m, solver, b, g, &fd, accuracy, floor, work)
+                    run_solver(input, m, solver, b, g, &fd, accuracy, floor, work, None)
                 });
             diagnostics().event(
                 "continuation",
@@ -537,6 +553,9 @@ fn plan_leg(
     let mut jumps = Vec::new();
     // Carried from one FPI solve to the next (stored nodal G, outer Anderson differences).
     let mut work = FpiWorkspace::default();
+    // The FD blocks of the last direct solve: the next iteration changes only p(tau_1)
+    // (`solve_fd_carried`).
+    let mut fd_carry = None;
     for k in 0..opts.max_iterations {
         // Step 1 of Sec. 5.1: the vacuum solver from x(tau_1).
         let plan = vacuum_step(input, &model, &x1, vac.take(), k)?;
@@ -561,6 +580,7 @@ fn plan_leg(
             accuracy,
             opts.endo_floor,
             &mut work,
+            &mut fd_carry,
         )?;
         let (its, res) = (endo_report.iterations, endo_report.residual);
         endo_work.absorb(&endo_report);

@@ -138,6 +138,38 @@ fn fd_newton_count_from_perturbed_profile() {
     }
 }
 
+/// The blocks of one solve carried to the next with another p(tau_1) (the next junction
+/// iteration): the same solution as a fresh solve, its first iteration a chord iteration
+/// (one Jacobian pass fewer); on another grid the carry is not used.
+#[test]
+fn fd_carries_its_blocks_to_a_solve_with_another_p1() {
+    use crate::endo::fd::solve_fd_carried;
+    let burn = Burn::standard();
+    let bc = burn.boundary(0.2, 40);
+    let mut carry = None;
+    let (y0, _) = solve_fd_carried(&burn, &bc, &flat_guess(&bc), &tight_fd(), &mut carry).unwrap();
+    assert!(carry.is_some());
+    let mut moved = bc.clone();
+    moved.p1 += Half::repeat(1e-4);
+    let (fresh, rf) = solve_fd(&burn, &moved, &y0, &tight_fd()).unwrap();
+    let (chord, rc) = solve_fd_carried(&burn, &moved, &y0, &tight_fd(), &mut carry).unwrap();
+    assert!(
+        max_diff(&fresh, &chord) < 1e-10,
+        "{}",
+        max_diff(&fresh, &chord)
+    );
+    assert!(
+        rc.jacobian_evaluations < rf.jacobian_evaluations,
+        "{rc:?} {rf:?}"
+    );
+    // Another grid: a fresh start (the same work as without a carry).
+    let other = burn.boundary(0.2, 30);
+    let guess = flat_guess(&other);
+    let (_, ro) = solve_fd_carried(&burn, &other, &guess, &tight_fd(), &mut carry).unwrap();
+    let (_, rn) = solve_fd(&burn, &other, &guess, &tight_fd()).unwrap();
+    assert_eq!(ro.jacobian_evaluations, rn.jacobian_evaluations);
+}
+
 /// The burn without its analytic Jacobian: the trait's central-difference default.
 struct NoJacobian(Burn);
 
