@@ -49,11 +49,11 @@ const M2_FD: [Pin; 8] = [
     (1, A, 7, 30, 4),
     (2, A, 8, 43, 4),
     (3, A, 8, 42, 4),
-    (4, A, 8, 41, 4),
+    (4, A, 8, 39, 4),
     (5, A, 8, 36, 4),
     (6, A, 7, 28, 4),
     (7, A, 8, 34, 4),
-    (8, A, 8, 37, 4),
+    (8, A, 8, 46, 4),
 ];
 const M2_FPI: [Pin; 8] = [
     (1, A, 9, 41, 4),
@@ -74,7 +74,7 @@ const M3_FD: [Pin; 8] = [
     (11, A, 7, 33, 4),
     (12, A, 8, 30, 4),
     (13, A, 8, 35, 4),
-    (14, A, 9, 37, 5),
+    (14, A, 9, 37, 4),
     (15, A, 8, 42, 4),
     (16, A, 8, 31, 4),
 ];
@@ -99,7 +99,12 @@ const M3_FPI: [Pin; 8] = [
 /// the one `target.descending` names (northbound as shipped). With the q limit re-measured
 /// again with the mean-throttle midpoints and 0.25 s throttle samples on top of the true
 /// field: +1.98 / +1.93 / +2.07 kg (M1 / M2 / M3; throttle updates 4 -> 5 for M2 FPI
-/// guesses 3 and 4 and M3 FD guess 14); without it unchanged.
+/// guesses 3 and 4 and M3 FD guess 14); without it unchanged. Issue 15, session 9 (the
+/// AMS warm starts that keep their gravity models, the FD blocks carried from one junction
+/// iteration to the next, whose first FD iteration is then a chord iteration, and the
+/// 0.5 s pitch-program step) moved three FD rows, the optima by less than 1e-5 kg: M2
+/// guess 4 41 -> 39 and guess 8 37 -> 46 FD iterations, M3 guess 14 5 -> 4 throttle
+/// updates.
 const M1_KG: [(Pass, f64); 1] = [(A, 39347.9332)];
 const M1_NO_Q_KG: [(Pass, f64); 1] = [(A, 39242.9876)];
 const M2_KG: [(Pass, f64); 1] = [(A, 39102.1690)];

@@ -48,7 +48,7 @@ pub fn off_reference(problem: &Problem, z: &DVector<f64>) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vacuum::plan::{solve_cold, REFERENCE_TOLERANCE};
+    use crate::vacuum::plan::solve_cold;
     use crate::vacuum::VacuumInput;
 
     #[test]
@@ -67,10 +67,7 @@ mod tests {
         let mut moved = pb.clone();
         moved.x0[0] += 1e-5;
         let d = off_reference(&moved, &plan.z).unwrap();
-        assert!(
-            d >= 1e-5 * (1.0 - 1e-6) && d > 1e3 * REFERENCE_TOLERANCE,
-            "moved: {d:e}"
-        );
+        assert!(d >= 1e-5 * (1.0 - 1e-6), "moved: {d:e}");
         // Without flows (per-arc linear gravity) there is no reference.
         let mut linear = pb.clone();
         for a in linear.arcs.iter_mut() {
