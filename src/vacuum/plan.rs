@@ -10,6 +10,7 @@ use super::guess;
 use super::input::VacuumInput;
 use super::newton::{self, NewtonReport};
 use super::quadrature::Milne;
+use super::reference::off_reference;
 use super::shooting::{Arc, Duration, Problem};
 use super::terminal::TerminalTarget;
 use super::thrust::BurnThrust;
@@ -256,20 +257,14 @@ const SAMPLES: usize = 16;
 
 fn state_samples(problem: &Problem, z: &DVector<f64>, k: usize) -> Vec<(f64, State)> {
     let d = problem.durations(z)[k];
-    let (mut x, mut p) = problem.arc_start(z, k);
+    let (x, p) = problem.arc_start(z, k);
     let h = d / SAMPLES as f64;
-    let rule = Milne::new(1);
-    let mut out = Vec::with_capacity(SAMPLES + 1);
-    out.push((0.0, x));
-    for i in 0..SAMPLES {
-        let t = i as f64 * h;
-        match problem.propagate_arc_between(k, t, &x, &p, h, &rule) {
-            Ok((xn, pn)) => (x, p) = (xn, pn),
-            Err(_) => break,
-        }
-        out.push((t + h, x));
-    }
-    out
+    let times: Vec<f64> = (0..=SAMPLES).map(|i| i as f64 * h).collect();
+    times
+        .iter()
+        .copied()
+        .zip(problem.states_at(k, &x, &p, &times))
+        .collect()
 }
 
 fn radial(x: &State) -> (f64, f64) {
@@ -331,7 +326,9 @@ fn balanced_omega(samples: &[(f64, f64, f64)], a: f64, b: f64) -> f64 {
 /// history ([`balanced_omega`]). Every arc, burn or coast, also gets the
 /// [`CostateFlow`] of its trajectory: its costate is that of the inverse-square field
 /// (Eq. 4.7 with the gravity gradient along the path), so that at the fixed point the
-/// necessary conditions are those of the inverse-square problem.
+/// necessary conditions are those of the inverse-square problem. An arc whose path
+/// passes within [`REFERENCE_TOLERANCE`] of its costate flow's reference states (the
+/// same sample times: the model was taken along this path) keeps its model.
 pub fn refine_gravity(
     problem: &Problem,
     z: &DVector<f64>,
@@ -353,6 +350,25 @@ pub fn refine_gravity(
             if d <= 0.0 {
                 return problem.arcs[k].gravity().clone();
             }
+            let rv: Vec<_> = states
+                .iter()
+                .map(|(_, x)| {
+                    (
+                        x.fixed_rows::<3>(0).into_owned(),
+                        x.fixed_rows::<3>(3).into_owned(),
+                    )
+                })
+                .collect();
+            // The path has not moved off the model's reference: re-taking it would give
+            // the same model.
+            let current = problem.arcs[k].gravity();
+            if current
+                .flow()
+                .and_then(|f| f.reference_distance(&rv))
+                .is_some_and(|dist| dist < REFERENCE_TOLERANCE)
+            {
+                return current.clone();
+            }
             let pieces = match problem.arcs[k] {
                 Arc::Coast { .. } => 1,
                 Arc::Burn { .. } => {
@@ -364,15 +380,6 @@ pub fn refine_gravity(
             let starts: Vec<f64> = (0..pieces).map(|j| d * j as f64 / pieces as f64).collect();
             let omegas = (0..pieces)
                 .map(|j| balanced_omega(&samples, starts[j], d * (j + 1) as f64 / pieces as f64))
-                .collect();
-            let rv: Vec<_> = states
-                .iter()
-                .map(|(_, x)| {
-                    (
-                        x.fixed_rows::<3>(0).into_owned(),
-                        x.fixed_rows::<3>(3).into_owned(),
-                    )
-                })
                 .collect();
             let whole = states.len() == SAMPLES + 1;
             let forcing = match problem.arcs[k] {
@@ -460,12 +467,19 @@ pub fn mean_radii(problem: &Problem, z: &DVector<f64>) -> Vec<f64> {
 /// Most re-solves of the per-arc linear-gravity models.
 pub const MAX_RADIUS_UPDATES: usize = 12;
 
+/// The gravity models are settled once a re-take moves them by less than this (relative
+/// frequencies and sub-arc nodes, reference positions and costate transition entries in
+/// solver units), and a solution flies its models' paths when it passes within this of
+/// their reference states ([`off_reference`]).
+pub const REFERENCE_TOLERANCE: f64 = 1e-10;
+
 /// Newton from z0; with [`GravityReference::PerArc`], then re-solve with each arc's
 /// Schuler frequency set from its mean radius ([`mean_radii`]), with
 /// [`GravityReference::AlongPath`] with each arc's gravity refined on the solution
 /// ([`refine_gravity`]), until the frequencies (and sub-arc nodes and forcing) change by
-/// less than 1e-10 (relative). The report sums the Newton
-/// iterations of every re-solve.
+/// less than [`REFERENCE_TOLERANCE`] (relative). The report sums the Newton
+/// iterations of every re-solve. A warm start (`along_path`) that solves as it is and
+/// passes through its models' reference states ([`off_reference`]) keeps its models.
 pub fn newton_with_references(
     setup: &mut VacuumSetup,
     z0: DVector<f64>,
@@ -478,6 +492,21 @@ pub fn newton_with_references(
         GravityReference::AlongPath => true,
         _ => return (z, report),
     };
+    // A warm start that Newton accepts as it is and that still flies the paths its models
+    // were taken along is at the fixed point already ([`super::reference`]). (Models seen
+    // from their own start are checked by `refine_gravity` on its samples, at no extra
+    // cost; those of an arc in progress are sampled at other times.)
+    if along
+        && report.converged()
+        && report.iterations == 0
+        && setup.problem.arcs[0]
+            .gravity()
+            .flow()
+            .is_some_and(|f| f.seen_from_inside())
+        && off_reference(&setup.problem, &z).is_some_and(|d| d < REFERENCE_TOLERANCE)
+    {
+        return (z, report);
+    }
     for _ in 0..MAX_RADIUS_UPDATES {
         if !report.converged() {
             break;
@@ -493,6 +522,10 @@ pub fn newton_with_references(
             let change = gravity_change(&new, &old, &setup.problem.durations(&z));
             for (a, g) in setup.problem.arcs.iter_mut().zip(new) {
                 a.set_gravity(g);
+            }
+            if change == 0.0 {
+                // Every arc kept its model: z solves it already.
+                break;
             }
             change
         } else {
@@ -516,7 +549,7 @@ pub fn newton_with_references(
             wall_ms: ms + r2.wall_ms,
             ..r2
         };
-        if change < 1e-10 {
+        if change < REFERENCE_TOLERANCE {
             break;
         }
     }
