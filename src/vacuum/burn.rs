@@ -205,9 +205,6 @@ pub fn advance_piecewise_from(
     for sp in gravity.spans_from(t_off, t) {
         let (omega, dt) = (sp.omega, sp.end - sp.start);
         let cs = gravity.sub_arc(&sp);
-        let (s, c) = (omega * dt).sin_cos();
-        let r0 = x.fixed_rows::<3>(0).into_owned();
-        let v0 = x.fixed_rows::<3>(3).into_owned();
         let ig = integrals(
             omega,
             &cs,
@@ -219,9 +216,7 @@ pub fn advance_piecewise_from(
             dt,
             false,
         );
-        let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
-        let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
-        x = costate::join(&r, &v);
+        x = state_after(omega, dt, &x, &ig);
         p = cs.at(&p, dt).0;
     }
     (x, p)
@@ -252,9 +247,6 @@ pub fn advance_state_in_flow(
             t_off: sp.start,
             inv: Matrix6::identity(),
         };
-        let (s, c) = (omega * dt).sin_cos();
-        let r0 = x.fixed_rows::<3>(0).into_owned();
-        let v0 = x.fixed_rows::<3>(3).into_owned();
         let ig = integrals(
             omega,
             &cs,
@@ -266,11 +258,20 @@ pub fn advance_state_in_flow(
             dt,
             false,
         );
-        let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
-        let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
-        x = costate::join(&r, &v);
+        x = state_after(omega, dt, &x, &ig);
     }
     Some(x)
+}
+
+/// The state after `t` from `x0` under linear gravity `omega` and the thrust integrals
+/// `ig` of that interval (Eqs. 5.69-5.70).
+fn state_after(omega: f64, t: f64, x0: &State, ig: &Integrals) -> State {
+    let (s, c) = (omega * t).sin_cos();
+    let r0 = x0.fixed_rows::<3>(0).into_owned();
+    let v0 = x0.fixed_rows::<3>(3).into_owned();
+    let r = c * r0 + (s / omega) * v0 + (s * ig.ic - c * ig.is) / omega;
+    let v = -omega * s * r0 + c * v0 + c * ig.ic + s * ig.is;
+    costate::join(&r, &v)
 }
 
 /// A burn sub-arc of duration `t` starting `t_off` after ignition: the state under the
