@@ -5,7 +5,7 @@
 
 mod common;
 
-use ascent::app::plan::plan;
+use ascent::app::plan::{plan, PlanOutput};
 use ascent::mission::{load_mission, Mission};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -47,14 +47,15 @@ fn load(path: &Path, set: &[&str]) -> Mission {
     load_mission(path, &set).unwrap()
 }
 
+/// The FD plan of a mission file.
+fn plan_fd(path: &Path) -> PlanOutput {
+    plan(&load(path, &["endo.solver=\"fd\""])).unwrap()
+}
+
 #[test]
 fn an_altitude_drop_is_the_time_drop_at_the_time_it_finds() {
     let dir = tempdir("alt");
-    let cond = plan(&load(
-        &delta3_with_fairing(&dir, "{ altitude_m = 110000.0 }"),
-        &["endo.solver=\"fd\""],
-    ))
-    .unwrap();
+    let cond = plan_fd(&delta3_with_fairing(&dir, "{ altitude_m = 110000.0 }"));
     let drops = &cond.summary.events.condition_drops;
     assert_eq!(drops.len(), 1);
     let d = &drops[0];
@@ -65,11 +66,10 @@ fn an_altitude_drop_is_the_time_drop_at_the_time_it_finds() {
     assert!(fixed_point.residual_norm <= ascent::app::drops::DROP_TIME_TOL_S);
     // Delta III flies at full throttle, so the flown time is the full-throttle timeline's:
     // the same fairing given { time_s = t } is the same plan.
-    let timed = plan(&load(
-        &delta3_with_fairing(&dir, &format!("{{ time_s = {:.9} }}", d.t_s)),
-        &["endo.solver=\"fd\""],
-    ))
-    .unwrap();
+    let timed = plan_fd(&delta3_with_fairing(
+        &dir,
+        &format!("{{ time_s = {:.9} }}", d.t_s),
+    ));
     assert!(timed.summary.events.condition_drops.is_empty());
     assert!(
         (cond.summary.final_mass_kg - timed.summary.final_mass_kg).abs() < 1e-3,
@@ -78,16 +78,8 @@ fn an_altitude_drop_is_the_time_drop_at_the_time_it_finds() {
         timed.summary.final_mass_kg
     );
     // The fairing costs mass, more the longer it is carried.
-    let higher = plan(&load(
-        &delta3_with_fairing(&dir, "{ altitude_m = 140000.0 }"),
-        &["endo.solver=\"fd\""],
-    ))
-    .unwrap();
-    let bare = plan(&load(
-        &root().join("missions/delta3.toml"),
-        &["endo.solver=\"fd\""],
-    ))
-    .unwrap();
+    let higher = plan_fd(&delta3_with_fairing(&dir, "{ altitude_m = 140000.0 }"));
+    let bare = plan_fd(&root().join("missions/delta3.toml"));
     let (m110, m140) = (cond.summary.final_mass_kg, higher.summary.final_mass_kg);
     assert!(
         m140 < m110 && m110 < bare.summary.final_mass_kg,
@@ -101,11 +93,10 @@ fn an_altitude_drop_is_the_time_drop_at_the_time_it_finds() {
 #[test]
 fn a_dynamic_pressure_drop_comes_after_max_q() {
     let dir = tempdir("q");
-    let out = plan(&load(
-        &delta3_with_fairing(&dir, "{ dynamic_pressure_pa = 1000.0 }"),
-        &["endo.solver=\"fd\""],
-    ))
-    .unwrap();
+    let out = plan_fd(&delta3_with_fairing(
+        &dir,
+        "{ dynamic_pressure_pa = 1000.0 }",
+    ));
     let d = &out.summary.events.condition_drops[0];
     assert!((d.q_pa - 1000.0).abs() < 1.0, "{d:?}");
     let peak = out

@@ -70,26 +70,31 @@ pub fn plan_with_condition_drops<P>(
     let mut placed_mission = mission.clone();
     placed_mission.vehicle.condition_drops.clear();
     placed_mission.vehicle.liftoff_mass_kg -= drops.iter().map(|d| d.mass_kg).sum::<f64>();
-    // The segment each drop ends, once placed, and its full-throttle placement time.
-    let mut placed: Option<Vec<usize>> = None;
+    // Per drop: its full-throttle placement time and the last plan's (t_f, t_c) for the
+    // secant step. The segment it ends is the placed vehicle's `placed_segment`.
     let mut nominal: Vec<f64> = Vec::new();
-    // (t_f, t_c) of the last plan, per drop, for the secant step.
     let mut history: Vec<Option<(f64, f64)>> = vec![None; drops.len()];
     let mut worst = (0.0, 0);
     for plans in 1..=MAX_DROP_PLANS {
         let out = plan_once(&placed_mission)?;
+        let profile = rows(&out);
         let met: Vec<f64> = drops
             .iter()
-            .map(|d| condition_met_s(rows(&out), d))
+            .map(|d| condition_met_s(profile, d))
             .collect::<Result<_, _>>()
             .map_err(fail)?;
-        if let Some(ends) = &placed {
-            let flown: Vec<f64> = ends
-                .iter()
-                .map(|&k| segment_end_s(rows(&out), &placed_mission, k))
-                .collect();
+        // The segment each drop ends and when this plan flies that end (none in the
+        // first plan, which flies without the parts).
+        let ends: Vec<(usize, f64)> = placed_mission
+            .vehicle
+            .condition_drops
+            .iter()
+            .filter_map(|d| d.placed_segment)
+            .map(|k| (k, segment_end_s(profile, &placed_mission, k)))
+            .collect();
+        if !ends.is_empty() {
             worst = (0.0, 0);
-            for (j, (m, f)) in met.iter().zip(&flown).enumerate() {
+            for (j, (m, (_, f))) in met.iter().zip(&ends).enumerate() {
                 if (m - f).abs() >= worst.0 {
                     worst = ((m - f).abs(), j);
                 }
@@ -97,8 +102,8 @@ pub fn plan_with_condition_drops<P>(
             if worst.0 <= DROP_TIME_TOL_S {
                 let events = drops
                     .iter()
-                    .zip(&flown)
-                    .map(|(d, &t)| drop_event(rows(&out), d, t))
+                    .zip(&ends)
+                    .map(|(d, &(_, t))| drop_event(profile, d, t))
                     .collect();
                 return Ok(Placed {
                     out,
@@ -116,36 +121,25 @@ pub fn plan_with_condition_drops<P>(
         // burns longer). Otherwise by where this plan is at t_c ([`nominal_time_s`]); the
         // first plan (the lightest vehicle) may meet a condition in a coast that the placed
         // vehicle meets in the burn before it: start from that burn's end then.
+        let segs = &placed_mission.vehicle.segments;
         let mut next = Vec::with_capacity(drops.len());
         for (j, (d, &t)) in drops.iter().zip(&met).enumerate() {
-            let own = placed.as_ref().map(|ends| {
-                let k = ends[j];
-                let v = &placed_mission.vehicle;
-                let at = phase_at(rows(&out), t);
-                let same = |i: usize| {
-                    v.segments
-                        .get(i)
-                        .is_some_and(|s| Some(s.name.as_str()) == at)
-                };
-                (
-                    k,
-                    same(k) || (same(k + 1) && v.segments[k + 1].continues_previous),
-                )
-            });
-            let t_next = match own {
-                Some((k, true)) => {
-                    let flown = segment_end_s(rows(&out), &placed_mission, k);
-                    nominal[j] + (secant(&mut history[j], flown, t) - flown)
-                }
-                _ => nominal_time_s(rows(&out), &placed_mission.vehicle, d, t)
+            let at = phase_at(profile, t);
+            let is = |i: usize| segs.get(i).is_some_and(|s| Some(s.name.as_str()) == at);
+            let own_burn = ends
+                .get(j)
+                .filter(|&&(k, _)| is(k) || (is(k + 1) && segs[k + 1].continues_previous));
+            let t_next = match own_burn {
+                Some(&(_, flown)) => nominal[j] + (secant(&mut history[j], flown, t) - flown),
+                None => nominal_time_s(profile, &placed_mission.vehicle, d, t)
                     .or_else(|e| {
-                        let before = rows(&out)
+                        let before = profile
                             .iter()
                             .rev()
                             .find(|r| r.t_s <= t && r.phase != "coast");
                         match (plans, before) {
                             (1, Some(r)) => {
-                                nominal_time_s(rows(&out), &placed_mission.vehicle, d, r.t_s)
+                                nominal_time_s(profile, &placed_mission.vehicle, d, r.t_s)
                             }
                             _ => Err(e),
                         }
@@ -154,17 +148,10 @@ pub fn plan_with_condition_drops<P>(
             };
             next.push(t_next);
         }
-        let vehicle = mission
+        placed_mission.vehicle = mission
             .vehicle
             .with_drops_at(&next)
             .map_err(|e| fail(e.into()))?;
-        let ends = vehicle
-            .condition_drops
-            .iter()
-            .map(|d| d.placed_segment.unwrap_or(0))
-            .collect();
-        placed_mission.vehicle = vehicle;
-        placed = Some(ends);
         nominal = next;
     }
     Err(fail(DropError::NotConverged {
@@ -185,9 +172,7 @@ fn nominal_time_s(
     drop: &ConditionDrop,
     t_s: f64,
 ) -> Result<f64, DropError> {
-    let w = rows
-        .windows(2)
-        .find(|w| w[0].t_s <= t_s && t_s < w[1].t_s)
+    let w = window_at(rows, t_s)
         .or_else(|| rows.windows(2).last())
         .ok_or_else(|| DropError::InCoast {
             part: drop.part.clone(),
@@ -228,11 +213,14 @@ fn secant(last: &mut Option<(f64, f64)>, flown: f64, met: f64) -> f64 {
     step.unwrap_or(met)
 }
 
+/// The two rows around `t_s` (the first at or before it).
+fn window_at(rows: &[ProfileRow], t_s: f64) -> Option<&[ProfileRow]> {
+    rows.windows(2).find(|w| w[0].t_s <= t_s && t_s < w[1].t_s)
+}
+
 /// The phase (segment name or "coast") the planned flight is in at `t_s`.
 fn phase_at(rows: &[ProfileRow], t_s: f64) -> Option<&str> {
-    rows.windows(2)
-        .find(|w| w[0].t_s <= t_s && t_s < w[1].t_s)
-        .map(|w| w[0].phase.as_str())
+    window_at(rows, t_s).map(|w| w[0].phase.as_str())
 }
 
 /// When the planned flight ends segment `k` (s): the first profile row after segment k's

@@ -196,14 +196,14 @@ fn summarize(mission: &Mission, vac: &VacuumPlan, rows: &[profile::ProfileRow]) 
         .unwrap_or((Vector3::zeros(), Vector3::zeros(), f64::NAN));
     let insertion = Insertion::from_rv(&r, &v, &mission.planet);
     let errors = insertion.errors(&mission.target, &mission.planet);
-    // The last burn: its arcs, when a drop split it (`continues_previous`).
-    let segs = &vac.setup.arc_segments;
-    let mut first_last = n - 1;
-    while first_last > 0
-        && segs[first_last].is_some_and(|k| mission.vehicle.segments[k].continues_previous)
-    {
-        first_last -= 1;
-    }
+    // The last burn's first arc (a drop may have split the burn).
+    let last_burn = mission.vehicle.last_burn_start();
+    let first_last = vac
+        .setup
+        .arc_segments
+        .iter()
+        .position(|s| s.is_some_and(|k| k >= last_burn))
+        .unwrap_or(n - 1);
     let before = first_last.checked_sub(1 + usize::from(coast_idx.is_some()));
     let meco = before.map(|k| ends[k]);
     Summary {

@@ -172,6 +172,8 @@ pub fn run(args: &RobustnessArgs) -> Result<(), Error> {
     let bar = progress(cases.len() as u64, args.quiet);
     let tick = || bar.inc();
     let rows = if args.max_seconds == 0.0 {
+        // Condition drops placed once for all cases (each child process places its own).
+        let mission = crate::app::plan::placed(&mission)?;
         run_matrix(&cases, jobs, |c| run_case_guarded(&mission, c), &tick)?
     } else {
         let worker = Worker {

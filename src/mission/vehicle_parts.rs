@@ -17,11 +17,8 @@ use super::checks::{issue, join, non_negative, positive, table, Checked};
 use super::raw::{RawBurn, RawEvent, RawPart};
 use crate::model::units::G_STD_MPS2;
 use crate::model::vehicle::{
-    BackPressure, BurnLength, ConditionDrop, DropCondition, ThrustSegment,
+    BackPressure, BurnLength, ConditionDrop, DropCondition, ThrustSegment, SAME_TIME_S,
 };
-
-/// Two event times closer than this (s) are one event.
-const SAME_TIME_S: f64 = 1e-6;
 
 /// When an event happens.
 #[derive(Debug, Clone, Copy, PartialEq)]

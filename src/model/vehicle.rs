@@ -5,6 +5,10 @@
 use crate::model::aero::AeroModel;
 use serde::Serialize;
 
+/// Two event times closer than this (s) are one event: the parts timeline's and a
+/// drop's placement.
+pub const SAME_TIME_S: f64 = 1e-6;
+
 /// How long a thrust segment burns.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -88,6 +92,15 @@ impl Vehicle {
             .iter()
             .position(|s| !s.atmospheric)
             .unwrap_or(self.segments.len())
+    }
+    /// The first segment of the last burn: the last segment, or the segment it continues
+    /// when a drop split the burn (`continues_previous`). The optimal coast goes before it.
+    pub fn last_burn_start(&self) -> usize {
+        let mut k = self.segments.len().saturating_sub(1);
+        while k > 0 && self.segments[k].continues_previous {
+            k -= 1;
+        }
+        k
     }
     /// Mass (kg) at the start of segment `k` when every earlier segment burned all its
     /// propellant and dropped its jettison mass.

@@ -7,10 +7,9 @@
 //! by a fixed point (`crate::app::drops`): plan, find where the planned flight meets the
 //! condition, place the drop there ([`Vehicle::with_drops_at`]), plan again.
 
-use super::vehicle::{BurnLength, ConditionDrop, DropCondition, DropPlacementError, Vehicle};
-
-/// Two times closer than this (s) are one event (as in the parts timeline).
-pub const SAME_TIME_S: f64 = 1e-6;
+use super::vehicle::{
+    BurnLength, ConditionDrop, DropCondition, DropPlacementError, Vehicle, SAME_TIME_S,
+};
 
 /// Why the condition drops could not be placed by the planner's fixed point
 /// (`crate::app::drops`).

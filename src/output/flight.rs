@@ -115,11 +115,7 @@ impl FlightSummary {
         };
         let errors = InsertionPrecision::from(&raw_errors);
         let veh = &mission.vehicle;
-        // The last burn: its first segment, when a drop split it (`continues_previous`).
-        let mut last = veh.segments.len().saturating_sub(1);
-        while last > 0 && veh.segments[last].continues_previous {
-            last -= 1;
-        }
+        let last = veh.last_burn_start();
         let first_vac = veh.first_vacuum_segment();
         let find = |want: &dyn Fn(&FlightEventKind) -> bool| {
             flight.events.iter().find(|e| want(&e.kind)).map(|e| e.t_s)

@@ -387,19 +387,24 @@ mod tests {
         }
     }
 
-    #[test]
-    fn piecewise_partials_match_central_differences() {
-        let (_, thrust, x0, p0) = case();
-        let rule = Milne::new(4);
-        // A reference trajectory for the forcing: a circle of radius 1.05, 17 samples.
-        let states: Vec<_> = (0..=16)
+    /// A reference trajectory for the forcing and the costate flow: a circle of radius
+    /// 1.05, 17 samples 0.025 apart.
+    fn circle_states() -> Vec<(nalgebra::Vector3<f64>, nalgebra::Vector3<f64>)> {
+        (0..=16)
             .map(|i| {
                 let t = 0.025 * i as f64;
                 let r = nalgebra::Vector3::new(t.cos(), t.sin(), 0.1) * 1.05;
                 let v = nalgebra::Vector3::new(-t.sin(), t.cos(), 0.0) * 1.05;
                 (r, v)
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn piecewise_partials_match_central_differences() {
+        let (_, thrust, x0, p0) = case();
+        let rule = Milne::new(4);
+        let states = circle_states();
         let linear = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
             .with_forcing(Forcing::from_samples(0.025, &states));
         // The same with the inverse-square costate flow along the reference.
@@ -422,14 +427,7 @@ mod tests {
     #[test]
     fn the_state_in_flow_coordinates_is_the_chained_state() {
         let (_, thrust, x0, p0) = case();
-        let states: Vec<_> = (0..=16)
-            .map(|i| {
-                let t = 0.025 * i as f64;
-                let r = nalgebra::Vector3::new(t.cos(), t.sin(), 0.1) * 1.05;
-                let v = nalgebra::Vector3::new(-t.sin(), t.cos(), 0.0) * 1.05;
-                (r, v)
-            })
-            .collect();
+        let states = circle_states();
         let g = ArcGravity::new(vec![0.0, 0.08, 0.2, 0.31], vec![0.97, 0.95, 0.94, 0.92])
             .with_forcing(Forcing::from_samples(0.025, &states))
             .with_flow(super::super::costate_flow::CostateFlow::from_samples(

@@ -116,10 +116,7 @@ pub fn setup(
     let accel_max = veh.limits.max_axial_accel_mps2.map(|a| scales.accel_nd(a));
     // The optimal coast goes before the last burn: its first segment, when a drop split it
     // (`continues_previous`).
-    let last_burn = (0..=last)
-        .rev()
-        .find(|&j| !segs[j].continues_previous)
-        .unwrap_or(0);
+    let last_burn = veh.last_burn_start();
     let mut arcs = Vec::new();
     let mut arc_segments = Vec::new();
     let mut mass = start.mass_kg;
